@@ -1,0 +1,73 @@
+/* buckle/status.h — status codes, error context and the result type that
+ * every libbuckle solver returns.
+ *
+ * Conventions (as GSL's gsl_errno.h, with jansson's optional error struct):
+ *  - every solver returns an `enum bk_status`; BK_OK is 0;
+ *  - on failure, if the caller passed a non-NULL `bk_error *`, it is filled
+ *    with a message that says why and what to ask instead, and with the name
+ *    of the offending parameter (or "" when no single parameter is to blame);
+ *  - no NaN or Inf is ever stored in a result: a case that cannot be done to
+ *    the asked tolerance returns BK_ETOL, not a number.
+ */
+#ifndef BUCKLE_STATUS_H
+#define BUCKLE_STATUS_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(__GNUC__)
+#define BK_WUR __attribute__((warn_unused_result))
+#define BK_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define BK_WUR
+#define BK_PRINTF(a, b)
+#endif
+
+enum bk_status {
+    BK_OK = 0,
+    BK_EINVAL,   /* malformed argument: not a number, NaN, tol <= 0, n < 1  */
+    BK_EDOM,     /* valid, but outside the solver's domain (e.g. beta >= 3) */
+    BK_ENOSOL,   /* valid, but no solution exists (e.g. alpha_inf too low)  */
+    BK_ETOL,     /* the asked tolerance cannot be met here                  */
+    BK_ERANGE,   /* a result would overflow or underflow double             */
+    BK_EMAXITER, /* an iteration did not converge within its limit          */
+    BK_ENOMEM    /* an allocation failed                                    */
+};
+
+#define BK_ERROR_MSG_LEN 320
+#define BK_ERROR_PARAM_LEN 32
+
+typedef struct bk_error {
+    enum bk_status status;
+    char param[BK_ERROR_PARAM_LEN]; /* offending parameter, "" if none    */
+    char msg[BK_ERROR_MSG_LEN];     /* why, and what to ask instead       */
+} bk_error;
+
+/* A scalar result: value and an estimate of its absolute error. */
+typedef struct bk_value {
+    double val;
+    double err;
+} bk_value;
+
+/* Short, static, human-readable name of a status ("domain error", ...). */
+const char *bk_strerror(enum bk_status status);
+
+/* Fill *err (if not NULL) and return status.  The message is formatted
+ * printf-style.  Used by the library and by its front ends alike. */
+enum bk_status bk_error_set(bk_error *err, enum bk_status status, const char *param,
+                            const char *fmt, ...) BK_PRINTF(4, 5);
+
+/* Reset *err (if not NULL) to BK_OK with empty strings. */
+void bk_error_clear(bk_error *err);
+
+/* Smallest and largest tolerance any solver accepts; outside: BK_EINVAL. */
+#define BK_TOL_MIN 1e-15
+#define BK_TOL_MAX 0.1
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* BUCKLE_STATUS_H */

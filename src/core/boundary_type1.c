@@ -1,0 +1,330 @@
+/* boundary_type1.c — type I boundary layer (Sec. ass, corrected; DESIGN 1.5).
+ *
+ *   1/2 u'' = G(u) - 1,  G(v) = v^-p e^{c(v^2-1)},  p = (1+beta)/2,  c = 2 alpha_inf,
+ *   u'^2 = 4 K(u),  K(u) = int_u^1 (1 - G) = K0 - u + J(u),
+ *   J(u) = int_0^u G = u^(1-p)/(1-p) e^{-c(1-u^2)} 1F1(1; (3-p)/2; -c u^2),
+ *   K0 = K(0) = 1 - 1F1(1; (3-p)/2; -c)/(1-p).
+ * (From int_0^x t^(a-1) e^t dt = x^a/a e^x 1F1(1; a+1; -x), a = (1-p)/2, t = c v^2.)
+ * Near the bulk, y = 1 - u small, K - k^2 y^2/4 cancels; there K comes from
+ * the Taylor series of G(1-y) = exp(L(y)), L = -2cy + cy^2 - p ln(1-y), whose
+ * coefficients follow from the recurrence for the exponential of a series.
+ * The quadrature variable is y: xi = (1/k) ln(1/y) + int_y^1 h,
+ *   h = 1/(2 sqrt K) - 1/(k y),  k = sqrt(2 (2c - p)).
+ */
+#include "buckle/boundary.h"
+
+#include <float.h>
+#include <math.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <gsl/gsl_sf_hyperg.h>
+
+#include "energy.h"
+#include "tolerance.h"
+
+#define NTAYLOR 48
+#define ALPHA_INF_MAX 1e4
+
+typedef struct {
+    double p, c, k;
+    double K0, K0_err;
+    double yT;              /* Taylor below, closed form above          */
+    double g[NTAYLOR + 1];  /* Taylor coefficients of G(1 - yT t) in t  */
+    int bad;
+} t1ctx;
+
+/* 1F1(1; b; -x) for x >= 0 with its error. */
+static int kummer(double b, double x, double *val, double *err)
+{
+    gsl_sf_result r;
+    int s = gsl_sf_hyperg_1F1_e(1.0, b, -x, &r);
+    *val = r.val;
+    *err = r.err;
+    return s == GSL_SUCCESS && isfinite(r.val) ? 0 : -1;
+}
+
+/* K0 = K(0) as a function of c (for the existence bound and the profile). */
+static int k0_of(double p, double c, double *K0, double *err)
+{
+    double m, me;
+    if (kummer(0.5 * (3.0 - p), c, &m, &me) != 0)
+        return -1;
+    *K0 = 1.0 - m / (1.0 - p);
+    *err = me / (1.0 - p) + 2.0 * DBL_EPSILON * (1.0 + fabs(m / (1.0 - p)));
+    return 0;
+}
+
+/* J(u) = int_0^u G by the closed form. */
+static double j_closed(t1ctx *t, double u)
+{
+    if (u <= 0.0)
+        return 0.0;
+    double m, me;
+    if (kummer(0.5 * (3.0 - t->p), t->c * u * u, &m, &me) != 0) {
+        t->bad = 1;
+        return 0.0;
+    }
+    return exp((1.0 - t->p) * log(u) - t->c * (1.0 - u) * (1.0 + u)) / (1.0 - t->p) * m;
+}
+
+static void taylor_init(t1ctx *t)
+{
+    /* L(y) = sum L_m y^m: L_1 = p - 2c, L_2 = c + p/2, L_m = p/m; scaled by yT^m */
+    double L[NTAYLOR + 1];
+    L[0] = 0.0;
+    double ym = t->yT;
+    for (int m = 1; m <= NTAYLOR; m++) {
+        double Lm = t->p / m;
+        if (m == 1)
+            Lm = t->p - 2.0 * t->c;
+        else if (m == 2)
+            Lm = t->c + 0.5 * t->p;
+        L[m] = Lm * ym;
+        ym *= t->yT;
+    }
+    t->g[0] = 1.0;
+    for (int n = 1; n <= NTAYLOR; n++) {
+        double s = 0.0;
+        for (int m = 1; m <= n; m++)
+            s += m * L[m] * t->g[n - m];
+        t->g[n] = s / n;
+    }
+}
+
+/* For y <= yT: kappa = K/y^2 and D = (k^2 y^2 - 4K)/y^3 from the series. */
+static void taylor_kd(const t1ctx *t, double y, double *kappa, double *D)
+{
+    double x = y / t->yT, xp = 1.0, sk = 0.0, sd = 0.0;
+    for (int n = 1; n <= NTAYLOR; n++) {
+        sk -= t->g[n] * xp / (n + 1.0);                    /* x^(n-1) */
+        if (n >= 2)
+            sd += t->g[n] * (xp / x) / (n + 1.0);          /* x^(n-2) */
+        xp *= x;
+        if (n > 8 && fabs(t->g[n]) * xp < 1e-18 * fabs(sk))
+            break;
+    }
+    *kappa = sk / t->yT;
+    *D = 4.0 * sd / (t->yT * t->yT);
+}
+
+/* K(1 - y), any 0 < y <= 1. */
+static double k_of_y(t1ctx *t, double y)
+{
+    if (y <= t->yT) {
+        double kappa, D;
+        taylor_kd(t, y, &kappa, &D);
+        return kappa * y * y;
+    }
+    double u = 1.0 - y;
+    return t->K0 - u + j_closed(t, u);
+}
+
+static double h1(double y, void *ctx)
+{
+    t1ctx *t = ctx;
+    if (y <= t->yT) {
+        double kappa, D;
+        taylor_kd(t, y, &kappa, &D);
+        double sk = sqrt(kappa);
+        return D / ((t->k + 2.0 * sk) * 2.0 * sk * t->k);
+    }
+    double K = k_of_y(t, y);
+    if (!(K > 0.0)) {
+        t->bad = 1;
+        return 0.0;
+    }
+    return 0.5 / sqrt(K) - 1.0 / (t->k * y);
+}
+
+static double k0_root_fn(double c, void *params)
+{
+    double p = *(const double *)params, K0, e;
+    if (k0_of(p, c, &K0, &e) != 0)
+        return GSL_NAN;
+    return K0;
+}
+
+/* The c at which K0(c) = 0 (0 < p < 1); K0 increases with c. */
+static enum bk_status bound_c(double p, double *c_out, double *c_err, bk_error *err)
+{
+    double lo = 1e-3, hi = 1.0, K0, e;
+    while (k0_of(p, hi, &K0, &e) == 0 && K0 <= 0.0 && hi < 1e6)
+        hi *= 2.0;
+    if (!(K0 > 0.0) || k0_of(p, lo, &K0, &e) != 0 || !(K0 < 0.0))
+        return bk_error_set(err, BK_ERANGE, "beta",
+                            "could not bracket the type I existence bound at p = %.17g", p);
+    gsl_function F = {k0_root_fn, &p};
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (s == NULL)
+        return bk_error_set(err, BK_ENOMEM, "", "out of memory");
+    gsl_root_fsolver_set(s, &F, lo, hi);
+    int status = GSL_CONTINUE;
+    for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
+        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
+            break;
+        lo = gsl_root_fsolver_x_lower(s);
+        hi = gsl_root_fsolver_x_upper(s);
+        status = gsl_root_test_interval(lo, hi, 0.0, 2.0 * DBL_EPSILON);
+    }
+    double c = gsl_root_fsolver_root(s);
+    gsl_root_fsolver_free(s);
+    if (status != GSL_SUCCESS)
+        return bk_error_set(err, BK_EMAXITER, "beta", "the existence bound did not converge");
+    /* error: bracket width plus the error of K0 over its slope */
+    double Kp, ep, Km, em, h = 1e-6 * c;
+    k0_of(p, c + h, &Kp, &ep);
+    k0_of(p, c - h, &Km, &em);
+    double slope = (Kp - Km) / (2.0 * h);
+    k0_of(p, c, &K0, &e);
+    *c_out = c;
+    *c_err = (hi - lo) + (e + fabs(K0)) / fabs(slope) + 2.0 * DBL_EPSILON * c;
+    return BK_OK;
+}
+
+enum bk_status bk_boundary_type1_bound(double beta, double tol, bk_value *alpha_c, bk_error *err)
+{
+    enum bk_status st;
+    if ((st = bkp_check_tol(tol, err)) != BK_OK)
+        return st;
+    if (!isfinite(beta))
+        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
+    if (beta >= 1.0)
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "the type I profile needs beta < 1 (beta = %.17g)%s", beta,
+                            beta < 3.0 ? "; for 1 < beta < 3 use the type II profile" : "");
+    double p = 0.5 * (1.0 + beta);
+    if (p <= 0.0) {
+        alpha_c->val = 0.0;
+        alpha_c->err = 0.0;
+        return BK_OK;
+    }
+    double c, ce;
+    if ((st = bound_c(p, &c, &ce, err)) != BK_OK)
+        return st;
+    alpha_c->val = 0.5 * c;
+    alpha_c->err = 0.5 * ce;
+    if (alpha_c->err > tol * alpha_c->val)
+        return bk_error_set(err, BK_ETOL, "tol", "the bound is known to %.3g only",
+                            alpha_c->err / alpha_c->val);
+    return BK_OK;
+}
+
+enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi, size_t n,
+                                 double tol, double *psi, double *dpsi, double *chi,
+                                 bk_profile_info *info, bk_error *err)
+{
+    enum bk_status st;
+    if ((st = bkp_check_tol(tol, err)) != BK_OK)
+        return st;
+    if (!isfinite(beta))
+        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
+    if (!isfinite(alpha_inf) || !(alpha_inf > 0.0))
+        return bk_error_set(err, BK_EINVAL, "alpha_inf", "alpha_inf must be a number > 0");
+    if (beta >= 1.0)
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "the type I profile needs beta < 1 (beta = %.17g)%s", beta,
+                            beta < 3.0 ? "; for 1 < beta < 3 ask for the type II profile (type=II)"
+                                       : "; beta >= 3 is the ground state");
+    if (alpha_inf > ALPHA_INF_MAX)
+        return bk_error_set(err, BK_EDOM, "alpha_inf",
+                            "alpha_inf = %.6g is beyond %.0e, where the profile equals "
+                            "chi = min(xi, 1) to within 1/alpha_inf; ask alpha_inf <= %.0e",
+                            alpha_inf, ALPHA_INF_MAX, ALPHA_INF_MAX);
+    if (n == 0)
+        return bk_error_set(err, BK_EINVAL, "xi", "at least one xi is needed");
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(xi[i]) || xi[i] < 0.0)
+            return bk_error_set(err, BK_EINVAL, "xi",
+                                "xi must be finite and >= 0 (xi[%zu] = %g)", i, xi[i]);
+
+    t1ctx t;
+    t.p = 0.5 * (1.0 + beta);
+    t.c = 2.0 * alpha_inf;
+    t.bad = 0;
+    double alpha_c = 0.0;
+    if (k0_of(t.p, t.c, &t.K0, &t.K0_err) != 0)
+        return bk_error_set(err, BK_ERANGE, "alpha_inf", "1F1 could not be evaluated");
+    if (t.p > 0.0 && (t.K0 <= t.K0_err || 2.0 * t.c <= t.p)) {
+        double c, ce;
+        if (bound_c(t.p, &c, &ce, NULL) == BK_OK)
+            alpha_c = 0.5 * c;
+        if (t.K0 > -t.K0_err && t.K0 <= t.K0_err)
+            return bk_error_set(err, BK_ETOL, "alpha_inf",
+                                "alpha_inf = %.17g is within rounding of the existence bound "
+                                "alpha_c = %.17g for beta = %.17g; ask alpha_inf a little "
+                                "larger",
+                                alpha_inf, alpha_c, beta);
+        return bk_error_set(err, BK_ENOSOL, "alpha_inf",
+                            "no monotone type I profile exists for beta = %.17g at alpha_inf "
+                            "= %.17g: it needs alpha_inf > alpha_c = %.17g; ask a larger "
+                            "alpha_inf",
+                            beta, alpha_inf, alpha_c);
+    }
+    if (t.p > 0.0 && info) {
+        double c, ce;
+        if (bound_c(t.p, &c, &ce, NULL) == BK_OK)
+            alpha_c = 0.5 * c;
+    }
+    t.k = sqrt(2.0 * (2.0 * t.c - t.p));
+    t.yT = fmin(0.25, 1.0 / (2.0 * t.c - t.p));
+    taylor_init(&t);
+
+    double xitol = 0.02 * tol;
+    bkp_energy E;
+    st = bkp_energy_build(&E, 1.0, t.k, h1, &t, &t.yT, 1, xitol);
+    if (st != BK_OK || t.bad) {
+        bkp_energy_free(&E);
+        if (st == BK_ENOMEM)
+            return bk_error_set(err, st, "", "out of memory");
+        return bk_error_set(err, BK_ETOL, "tol",
+                            "the energy-integral quadrature could not reach tol = %g for "
+                            "beta = %.17g, alpha_inf = %.17g; ask a larger tol",
+                            tol, beta, alpha_inf);
+    }
+    double dpsi0 = 2.0 * sqrt(t.K0);
+    double max_ep = 0.0, max_ec = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double y, sp, xerr;
+        bkp_energy_solve(&E, xi[i], &y, &sp, &xerr);
+        double u = 1.0 - y;
+        if (xi[i] <= 0.0)
+            sp = dpsi0;
+        double c = u - 0.5 * xi[i] * sp;
+        /* u'' = 2 (G(u) - 1) for the error estimate */
+        double d2 = 0.0;
+        if (u > 0.0)
+            d2 = 2.0 * expm1(t.c * (u - 1.0) * (u + 1.0) - t.p * log(u));
+        double dx = E.P.err + xerr;
+        double dchi = 0.5 * fabs(sp - xi[i] * d2);
+        double ep = sp * dx + 4.0 * DBL_EPSILON;
+        double ec = dchi * dx + 4.0 * DBL_EPSILON * (1.0 + xi[i] * sp);
+        if (psi)
+            psi[i] = u;
+        if (dpsi)
+            dpsi[i] = sp;
+        if (chi)
+            chi[i] = c;
+        max_ep = fmax(max_ep, ep);
+        max_ec = fmax(max_ec, ec);
+    }
+    if (info) {
+        info->alpha = alpha_inf;
+        info->alpha_err = 0.0;
+        info->psi_inf = 1.0;
+        info->delta = 0.5;
+        info->psi_prime_0 = dpsi0;
+        info->psi_prime_0_err = t.K0_err / sqrt(t.K0) + 2.0 * DBL_EPSILON * dpsi0;
+        info->err_psi = max_ep;
+        info->err_chi = max_ec;
+        info->alpha_c = alpha_c;
+        info->evals = E.P.evals;
+        info->panels = E.P.n;
+    }
+    bkp_energy_free(&E);
+    if (fmax(max_ep, max_ec) > tol)
+        return bk_error_set(err, BK_ETOL, "tol",
+                            "the type I profile is accurate to %.3g only here; ask tol >= %.3g",
+                            fmax(max_ep, max_ec), fmax(max_ep, max_ec));
+    return BK_OK;
+}

@@ -1,0 +1,178 @@
+/* boundary_type2.c — type II boundary layer (Sec. ess; DESIGN 1.4).
+ *
+ * Energy integral of psi'' = F(psi) with F(psi_inf) = 0:
+ *     psi'^2 = E(psi) = 2 [H(psi) - H(psi_inf)] = 2 sum_{k>=1} c_k b_k(psi),
+ *     b_k(p) = int_p^psi_inf (psi_inf^k - x^k) dx >= 0,
+ * where the term c_0 (psi - psi_inf) drops out because sum c_k psi_inf^k = 0.
+ * With r = p/psi_inf, y = psi_inf - p, S_j = 1 + r + ... + r^(j-1),
+ * T_k = S_1 + ... + S_k and U_k = T_0 + ... + T_(k-1):
+ *     b_k = psi_inf^(k-1) y^2 T_k / (k+1),       E = 2 y^2 W(r),
+ *     W(r) = sum c_k psi_inf^(k-1) T_k/(k+1),    W(1) - W(r) = (1-r) V(r),
+ *     V(r) = sum c_k psi_inf^(k-1) U_k/(k+1),
+ * all sums of positive terms: psi' = y sqrt(2W) and k^2 = 2 W(1) = F'(psi_inf)
+ * come without cancellation, and so does the regular part of the quadrature
+ *     h(y) = 1/psi' - 1/(k y) = 2 V/psi_inf / [(sqrt(2W1) + sqrt(2W)) sqrt(2W) sqrt(2W1)].
+ */
+#include "buckle/boundary.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "buckle/similarity.h"
+#include "energy.h"
+#include "fbeta.h"
+#include "tolerance.h"
+
+typedef struct {
+    const bkp_fbeta *fb;
+    double psi_inf;
+    double W1; /* W(1) = F'(psi_inf)/2 */
+} t2ctx;
+
+static void series_wv(const t2ctx *t, double r, double *W, double *V)
+{
+    const bkp_fbeta *fb = t->fb;
+    double S = 0.0, T = 0.0, U = 0.0, rk = 1.0; /* r^(k-1) */
+    double pk = 1.0;                            /* psi_inf^(k-1) */
+    double w = 0.0, v = 0.0;
+    double lim = 2.0 * t->psi_inf * t->psi_inf + 8.0;
+    for (int k = 1; k <= fb->kmax; k++) {
+        U += T;  /* U_k = U_{k-1} + T_{k-1} */
+        S += rk; /* S_k = S_{k-1} + r^{k-1} */
+        T += S;  /* T_k = T_{k-1} + S_k     */
+        double ck = fb->c[k] * pk / (k + 1.0);
+        double tw = ck * T, tv = ck * U;
+        w += tw;
+        v += tv;
+        if (k > lim && tw <= 1e-18 * w && tv <= 1e-18 * v)
+            break;
+        rk *= r;
+        pk *= t->psi_inf;
+    }
+    *W = w;
+    *V = v;
+}
+
+static double h2(double y, void *ctx)
+{
+    const t2ctx *t = ctx;
+    double r = 1.0 - y / t->psi_inf;
+    double W, V;
+    series_wv(t, r, &W, &V);
+    double a = sqrt(2.0 * t->W1), b = sqrt(2.0 * W);
+    return 2.0 * V / t->psi_inf / ((a + b) * a * b);
+}
+
+static enum bk_status check_grid(const double *xi, size_t n, bk_error *err)
+{
+    if (n == 0)
+        return bk_error_set(err, BK_EINVAL, "xi", "at least one xi is needed");
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(xi[i]) || xi[i] < 0.0)
+            return bk_error_set(err, BK_EINVAL, "xi",
+                                "xi must be finite and >= 0 (xi[%zu] = %g)", i, xi[i]);
+    return BK_OK;
+}
+
+enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double tol,
+                                 double *psi, double *dpsi, double *chi, bk_profile_info *info,
+                                 bk_error *err)
+{
+    enum bk_status st;
+    if ((st = bkp_check_tol(tol, err)) != BK_OK)
+        return st;
+    if (!isfinite(beta))
+        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
+    if (beta <= 1.0)
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "beta = %.17g is type I: the type II profile needs 1 < beta < 3; "
+                            "ask for the type I profile (type=I) with alpha_inf",
+                            beta);
+    if (beta >= 3.0)
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "beta = %.17g is the ground state: no boundary layer forms for "
+                            "beta >= 3; ask for 1 < beta < 3",
+                            beta);
+    if ((st = check_grid(xi, n, err)) != BK_OK)
+        return st;
+
+    bkp_fbeta fb;
+    if ((st = bkp_fbeta_init(&fb, beta, err)) != BK_OK)
+        return st;
+    bk_value pinf;
+    if ((st = bkp_fbeta_root(&fb, &pinf, err)) != BK_OK)
+        return st;
+    double psi_inf = pinf.val;
+    double alpha = 0.25 * psi_inf * psi_inf, sa = 0.5 * psi_inf;
+    double delta = (3.0 - beta) / 8.0;
+    t2ctx t = {&fb, psi_inf, 0.0};
+    double W0, V0;
+    series_wv(&t, 1.0, &t.W1, &V0);
+    series_wv(&t, 0.0, &W0, &V0);
+    double k = sqrt(2.0 * t.W1);
+    double dpsi0 = psi_inf * sqrt(2.0 * W0);
+
+    /* chi' is at most of order psi'(0)/sqrt(alpha) + k: scale the xi tolerance */
+    double slope = dpsi0 / sa + k * 0.5 * psi_inf / sa;
+    double xitol = 0.05 * tol / fmax(1.0, slope);
+    bkp_energy E;
+    st = bkp_energy_build(&E, psi_inf, k, h2, &t, NULL, 0, xitol);
+    if (st != BK_OK) {
+        bkp_energy_free(&E);
+        if (st == BK_ENOMEM)
+            return bk_error_set(err, st, "", "out of memory");
+        return bk_error_set(err, BK_ETOL, "tol",
+                            "the energy-integral quadrature could not reach tol = %g at "
+                            "beta = %.17g; ask a larger tol",
+                            tol, beta);
+    }
+
+    /* error of psi_inf moves the whole profile: psi by about dpsi_inf,
+     * chi by about dpsi_inf/psi_inf relative */
+    double rel_pinf = pinf.err / psi_inf;
+    double max_ep = 0.0, max_ec = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double y, sp, xerr;
+        bkp_energy_solve(&E, xi[i], &y, &sp, &xerr);
+        double ps = psi_inf - y;
+        double c = (0.5 * ps - delta * xi[i] * sp) / sa;
+        /* psi'' = F(psi) for the error estimate */
+        bk_value F;
+        double d2 = 0.0;
+        if (bkp_fbeta_eval(&fb, ps, &F, NULL, NULL) == BK_OK)
+            d2 = F.val;
+        double dchi = fabs(0.5 * sp - delta * (sp + xi[i] * d2)) / sa;
+        double dx = E.P.err + xerr;
+        double ep = sp * dx + pinf.err + 4.0 * DBL_EPSILON * psi_inf;
+        double ec = dchi * dx + 2.0 * rel_pinf * fabs(c) +
+                    4.0 * DBL_EPSILON * (1.0 + fabs(c) + delta * xi[i] * sp / sa);
+        if (psi)
+            psi[i] = ps;
+        if (dpsi)
+            dpsi[i] = sp;
+        if (chi)
+            chi[i] = c;
+        max_ep = fmax(max_ep, ep);
+        max_ec = fmax(max_ec, ec);
+    }
+    if (info) {
+        info->alpha = alpha;
+        info->alpha_err = 0.5 * psi_inf * pinf.err + DBL_EPSILON * alpha;
+        info->psi_inf = psi_inf;
+        info->delta = delta;
+        info->psi_prime_0 = dpsi0;
+        info->psi_prime_0_err = dpsi0 * (8.0 * DBL_EPSILON + 2.0 * rel_pinf);
+        info->err_psi = max_ep;
+        info->err_chi = max_ec;
+        info->alpha_c = 0.0;
+        info->evals = E.P.evals;
+        info->panels = E.P.n;
+    }
+    bkp_energy_free(&E);
+    if (fmax(max_ep, max_ec) > tol)
+        return bk_error_set(err, BK_ETOL, "tol",
+                            "the type II profile at beta = %.17g is accurate to %.3g only; "
+                            "ask tol >= %.3g",
+                            beta, fmax(max_ep, max_ec), fmax(max_ep, max_ec));
+    return BK_OK;
+}

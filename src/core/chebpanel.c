@@ -1,0 +1,164 @@
+/* chebpanel.c — adaptive piecewise-Chebyshev approximation (chebpanel.h). */
+#include "chebpanel.h"
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+typedef struct {
+    bkp_panel_fn f;
+    void *ctx;
+    size_t evals;
+    int bad;
+} call_ctx;
+
+static double call(double x, void *p)
+{
+    call_ctx *c = p;
+    c->evals++;
+    double v = c->f(x, c->ctx);
+    if (!isfinite(v)) {
+        c->bad = 1;
+        return 0.0;
+    }
+    return v;
+}
+
+/* Fit f on [lo, hi]; returns the tail |c_n| + |c_{n-1}| (an estimate of the
+ * maximum error of the fit). */
+static double fit(gsl_cheb_series *cs, call_ctx *cc, double lo, double hi)
+{
+    gsl_function gf = {call, cc};
+    gsl_cheb_init(cs, &gf, lo, hi);
+    const double *c = gsl_cheb_coeffs(cs);
+    size_t n = gsl_cheb_order(cs);
+    return fabs(c[n]) + fabs(c[n - 1]);
+}
+
+void bkp_panels_free(bkp_panels *P)
+{
+    for (int i = 0; i < P->n; i++) {
+        gsl_cheb_free(P->f[i]);
+        gsl_cheb_free(P->F[i]);
+        P->f[i] = P->F[i] = NULL;
+    }
+    P->n = 0;
+}
+
+enum bk_status bkp_panels_build(bkp_panels *P, bkp_panel_fn f, void *ctx, double a, double b,
+                                const double *brk, int nbrk, double abstol)
+{
+    call_ctx cc = {f, ctx, 0, 0};
+    P->n = 0;
+    P->err = 0.0;
+    P->evals = 0;
+
+    /* Work list of pending intervals, processed left to right (a stack whose
+     * top is the leftmost interval), so that accepted panels come out sorted. */
+    double stk_lo[BKP_CHEB_MAXPAN + 64], stk_hi[BKP_CHEB_MAXPAN + 64];
+    int top = 0;
+    double edges[66];
+    int ne = 0;
+    edges[ne++] = a;
+    for (int i = 0; i < nbrk && ne < 64; i++)
+        if (brk[i] > edges[ne - 1] && brk[i] < b)
+            edges[ne++] = brk[i];
+    edges[ne++] = b;
+    for (int i = ne - 1; i >= 1; i--) {
+        stk_lo[top] = edges[i - 1];
+        stk_hi[top] = edges[i];
+        top++;
+    }
+
+    enum bk_status st = BK_OK;
+    gsl_cheb_series *cs = NULL;
+    while (top > 0) {
+        top--;
+        double lo = stk_lo[top], hi = stk_hi[top];
+        if (cs == NULL && (cs = gsl_cheb_alloc(BKP_CHEB_ORDER)) == NULL) {
+            st = BK_ENOMEM;
+            break;
+        }
+        double tail = fit(cs, &cc, lo, hi);
+        if (cc.bad) {
+            st = BK_ERANGE;
+            break;
+        }
+        double w = hi - lo;
+        /* the panel may use its share of abstol, and tiny panels a floor */
+        int accept = tail * (b - a) <= abstol || tail * w <= 1e-3 * abstol ||
+                     w <= 64.0 * DBL_EPSILON * fmax(fabs(lo), fabs(hi));
+        int room = P->n + top + 2 <= BKP_CHEB_MAXPAN;
+        if (!accept && room) {
+            double mid = 0.5 * (lo + hi);
+            stk_lo[top] = mid; /* right half below, processed second */
+            stk_hi[top] = hi;
+            top++;
+            stk_lo[top] = lo;
+            stk_hi[top] = mid;
+            top++;
+            continue;
+        }
+        if (!accept)
+            st = BK_ETOL;
+        if (P->n >= BKP_CHEB_MAXPAN) {
+            st = BK_ETOL;
+            break;
+        }
+        int i = P->n;
+        P->f[i] = cs;
+        cs = NULL;
+        P->F[i] = gsl_cheb_alloc(BKP_CHEB_ORDER); /* GSL: same order */
+        if (P->F[i] == NULL) {
+            P->n++;
+            st = BK_ENOMEM;
+            break;
+        }
+        gsl_cheb_calc_integ(P->F[i], P->f[i]);
+        P->x[i] = lo;
+        P->x[i + 1] = hi;
+        P->err += tail * w + 4.0 * DBL_EPSILON * w * fabs(gsl_cheb_coeffs(P->f[i])[0]);
+        P->n++;
+    }
+    if (cs)
+        gsl_cheb_free(cs);
+    P->evals = cc.evals;
+    if (P->n > 0) {
+        P->cum[0] = 0.0;
+        for (int i = 0; i < P->n; i++)
+            P->cum[i + 1] = P->cum[i] + gsl_cheb_eval(P->F[i], P->x[i + 1]);
+    }
+    if (st == BK_OK && P->n == 0)
+        st = BK_ETOL;
+    return st;
+}
+
+int bkp_panels_find(const bkp_panels *P, double x)
+{
+    int lo = 0, hi = P->n - 1;
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (x >= P->x[mid])
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+static double clamp(const bkp_panels *P, int i, double x)
+{
+    return x < P->x[i] ? P->x[i] : (x > P->x[i + 1] ? P->x[i + 1] : x);
+}
+
+double bkp_panels_f(const bkp_panels *P, double x)
+{
+    int i = bkp_panels_find(P, x);
+    return gsl_cheb_eval(P->f[i], clamp(P, i, x));
+}
+
+double bkp_panels_integral(const bkp_panels *P, double x)
+{
+    int i = bkp_panels_find(P, x);
+    return P->cum[i] + gsl_cheb_eval(P->F[i], clamp(P, i, x));
+}

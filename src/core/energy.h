@@ -1,0 +1,33 @@
+/* energy.h — internal: the energy-integral quadrature shared by the type I
+ * and type II boundary layers (DESIGN 1.4).
+ *
+ * With y = Y0 - psi the distance to the bulk value and psi'(y) > 0 the speed
+ * from the energy integral, vanishing like k y at y -> 0,
+ *     xi(y) = int_y^Y0 dy'/psi'(y') = (1/k) ln(Y0/y) + int_y^Y0 h,
+ *     h(y) = 1/psi'(y) - 1/(k y)   (regular on [0, Y0]).
+ * The caller supplies h; this module builds its panels and inverts xi(y). */
+#ifndef BUCKLE_ENERGY_H
+#define BUCKLE_ENERGY_H
+
+#include "chebpanel.h"
+
+typedef struct bkp_energy {
+    double Y0;     /* y at the wall (psi = 0)                           */
+    double k;      /* psi' ~ k y as y -> 0                              */
+    double Itot;   /* int_0^Y0 h                                        */
+    bkp_panels P;  /* h on [0, Y0]                                      */
+} bkp_energy;
+
+/* Build the panels of h to absolute tolerance xitol on xi. */
+enum bk_status bkp_energy_build(bkp_energy *E, double Y0, double k, bkp_panel_fn h, void *ctx,
+                                const double *brk, int nbrk, double xitol);
+void bkp_energy_free(bkp_energy *E);
+
+/* xi at distance y > 0 from the bulk value. */
+double bkp_energy_xi(const bkp_energy *E, double y);
+
+/* Inverse: y >= 0 with xi(y) = xi (y underflows to 0 far out), the speed
+ * psi' there, and the error of the root in xi units in *xi_err. */
+void bkp_energy_solve(const bkp_energy *E, double xi, double *y, double *speed, double *xi_err);
+
+#endif

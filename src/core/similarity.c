@@ -1,0 +1,106 @@
+/* similarity.c — alpha_beta (Eq. nondimforce) and the exponent table. */
+#include "buckle/similarity.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "fbeta.h"
+#include "tolerance.h"
+
+enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value *F,
+                                   bk_value *dF, bk_value *H, bk_error *err)
+{
+    enum bk_status st;
+    if ((st = bkp_check_tol(tol, err)) != BK_OK)
+        return st;
+    if (!isfinite(beta))
+        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
+    if (!isfinite(psi))
+        return bk_error_set(err, BK_EINVAL, "psi", "psi must be a finite number");
+    if (!(beta > 1.0 && beta < 3.0))
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "F_beta converges only for 1 < beta < 3 (beta = %.17g)", beta);
+    if (fabs(psi) > 12.0)
+        return bk_error_set(err, BK_EDOM, "psi", "F_beta is implemented for |psi| <= 12");
+    bkp_fbeta fb;
+    if ((st = bkp_fbeta_init(&fb, beta, err)) != BK_OK)
+        return st;
+    bk_value f, df, h;
+    if (bkp_fbeta_eval(&fb, psi, &f, &df, &h) != BK_OK)
+        return bk_error_set(err, BK_ERANGE, "psi", "the F_beta series did not converge");
+    if (f.err > tol * fabs(f.val) && f.err > tol * DBL_MIN * 0x1p60)
+        return bk_error_set(err, BK_ETOL, "tol",
+                            "cancellation in the series leaves a relative error of %.3g at "
+                            "psi = %.17g; ask tol >= %.3g",
+                            f.err / fabs(f.val), psi, f.err / fabs(f.val));
+    if (F)
+        *F = f;
+    if (dF)
+        *dF = df;
+    if (H)
+        *H = h;
+    return BK_OK;
+}
+
+enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_error *err)
+{
+    enum bk_status st;
+    if ((st = bkp_check_tol(tol, err)) != BK_OK)
+        return st;
+    if (!isfinite(beta))
+        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
+    if (beta <= 1.0)
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "beta = %.17g is type I: no finite similarity amplitude, the "
+                            "stored length needs an upper cutoff; use the type I profile "
+                            "(type=I with alpha_inf) instead",
+                            beta);
+    if (beta >= 3.0)
+        return bk_error_set(err, BK_EDOM, "beta",
+                            "beta = %.17g is the ground state: no bulk power law exists for "
+                            "beta >= 3; ask for 1 < beta < 3",
+                            beta);
+    bkp_fbeta fb;
+    if ((st = bkp_fbeta_init(&fb, beta, err)) != BK_OK)
+        return st;
+    bk_value psi;
+    if ((st = bkp_fbeta_root(&fb, &psi, err)) != BK_OK)
+        return st;
+    double a = 0.25 * psi.val * psi.val;
+    double e = 0.5 * psi.val * psi.err + DBL_EPSILON * a;
+    if (e > tol * a)
+        return bk_error_set(err, BK_ETOL, "tol",
+                            "alpha_beta at beta = %.17g is known to a relative %.3g only; "
+                            "ask tol >= %.3g",
+                            beta, e / a, e / a);
+    alpha->val = a;
+    alpha->err = e;
+    return BK_OK;
+}
+
+const char *bk_regime_name(enum bk_regime regime)
+{
+    switch (regime) {
+    case BK_REGIME_I: return "I";
+    case BK_REGIME_II: return "II";
+    case BK_REGIME_GROUND: return "ground";
+    }
+    return "?";
+}
+
+enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err)
+{
+    if (!isfinite(beta))
+        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
+    if (beta <= 1.0) {
+        /* type I: delta = rho = 1/4 (Sec. ass, Eq. b-of-t) */
+        *out = (bk_exponents){BK_REGIME_I, 1, -0.5, 0.25, 0.25, 0.25};
+    } else if (beta < 3.0) {
+        /* type II: Eq. lambda-beta and Sec. simulation */
+        *out = (bk_exponents){BK_REGIME_II, 1, -0.5, (3.0 - beta) / 8.0, (beta + 1.0) / 8.0,
+                              (beta - 1.0) / 4.0};
+    } else {
+        *out = (bk_exponents){BK_REGIME_GROUND, 0, 0.0, 0.0, 0.0, 0.0};
+    }
+    return BK_OK;
+}

@@ -1,0 +1,44 @@
+/* status.c — status names and the error-context helpers (buckle/status.h). */
+#include "buckle/status.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+const char *bk_strerror(enum bk_status status)
+{
+    switch (status) {
+    case BK_OK: return "success";
+    case BK_EINVAL: return "invalid argument";
+    case BK_EDOM: return "outside the solvable domain";
+    case BK_ENOSOL: return "no solution exists";
+    case BK_ETOL: return "tolerance cannot be met";
+    case BK_ERANGE: return "result out of the range of double";
+    case BK_EMAXITER: return "iteration limit reached";
+    case BK_ENOMEM: return "out of memory";
+    }
+    return "unknown status";
+}
+
+enum bk_status bk_error_set(bk_error *err, enum bk_status status, const char *param,
+                            const char *fmt, ...)
+{
+    if (err == NULL)
+        return status;
+    err->status = status;
+    snprintf(err->param, sizeof err->param, "%s", param ? param : "");
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+void bk_error_clear(bk_error *err)
+{
+    if (err == NULL)
+        return;
+    err->status = BK_OK;
+    err->param[0] = '\0';
+    err->msg[0] = '\0';
+}
