@@ -24,7 +24,7 @@ double bk_amplification_log(double q, double tau, double Phi);
 double bk_amplification_log_scaled(double alpha, double u);
 
 /* A = exp[2 alpha u^2 (2 - u^2)] on a uniform grid of n points u in
- * [0, u_max] (u_max = sqrt(2) * 1.25 if u_max <= 0), writing u[] and A[] and
+ * [0, u_max] (u_max = 1.25 sqrt(2) if u_max <= 0), writing u[] and A[] and
  * logA[] (any of them may be NULL).
  * Statuses: BK_EINVAL for alpha < 0, non-finite alpha or n < 2; BK_ERANGE if
  * the peak value exp(2 alpha) overflows double (alpha > 354): use logA. */

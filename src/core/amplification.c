@@ -26,7 +26,7 @@ enum bk_status bk_amplification_curve(double alpha, double u_max, size_t n, doub
     if (!isfinite(u_max))
         return bk_error_set(err, BK_EINVAL, "u_max", "u_max must be finite");
     if (u_max <= 0.0)
-        u_max = 1.25 * M_SQRT2;
+        u_max = 1.25 * sqrt(2.0);
     /* The largest value of log A on u >= 0 is 2 alpha (at u = 1). */
     if (A != NULL && 2.0 * alpha >= log(DBL_MAX))
         return bk_error_set(err, BK_ERANGE, "alpha",

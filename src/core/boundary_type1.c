@@ -153,7 +153,7 @@ static enum bk_status bound_c(double p, double *c_out, double *c_err, bk_error *
         hi *= 2.0;
     if (!(K0 > 0.0) || k0_of(p, lo, &K0, &e) != 0 || !(K0 < 0.0))
         return bk_error_set(err, BK_ERANGE, "beta",
-                            "could not bracket the type I existence bound at p = %.17g", p);
+                            "could not bracket the type I existence bound at p = %.16g", p);
     gsl_function F = {k0_root_fn, &p};
     gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     if (s == NULL)
@@ -191,7 +191,7 @@ enum bk_status bk_boundary_type1_bound(double beta, double tol, bk_value *alpha_
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
     if (beta >= 1.0)
         return bk_error_set(err, BK_EDOM, "beta",
-                            "the type I profile needs beta < 1 (beta = %.17g)%s", beta,
+                            "the type I profile needs beta < 1 (beta = %.16g)%s", beta,
                             beta < 3.0 ? "; for 1 < beta < 3 use the type II profile" : "");
     double p = 0.5 * (1.0 + beta);
     if (p <= 0.0) {
@@ -223,7 +223,7 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
         return bk_error_set(err, BK_EINVAL, "alpha_inf", "alpha_inf must be a number > 0");
     if (beta >= 1.0)
         return bk_error_set(err, BK_EDOM, "beta",
-                            "the type I profile needs beta < 1 (beta = %.17g)%s", beta,
+                            "the type I profile needs beta < 1 (beta = %.16g)%s", beta,
                             beta < 3.0 ? "; for 1 < beta < 3 ask for the type II profile (type=II)"
                                        : "; beta >= 3 is the ground state");
     if (alpha_inf > ALPHA_INF_MAX)
@@ -251,13 +251,13 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
             alpha_c = 0.5 * c;
         if (t.K0 > -t.K0_err && t.K0 <= t.K0_err)
             return bk_error_set(err, BK_ETOL, "alpha_inf",
-                                "alpha_inf = %.17g is within rounding of the existence bound "
-                                "alpha_c = %.17g for beta = %.17g; ask alpha_inf a little "
+                                "alpha_inf = %.16g is within rounding of the existence bound "
+                                "alpha_c = %.16g for beta = %.16g; ask alpha_inf a little "
                                 "larger",
                                 alpha_inf, alpha_c, beta);
         return bk_error_set(err, BK_ENOSOL, "alpha_inf",
-                            "no monotone type I profile exists for beta = %.17g at alpha_inf "
-                            "= %.17g: it needs alpha_inf > alpha_c = %.17g; ask a larger "
+                            "no monotone type I profile exists for beta = %.16g at alpha_inf "
+                            "= %.16g: it needs alpha_inf > alpha_c = %.16g; ask a larger "
                             "alpha_inf",
                             beta, alpha_inf, alpha_c);
     }
@@ -279,7 +279,7 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
             return bk_error_set(err, st, "", "out of memory");
         return bk_error_set(err, BK_ETOL, "tol",
                             "the energy-integral quadrature could not reach tol = %g for "
-                            "beta = %.17g, alpha_inf = %.17g; ask a larger tol",
+                            "beta = %.16g, alpha_inf = %.16g; ask a larger tol",
                             tol, beta, alpha_inf);
     }
     double dpsi0 = 2.0 * sqrt(t.K0);

@@ -85,12 +85,12 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
     if (beta <= 1.0)
         return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.17g is type I: the type II profile needs 1 < beta < 3; "
+                            "beta = %.16g is type I: the type II profile needs 1 < beta < 3; "
                             "ask for the type I profile (type=I) with alpha_inf",
                             beta);
     if (beta >= 3.0)
         return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.17g is the ground state: no boundary layer forms for "
+                            "beta = %.16g is the ground state: no boundary layer forms for "
                             "beta >= 3; ask for 1 < beta < 3",
                             beta);
     if ((st = check_grid(xi, n, err)) != BK_OK)
@@ -123,7 +123,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
             return bk_error_set(err, st, "", "out of memory");
         return bk_error_set(err, BK_ETOL, "tol",
                             "the energy-integral quadrature could not reach tol = %g at "
-                            "beta = %.17g; ask a larger tol",
+                            "beta = %.16g; ask a larger tol",
                             tol, beta);
     }
 
@@ -171,7 +171,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     bkp_energy_free(&E);
     if (fmax(max_ep, max_ec) > tol)
         return bk_error_set(err, BK_ETOL, "tol",
-                            "the type II profile at beta = %.17g is accurate to %.3g only; "
+                            "the type II profile at beta = %.16g is accurate to %.3g only; "
                             "ask tol >= %.3g",
                             beta, fmax(max_ep, max_ec), fmax(max_ep, max_ec));
     return BK_OK;

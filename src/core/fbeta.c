@@ -25,7 +25,7 @@ enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, bk_error *err)
     int s1 = gsl_sf_gamma_e(0.25 * (3.0 - beta), &g1);
     if (s0 != GSL_SUCCESS || s1 != GSL_SUCCESS || !isfinite(g0.val) || !isfinite(g1.val))
         return bk_error_set(err, BK_ERANGE, "beta",
-                            "Gamma((1-beta)/4) or Gamma((3-beta)/4) overflows at beta = %.17g; "
+                            "Gamma((1-beta)/4) or Gamma((3-beta)/4) overflows at beta = %.16g; "
                             "ask for beta within (1 + 1e-15, 3 - 1e-15)",
                             beta);
     fb->beta = beta;
@@ -133,7 +133,7 @@ enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *
     for (;;) {
         if (bkp_fbeta_eval(fb, psi0, &F, NULL, NULL) != BK_OK || psi0 > 11.0)
             return bk_error_set(err, BK_ERANGE, "beta",
-                                "the root of F_beta lies beyond psi = 11 at beta = %.17g; "
+                                "the root of F_beta lies beyond psi = 11 at beta = %.16g; "
                                 "ask for beta >= 1 + 1e-12",
                                 fb->beta);
         if (F.val > 0.0)
@@ -164,7 +164,7 @@ enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *
     gsl_root_fdfsolver_free(s);
     if (status != GSL_SUCCESS || !isfinite(x))
         return bk_error_set(err, BK_EMAXITER, "beta",
-                            "Newton's method for alpha_beta did not converge at beta = %.17g",
+                            "Newton's method for alpha_beta did not converge at beta = %.16g",
                             fb->beta);
     bk_value Fx, dFx;
     if (bkp_fbeta_eval(fb, x, &Fx, &dFx, NULL) != BK_OK || !(dFx.val > 0.0))

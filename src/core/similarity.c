@@ -19,7 +19,7 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
         return bk_error_set(err, BK_EINVAL, "psi", "psi must be a finite number");
     if (!(beta > 1.0 && beta < 3.0))
         return bk_error_set(err, BK_EDOM, "beta",
-                            "F_beta converges only for 1 < beta < 3 (beta = %.17g)", beta);
+                            "F_beta converges only for 1 < beta < 3 (beta = %.16g)", beta);
     if (fabs(psi) > 12.0)
         return bk_error_set(err, BK_EDOM, "psi", "F_beta is implemented for |psi| <= 12");
     bkp_fbeta fb;
@@ -31,7 +31,7 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
     if (f.err > tol * fabs(f.val) && f.err > tol * DBL_MIN * 0x1p60)
         return bk_error_set(err, BK_ETOL, "tol",
                             "cancellation in the series leaves a relative error of %.3g at "
-                            "psi = %.17g; ask tol >= %.3g",
+                            "psi = %.16g; ask tol >= %.3g",
                             f.err / fabs(f.val), psi, f.err / fabs(f.val));
     if (F)
         *F = f;
@@ -51,13 +51,13 @@ enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
     if (beta <= 1.0)
         return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.17g is type I: no finite similarity amplitude, the "
+                            "beta = %.16g is type I: no finite similarity amplitude, the "
                             "stored length needs an upper cutoff; use the type I profile "
                             "(type=I with alpha_inf) instead",
                             beta);
     if (beta >= 3.0)
         return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.17g is the ground state: no bulk power law exists for "
+                            "beta = %.16g is the ground state: no bulk power law exists for "
                             "beta >= 3; ask for 1 < beta < 3",
                             beta);
     bkp_fbeta fb;
@@ -70,7 +70,7 @@ enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_
     double e = 0.5 * psi.val * psi.err + DBL_EPSILON * a;
     if (e > tol * a)
         return bk_error_set(err, BK_ETOL, "tol",
-                            "alpha_beta at beta = %.17g is known to a relative %.3g only; "
+                            "alpha_beta at beta = %.16g is known to a relative %.3g only; "
                             "ask tol >= %.3g",
                             beta, e / a, e / a);
     alpha->val = a;

@@ -1,0 +1,11 @@
+# bkapi: the request layer shared by buckle (CLI) and buckled (daemon).
+add_library(bkapi STATIC
+  query.c
+  args.c
+  api.c
+  api_alpha.c
+  api_profile.c
+  api_amplification.c
+)
+target_include_directories(bkapi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bkapi PUBLIC buckle::buckle PkgConfig::JANSSON)

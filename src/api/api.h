@@ -1,0 +1,87 @@
+/* api.h — the request layer shared by the CLI (buckle) and the daemon
+ * (buckled): parameter parsing and validation, the normalised query (the
+ * cache key), dispatch to libbuckle, and the JSON / CSV / RFC 9457 problem
+ * encoders.  The body is a pure function of the normalised query, so the CLI
+ * and the daemon produce byte-identical bodies for the same words.
+ *
+ * Use:  bk_query *q = bk_query_new();  bk_query_add(q, "beta", "2");
+ *       bk_request *r;  bk_response resp;
+ *       if (bk_api_prepare("alpha", q, &r, &resp) == 0) {   // parsed and valid
+ *           puts(bk_request_key(r));                        // "alpha?beta=2&tol=1e-10"
+ *           bk_api_execute(r, &resp);                        // computes
+ *           bk_request_free(r);
+ *       }
+ *       ... resp.status, resp.content_type, resp.body ...
+ *       bk_response_clear(&resp);  bk_query_free(q);
+ */
+#ifndef BUCKLE_API_H
+#define BUCKLE_API_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* An ordered list of key/value pairs, as they came (order kept, duplicates
+ * kept: duplicates are reported as errors by bk_api_prepare). */
+typedef struct bk_query bk_query;
+
+bk_query *bk_query_new(void);
+void bk_query_free(bk_query *q);
+/* Copies key and value.  Returns 0, or -1 on allocation failure. */
+int bk_query_add(bk_query *q, const char *key, const char *value);
+/* A CLI word "key=value".  Returns 0, -1 on allocation failure, -2 if the
+ * word has no '=' or an empty key. */
+int bk_query_add_word(bk_query *q, const char *word);
+size_t bk_query_count(const bk_query *q);
+
+/* A response: HTTP status, media type, body (NUL-terminated, owned). */
+typedef struct bk_response {
+    int status;               /* 200, 400, 404, 422, 503 ...                 */
+    const char *content_type; /* static string                               */
+    char *body;               /* malloc'd, NUL-terminated                     */
+    size_t body_len;
+    double compute_seconds;   /* time spent in libbuckle                     */
+    const char *problem_type; /* for errors: the problem slug, else NULL      */
+} bk_response;
+
+void bk_response_clear(bk_response *r);
+
+/* Fill *r with an RFC 9457 problem (application/problem+json).  slug names
+ * the problem type (e.g. "not-found"), param may be NULL. */
+void bk_response_problem(bk_response *r, int status, const char *slug, const char *title,
+                         const char *param, const char *detail);
+
+/* A parsed and validated request. */
+typedef struct bk_request bk_request;
+
+/* Parse q for endpoint (path without leading '/', e.g. "alpha/curve").
+ * Returns 0 and sets *req on success; otherwise -1, *req = NULL, and *err
+ * holds the problem response (400 malformed/missing/unknown parameter,
+ * 404 unknown endpoint, 503 out of memory). */
+int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **req, bk_response *err);
+
+/* The normalised query: "endpoint?k=v&k=v" with keys sorted, numbers in
+ * round-trip form and defaults filled in.  Owned by req. */
+const char *bk_request_key(const bk_request *req);
+const char *bk_request_endpoint(const bk_request *req);
+
+/* Compute the response (200 with JSON or CSV, or a 422 problem). */
+void bk_api_execute(const bk_request *req, bk_response *out);
+void bk_request_free(bk_request *req);
+
+/* prepare + execute. */
+void bk_api_handle(const char *endpoint, const bk_query *q, bk_response *out);
+
+/* Endpoint names, NULL-terminated (for help texts and the daemon's router). */
+const char *const *bk_api_endpoints(void);
+
+/* The problem class of an HTTP status for the CLI: 2 for 4xx other than
+ * 422, 3 for 422, 4 for 5xx, 0 for 2xx. */
+int bk_api_exit_code(int status);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

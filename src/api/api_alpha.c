@@ -1,0 +1,141 @@
+/* api_alpha.c — /alpha, /alpha/curve and /exponents (DESIGN 3). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "api_private.h"
+#include "buckle/similarity.h"
+
+static void put_exponents(bkp_out *o, json_t *obj, const bk_exponents *ex)
+{
+    if (!ex->has_power_laws) {
+        json_object_set_new(obj, "exponents", json_null());
+        return;
+    }
+    json_t *e = json_object();
+    bkp_set_real(o, e, "tension", ex->tension);
+    bkp_set_real(o, e, "boundary_layer", ex->boundary_layer);
+    bkp_set_real(o, e, "end_to_end_short", ex->end_to_end_short);
+    bkp_set_real(o, e, "end_to_end_long", ex->end_to_end_long);
+    json_object_set_new(obj, "exponents", e);
+}
+
+/* ---- /alpha ------------------------------------------------------------ */
+typedef struct {
+    double beta, tol;
+} alpha_params;
+
+static int alpha_parse(bkp_args *a, void *p)
+{
+    alpha_params *ap = p;
+    if (bkp_arg_double_req(a, "beta", &ap->beta) != 0)
+        return -1;
+    return bkp_arg_tol(a, &ap->tol);
+}
+
+static void alpha_compute(const void *p, bkp_out *o)
+{
+    const alpha_params *ap = p;
+    bk_error err;
+    bk_value al;
+    bk_exponents ex;
+    enum bk_status st = bk_similarity_alpha(ap->beta, ap->tol, &al, &err);
+    if (st != BK_OK) {
+        bkp_out_fail(o, st, &err);
+        return;
+    }
+    if ((st = bk_similarity_exponents(ap->beta, &ex, &err)) != BK_OK) {
+        bkp_out_fail(o, st, &err);
+        return;
+    }
+    bkp_set_real(o, o->body, "beta", ap->beta);
+    bkp_set_str(o, o->body, "regime", bk_regime_name(ex.regime));
+    bkp_set_real(o, o->body, "alpha", al.val);
+    bkp_set_real(o, o->body, "sqrt_alpha", sqrt(al.val));
+    bkp_set_real(o, o->body, "psi_inf", 2.0 * sqrt(al.val));
+    put_exponents(o, o->body, &ex);
+    /* relative, like tol */
+    bkp_set_accuracy(o, ap->tol, al.err / al.val);
+}
+
+const bkp_endpoint bkp_ep_alpha = {"alpha", sizeof(alpha_params), alpha_parse, alpha_compute,
+                                   NULL};
+
+/* ---- /alpha/curve ------------------------------------------------------ */
+typedef struct {
+    double beta_min, beta_max, tol;
+    long n;
+} curve_params;
+
+static int curve_parse(bkp_args *a, void *p)
+{
+    curve_params *cp = p;
+    if (bkp_arg_double(a, "beta_min", 1.01, &cp->beta_min) || 
+        bkp_arg_double(a, "beta_max", 2.99, &cp->beta_max) ||
+        bkp_arg_long(a, "n", 100, 1, BKP_MAX_LIST, &cp->n) || bkp_arg_tol(a, &cp->tol))
+        return -1;
+    if (!(cp->beta_min <= cp->beta_max))
+        return bkp_arg_fail(a, "beta_max", "beta_max must be >= beta_min");
+    if (cp->n > 1 && cp->beta_min == cp->beta_max)
+        return bkp_arg_fail(a, "n", "beta_min = beta_max: ask n=1 or widen the range");
+    return 0;
+}
+
+static void curve_compute(const void *p, bkp_out *o)
+{
+    const curve_params *cp = p;
+    size_t n = (size_t)cp->n;
+    double *buf = malloc(3 * n * sizeof *buf);
+    if (buf == NULL) {
+        bkp_out_fail(o, BK_ENOMEM, NULL);
+        return;
+    }
+    double *b = buf, *al = buf + n, *sa = buf + 2 * n, emax = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        b[i] = n == 1 ? cp->beta_min
+                      : cp->beta_min + (cp->beta_max - cp->beta_min) * (double)i / (double)(n - 1);
+        bk_error err;
+        bk_value v;
+        enum bk_status st = bk_similarity_alpha(b[i], cp->tol, &v, &err);
+        if (st != BK_OK) {
+            bkp_out_fail(o, st, &err);
+            free(buf);
+            return;
+        }
+        al[i] = v.val;
+        sa[i] = sqrt(v.val);
+        emax = fmax(emax, v.err / v.val);
+    }
+    bkp_set_array(o, o->body, "beta", b, n);
+    bkp_set_array(o, o->body, "alpha", al, n);
+    bkp_set_array(o, o->body, "sqrt_alpha", sa, n);
+    bkp_set_accuracy(o, cp->tol, emax);
+    free(buf);
+}
+
+static const char *const curve_cols[] = {"beta", "alpha", "sqrt_alpha", NULL};
+const bkp_endpoint bkp_ep_alpha_curve = {"alpha/curve", sizeof(curve_params), curve_parse,
+                                         curve_compute, curve_cols};
+
+/* ---- /exponents -------------------------------------------------------- */
+static int exp_parse(bkp_args *a, void *p)
+{
+    return bkp_arg_double_req(a, "beta", (double *)p);
+}
+
+static void exp_compute(const void *p, bkp_out *o)
+{
+    double beta = *(const double *)p;
+    bk_exponents ex;
+    bk_error err;
+    enum bk_status st = bk_similarity_exponents(beta, &ex, &err);
+    if (st != BK_OK) {
+        bkp_out_fail(o, st, &err);
+        return;
+    }
+    bkp_set_real(o, o->body, "beta", beta);
+    bkp_set_str(o, o->body, "regime", bk_regime_name(ex.regime));
+    put_exponents(o, o->body, &ex);
+}
+
+const bkp_endpoint bkp_ep_exponents = {"exponents", sizeof(double), exp_parse, exp_compute,
+                                       NULL};

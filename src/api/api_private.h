@@ -1,0 +1,79 @@
+/* api_private.h — what an endpoint module sees: argument getters that
+ * validate, record the normalised form, and fail with a problem; and the
+ * output object it fills. */
+#ifndef BUCKLE_API_PRIVATE_H
+#define BUCKLE_API_PRIVATE_H
+
+#include <stddef.h>
+
+#include <jansson.h>
+
+#include "api.h"
+#include "buckle/status.h"
+
+#define BKP_MAX_LIST 10000   /* values in a comma-separated list          */
+#define BKP_MAX_GRID 100000  /* points in a generated grid                */
+#define BKP_DEFAULT_TOL 1e-10
+
+typedef struct bkp_args bkp_args;
+
+/* Getters.  `def` is used when the key is absent; a required key has no
+ * default (use the _req variants).  On a bad value they record a 400 problem
+ * naming the key and return -1; then the endpoint's parse returns -1. */
+int bkp_arg_double(bkp_args *a, const char *key, double def, double *out);
+int bkp_arg_double_req(bkp_args *a, const char *key, double *out);
+/* Integer in [lo, hi]; the wire value may be written "1e3" if it is whole. */
+int bkp_arg_long(bkp_args *a, const char *key, long def, long lo, long hi, long *out);
+/* One of choices[] (NULL-terminated); *out is its index. */
+int bkp_arg_enum(bkp_args *a, const char *key, const char *const *choices, int def, int *out);
+/* Comma-separated doubles, 1..BKP_MAX_LIST of them.  *out is owned by the
+ * request (freed with it).  Returns 0 if present, 1 if absent, -1 on error. */
+int bkp_arg_list(bkp_args *a, const char *key, double **out, size_t *n);
+int bkp_arg_present(const bkp_args *a, const char *key);
+/* Tolerance: in [BK_TOL_MIN, BK_TOL_MAX], default BKP_DEFAULT_TOL. */
+int bkp_arg_tol(bkp_args *a, double *out);
+/* Record a 400 problem about key (for cross-parameter checks). */
+int bkp_arg_fail(bkp_args *a, const char *key, const char *fmt, ...) BK_PRINTF(3, 4);
+/* Memory owned by the request. */
+void *bkp_args_alloc(bkp_args *a, size_t size);
+
+/* The output of a compute: a JSON object, or a problem. */
+typedef struct bkp_out {
+    json_t *body;               /* object being filled                     */
+    int status;                 /* 200 unless a problem was set            */
+    const char *slug, *title;   /* problem                                  */
+    char param[BK_ERROR_PARAM_LEN];
+    char detail[BK_ERROR_MSG_LEN + 64];
+    double compute_seconds;     /* added to by bkp_timer_* around library calls */
+} bkp_out;
+
+/* Map a libbuckle failure to a problem (400 for BK_EINVAL, 422 for the
+ * domain, solution and tolerance classes, 503 for BK_ENOMEM). */
+int bkp_out_fail(bkp_out *o, enum bk_status st, const bk_error *err);
+
+/* JSON helpers; a non-finite number turns the output into a 422 problem
+ * (libbuckle promises never to produce one: this is a guard, not a path). */
+void bkp_set_real(bkp_out *o, json_t *obj, const char *key, double v);
+void bkp_set_int(bkp_out *o, json_t *obj, const char *key, long long v);
+void bkp_set_str(bkp_out *o, json_t *obj, const char *key, const char *s);
+void bkp_set_array(bkp_out *o, json_t *obj, const char *key, const double *v, size_t n);
+void bkp_set_accuracy(bkp_out *o, double tol, double error_estimate);
+
+/* Monotonic clock, seconds. */
+double bkp_now(void);
+
+typedef struct bkp_endpoint {
+    const char *path;
+    size_t params_size;
+    int (*parse)(bkp_args *a, void *params);
+    /* returns 0; problems go into o */
+    void (*compute)(const void *params, bkp_out *o);
+    /* array fields written as CSV columns when format=csv (NULL: no CSV) */
+    const char *const *csv_columns;
+} bkp_endpoint;
+
+/* Endpoint tables, one per module (api_<module>.c). */
+extern const bkp_endpoint bkp_ep_alpha, bkp_ep_alpha_curve, bkp_ep_exponents;
+extern const bkp_endpoint bkp_ep_profile, bkp_ep_amplification;
+
+#endif

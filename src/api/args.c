@@ -1,0 +1,241 @@
+/* args.c — validating argument getters and the normalised query. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "api_private.h"
+#include "args_private.h"
+#include "query_private.h"
+
+static int find(const bkp_args *a, const char *key)
+{
+    for (size_t i = 0; i < a->q->n; i++)
+        if (strcmp(a->q->key[i], key) == 0)
+            return (int)i;
+    return -1;
+}
+
+int bkp_arg_present(const bkp_args *a, const char *key)
+{
+    return find(a, key) >= 0;
+}
+
+void *bkp_args_alloc(bkp_args *a, size_t size)
+{
+    if (a->nalloc == BKP_ARGS_MAX_ALLOC)
+        return NULL;
+    void *p = calloc(1, size ? size : 1);
+    if (p)
+        a->alloc[a->nalloc++] = p;
+    return p;
+}
+
+static int vfail(bkp_args *a, int status, const char *slug, const char *title, const char *key,
+                 const char *fmt, va_list ap)
+{
+    if (a->failed)
+        return -1;
+    a->failed = 1;
+    a->status = status;
+    a->slug = slug;
+    a->title = title;
+    snprintf(a->param, sizeof a->param, "%s", key ? key : "");
+    vsnprintf(a->detail, sizeof a->detail, fmt, ap);
+    return -1;
+}
+
+int bkp_args_problem(bkp_args *a, int status, const char *slug, const char *title,
+                     const char *key, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int r = vfail(a, status, slug, title, key, fmt, ap);
+    va_end(ap);
+    return r;
+}
+
+int bkp_arg_fail(bkp_args *a, const char *key, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int r = vfail(a, 400, "invalid-parameter", "Invalid parameter", key, fmt, ap);
+    va_end(ap);
+    return r;
+}
+
+/* Shortest "%.{15,16,17}g" spelling that reads back as v. */
+void bkp_format_double(char *buf, size_t len, double v)
+{
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, len, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            return;
+    }
+}
+
+static int canon_add(bkp_args *a, const char *key, const char *val)
+{
+    if (a->ncanon == BKP_ARGS_MAX_CANON)
+        return bkp_args_problem(a, 400, "invalid-parameter", "Invalid parameter", key,
+                                "too many parameters");
+    char *k = strdup(key), *v = strdup(val);
+    if (k == NULL || v == NULL) {
+        free(k);
+        free(v);
+        return bkp_args_problem(a, 503, "overloaded", "Out of memory", NULL, "out of memory");
+    }
+    a->canon[a->ncanon].key = k;
+    a->canon[a->ncanon].val = v;
+    a->ncanon++;
+    return 0;
+}
+
+static int parse_double(const char *s, double *out)
+{
+    if (*s == '\0')
+        return -1;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (*end != '\0' || !isfinite(v))
+        return -1;
+    if (errno == ERANGE && v != 0.0)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static const char *take(bkp_args *a, const char *key)
+{
+    int i = find(a, key);
+    if (i < 0)
+        return NULL;
+    a->used[i] = 1;
+    return a->q->val[i];
+}
+
+int bkp_arg_double(bkp_args *a, const char *key, double def, double *out)
+{
+    const char *s = take(a, key);
+    double v = def;
+    if (s != NULL && parse_double(s, &v) != 0)
+        return bkp_arg_fail(a, key, "%s must be a finite decimal number, got \"%.40s\"", key, s);
+    char buf[40];
+    bkp_format_double(buf, sizeof buf, v);
+    *out = v;
+    return canon_add(a, key, buf);
+}
+
+int bkp_arg_double_req(bkp_args *a, const char *key, double *out)
+{
+    if (!bkp_arg_present(a, key))
+        return bkp_args_problem(a, 400, "missing-parameter", "Missing parameter", key,
+                                "the parameter %s is required", key);
+    return bkp_arg_double(a, key, 0.0, out);
+}
+
+int bkp_arg_long(bkp_args *a, const char *key, long def, long lo, long hi, long *out)
+{
+    const char *s = take(a, key);
+    long v = def;
+    if (s != NULL) {
+        double d;
+        if (parse_double(s, &d) != 0 || d != floor(d))
+            return bkp_arg_fail(a, key, "%s must be a whole number, got \"%.40s\"", key, s);
+        if (d < (double)lo || d > (double)hi)
+            return bkp_arg_fail(a, key, "%s must be between %ld and %ld, got %.40s", key, lo, hi,
+                                s);
+        v = (long)d;
+    }
+    char buf[32];
+    snprintf(buf, sizeof buf, "%ld", v);
+    *out = v;
+    return canon_add(a, key, buf);
+}
+
+int bkp_arg_enum(bkp_args *a, const char *key, const char *const *choices, int def, int *out)
+{
+    const char *s = take(a, key);
+    int v = def;
+    if (s != NULL) {
+        v = -1;
+        for (int i = 0; choices[i]; i++)
+            if (strcmp(s, choices[i]) == 0)
+                v = i;
+        if (v < 0) {
+            char list[160] = "";
+            for (int i = 0; choices[i]; i++) {
+                strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+                strncat(list, choices[i], sizeof list - strlen(list) - 1);
+            }
+            return bkp_arg_fail(a, key, "%s must be one of %s, got \"%.40s\"", key, list, s);
+        }
+    }
+    if (v < 0)
+        return bkp_args_problem(a, 400, "missing-parameter", "Missing parameter", key,
+                                "the parameter %s is required", key);
+    *out = v;
+    return canon_add(a, key, choices[v]);
+}
+
+int bkp_arg_list(bkp_args *a, const char *key, double **out, size_t *n)
+{
+    const char *s = take(a, key);
+    if (s == NULL)
+        return 1;
+    size_t cnt = 1;
+    for (const char *p = s; *p; p++)
+        cnt += *p == ',';
+    if (cnt > BKP_MAX_LIST)
+        return bkp_arg_fail(a, key, "%s holds %zu values; at most %d are allowed", key, cnt,
+                            BKP_MAX_LIST);
+    double *v = bkp_args_alloc(a, cnt * sizeof *v);
+    char *canon = bkp_args_alloc(a, cnt * 26 + 1);
+    char *tmp = strdup(s);
+    if (v == NULL || canon == NULL || tmp == NULL) {
+        free(tmp);
+        return bkp_args_problem(a, 503, "overloaded", "Out of memory", NULL, "out of memory");
+    }
+    size_t i = 0, pos = 0;
+    char *save = NULL;
+    /* strtok_r would skip empty fields; walk by hand to reject them */
+    char *p = tmp;
+    for (;;) {
+        char *comma = strchr(p, ',');
+        if (comma)
+            *comma = '\0';
+        if (parse_double(p, &v[i]) != 0) {
+            int r = bkp_arg_fail(a, key,
+                                 "%s must be a comma-separated list of finite numbers; item %zu "
+                                 "is \"%.40s\"",
+                                 key, i + 1, p);
+            free(tmp);
+            return r;
+        }
+        char buf[40];
+        bkp_format_double(buf, sizeof buf, v[i]);
+        pos += (size_t)snprintf(canon + pos, cnt * 26 + 1 - pos, "%s%s", i ? "," : "", buf);
+        i++;
+        if (comma == NULL)
+            break;
+        p = comma + 1;
+    }
+    (void)save;
+    free(tmp);
+    *out = v;
+    *n = i;
+    return canon_add(a, key, canon) == 0 ? 0 : -1;
+}
+
+int bkp_arg_tol(bkp_args *a, double *out)
+{
+    if (bkp_arg_double(a, "tol", BKP_DEFAULT_TOL, out) != 0)
+        return -1;
+    if (!(*out >= BK_TOL_MIN && *out <= BK_TOL_MAX))
+        return bkp_arg_fail(a, "tol", "tol must be in [%g, %g], got %g", BK_TOL_MIN, BK_TOL_MAX,
+                            *out);
+    return 0;
+}

@@ -1,0 +1,3 @@
+add_executable(buckle_cli main.c)
+set_target_properties(buckle_cli PROPERTIES OUTPUT_NAME buckle)
+target_link_libraries(buckle_cli PRIVATE bkapi)

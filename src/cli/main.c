@@ -1,0 +1,89 @@
+/* buckle — command-line front end.
+ *
+ *   buckle ENDPOINT key=value ...
+ *
+ * prints exactly the body that the daemon returns for
+ * GET /ENDPOINT?key=value&... (same parser, same encoder: src/api).
+ * Exit status: 0 success; 2 malformed, missing or unknown parameter, or
+ * unknown endpoint (the HTTP 400/404 class); 3 valid request outside the
+ * solvable domain (422); 4 out of memory (503).  On an error the RFC 9457
+ * problem object goes to stdout and a one-line message to stderr. */
+#include <stdio.h>
+#include <string.h>
+
+#include <jansson.h>
+
+#include "api.h"
+#include "buckle/buckle.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: buckle ENDPOINT [key=value ...]\n"
+            "       buckle --help | --version\n"
+            "Prints the JSON body of GET /ENDPOINT?key=value&... of the buckled daemon.\n"
+            "Endpoints:");
+    for (const char *const *e = bk_api_endpoints(); *e; e++)
+        fprintf(f, " %s", *e);
+    fprintf(f, "\nExamples:\n"
+               "  buckle alpha beta=2\n"
+               "  buckle profile type=II beta=2 xi=0.5,1,2\n"
+               "  buckle profile type=I beta=0 alpha_inf=1 xi_max=5 n=11 format=csv\n"
+               "Parameters and bodies: openapi.yaml.  Exit status: 0 ok, 2 bad request,\n"
+               "3 valid but not solvable (see the problem's detail), 4 out of memory.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("buckle %s\n", BK_VERSION);
+        return 0;
+    }
+    json_object_seed(1); /* deterministic, no entropy source needed */
+    const char *endpoint = argv[1];
+    if (endpoint[0] == '/')
+        endpoint++;
+    bk_query *q = bk_query_new();
+    bk_response resp;
+    memset(&resp, 0, sizeof resp);
+    if (q == NULL) {
+        fprintf(stderr, "buckle: out of memory\n");
+        return 4;
+    }
+    for (int i = 2; i < argc; i++) {
+        int r = bk_query_add_word(q, argv[i]);
+        if (r == -2) {
+            char detail[200];
+            snprintf(detail, sizeof detail, "expected key=value, got \"%.80s\"", argv[i]);
+            bk_response_problem(&resp, 400, "invalid-parameter", "Invalid parameter", NULL,
+                                detail);
+            break;
+        }
+        if (r != 0) {
+            bk_response_problem(&resp, 503, "overloaded", "Out of memory", NULL,
+                                "out of memory");
+            break;
+        }
+    }
+    if (resp.body == NULL)
+        bk_api_handle(endpoint, q, &resp);
+    fwrite(resp.body, 1, resp.body_len, stdout);
+    int code = bk_api_exit_code(resp.status);
+    if (code != 0) {
+        json_t *j = json_loads(resp.body, 0, NULL);
+        const char *detail = json_string_value(json_object_get(j, "detail"));
+        fprintf(stderr, "buckle: %d %s\n", resp.status, detail ? detail : "error");
+        json_decref(j);
+    }
+    bk_response_clear(&resp);
+    bk_query_free(q);
+    return code;
+}

@@ -1,0 +1,1 @@
+# buckled — the HTTP/JSON daemon (issue 4).  Placeholder until it lands.
