@@ -1,1 +1,16 @@
-# tests
+# Tests: one program per module (tests/core/test_<module>.c), run by ctest.
+# bk_add_test(NAME SOURCE [LIBS...]) builds SOURCE and registers it; the
+# reference tables' folder is passed as BK_REF_DIR.
+function(bk_add_test name src)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
+                                             ${PROJECT_SOURCE_DIR}/src/core)
+  target_link_libraries(${name} PRIVATE buckle::buckle ${ARGN})
+  target_compile_definitions(${name} PRIVATE BK_REF_DIR="${BK_REF_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+add_subdirectory(core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)
+  add_subdirectory(server)
+endif()

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs what buckle needs on Debian 12 (as root), skipping what is there.
+# Build: cmake, a C compiler, GSL, jansson, libmicrohttpd; tests: clang
+# (sanitizers), curl/libcurl, Python's mpmath/scipy (references, baseline),
+# Node.js/npm (OpenAPI and JSON-schema validators); benchmarks: wrk, nginx.
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config git ca-certificates
+      libgsl-dev libjansson-dev libmicrohttpd-dev
+      clang libclang-rt-14-dev curl libcurl4-openssl-dev
+      python3 python3-mpmath python3-numpy python3-scipy
+      nodejs npm wrk nginx-light gnuplot-nox procps)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+# a newer Node.js from elsewhere counts as installed
+if command -v node >/dev/null && command -v npm >/dev/null; then
+  tmp=(); for p in "${missing[@]}"; do [[ $p == nodejs || $p == npm ]] || tmp+=("$p"); done
+  missing=("${tmp[@]+"${tmp[@]}"}")
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" != 0 ]; then
+    echo "install-deps: missing ${missing[*]}; run as root" >&2; exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
