@@ -29,7 +29,7 @@ double bk_amplification_log_scaled(double alpha, double u);
  * Statuses: BK_EINVAL for alpha < 0, non-finite alpha or n < 2; BK_ERANGE if
  * the peak value exp(2 alpha) overflows double (alpha > 354): use logA. */
 enum bk_status bk_amplification_curve(double alpha, double u_max, size_t n, double *u,
-                                      double *A, double *logA, bk_error *err) BK_WUR;
+                                      double *A, double *logA, bk_error *err);
 
 #ifdef __cplusplus
 }

@@ -26,12 +26,12 @@ extern "C" {
 
 /* F_beta(psi), its derivative F' and antiderivative H (H(0) = 0, H' = F),
  * each with an absolute error estimate (any pointer may be NULL).
- * Domain: 1 < beta < 3, |psi| <= 12.  tol is the relative accuracy asked of
- * the largest of the three (BK_TOL_MIN <= tol <= BK_TOL_MAX).
+ * Domain: 1 < beta < 3, |psi| <= 12.  tol is the accuracy asked of F
+ * relative to its scale max(|F(psi)|, |F(0)|) (BK_TOL_MIN <= tol <= BK_TOL_MAX).
  * Statuses: BK_EINVAL (non-finite input, bad tol), BK_EDOM (beta outside
  * (1,3) or |psi| > 12), BK_ETOL (cancellation for psi < 0 prevents tol). */
 enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value *F,
-                                   bk_value *dF, bk_value *H, bk_error *err) BK_WUR;
+                                   bk_value *dF, bk_value *H, bk_error *err);
 
 /* alpha_beta: the root of F_beta(2 sqrt(alpha)) = 0, with its absolute error
  * estimate.  Domain: 1 < beta < 3 (type II).  tol: relative.
@@ -42,7 +42,7 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
  * no finite amplitude, needs an upper cutoff — use the type I profile) and
  * beta >= 3 (ground state); BK_ETOL if the error estimate exceeds tol. */
 enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha,
-                                   bk_error *err) BK_WUR;
+                                   bk_error *err);
 
 /* Regime of a roughness exponent beta (DESIGN 1.3, Fig. critical-alphas). */
 enum bk_regime {
@@ -67,7 +67,7 @@ typedef struct bk_exponents {
 } bk_exponents;
 
 /* Exponent table of any finite beta.  Statuses: BK_EINVAL for non-finite beta. */
-enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err) BK_WUR;
+enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err);
 
 #ifdef __cplusplus
 }

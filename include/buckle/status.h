@@ -63,6 +63,12 @@ enum bk_status bk_error_set(bk_error *err, enum bk_status status, const char *pa
 /* Reset *err (if not NULL) to BK_OK with empty strings. */
 void bk_error_clear(bk_error *err);
 
+/* libbuckle calls GSL, whose default error handler aborts the process.
+ * Call bk_library_init() once at start-up, before any thread is started:
+ * it switches GSL's handler off (gsl_set_error_handler_off), after which
+ * every GSL status is checked by libbuckle and reported as a bk_status. */
+void bk_library_init(void);
+
 /* Smallest and largest tolerance any solver accepts; outside: BK_EINVAL. */
 #define BK_TOL_MIN 1e-15
 #define BK_TOL_MAX 0.1

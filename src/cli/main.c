@@ -47,6 +47,7 @@ int main(int argc, char **argv)
         printf("buckle %s\n", BK_VERSION);
         return 0;
     }
+    bk_library_init();
     json_object_seed(1); /* deterministic, no entropy source needed */
     const char *endpoint = argv[1];
     if (endpoint[0] == '/')

@@ -28,11 +28,15 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
     bk_value f, df, h;
     if (bkp_fbeta_eval(&fb, psi, &f, &df, &h) != BK_OK)
         return bk_error_set(err, BK_ERANGE, "psi", "the F_beta series did not converge");
-    if (f.err > tol * fabs(f.val) && f.err > tol * DBL_MIN * 0x1p60)
+    /* relative to the natural scale of F, max(|F|, |F(0)|): near its root F
+     * is small but its absolute error is not; for psi < 0 the alternating
+     * series cancels and the estimate says by how much */
+    double scale = fmax(fabs(f.val), fabs(fb.c[0]));
+    if (f.err > tol * scale)
         return bk_error_set(err, BK_ETOL, "tol",
                             "cancellation in the series leaves a relative error of %.3g at "
                             "psi = %.16g; ask tol >= %.3g",
-                            f.err / fabs(f.val), psi, f.err / fabs(f.val));
+                            f.err / scale, psi, f.err / scale);
     if (F)
         *F = f;
     if (dF)

@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+
 const char *bk_strerror(enum bk_status status)
 {
     switch (status) {
@@ -41,4 +43,9 @@ void bk_error_clear(bk_error *err)
     err->status = BK_OK;
     err->param[0] = '\0';
     err->msg[0] = '\0';
+}
+
+void bk_library_init(void)
+{
+    gsl_set_error_handler_off();
 }

@@ -36,7 +36,7 @@ static void bkt_ok(int cond, const char *fmt, ...)
     va_end(ap);
 }
 
-static int bkt_done(const char *name)
+__attribute__((unused)) static int bkt_done(const char *name)
 {
     printf("%s: %d passed, %d failed\n", name, bkt_pass, bkt_fail);
     return bkt_fail ? 1 : 0;
@@ -49,7 +49,7 @@ typedef struct {
     double *v; /* v[r * ncol + c] */
 } bkt_table;
 
-static bkt_table bkt_read_table(const char *dir, const char *name)
+__attribute__((unused)) static bkt_table bkt_read_table(const char *dir, const char *name)
 {
     bkt_table t = {0, 0, NULL};
     char path[1024];
