@@ -1,1 +1,11 @@
-# bench
+# Benchmarks (not tests): medians and ratios against the SciPy baseline.
+set(BK_PEER_DIR "${PROJECT_SOURCE_DIR}/../shared/peer" CACHE PATH "SciPy baseline folder")
+function(bk_add_bench name src)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  target_link_libraries(${name} PRIVATE buckle::buckle ${ARGN})
+  target_compile_definitions(${name} PRIVATE BK_REF_DIR="${BK_REF_DIR}"
+                                             BK_PEER_DIR="${BK_PEER_DIR}")
+endfunction()
+
+bk_add_bench(bench_core bench_core.c)

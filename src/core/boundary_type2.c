@@ -97,7 +97,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
         return st;
 
     bkp_fbeta fb;
-    if ((st = bkp_fbeta_init(&fb, beta, err)) != BK_OK)
+    if ((st = bkp_fbeta_init(&fb, beta, BKP_FBETA_K_ROOT, err)) != BK_OK)
         return st;
     bk_value pinf;
     if ((st = bkp_fbeta_root(&fb, &pinf, err)) != BK_OK)

@@ -16,7 +16,7 @@
 #include <gsl/gsl_roots.h>
 #include <gsl/gsl_sf_gamma.h>
 
-enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, bk_error *err)
+enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, int kmax, bk_error *err)
 {
     if (!(beta > 1.0 && beta < 3.0))
         return bk_error_set(err, BK_EDOM, "beta", "the F_beta series needs 1 < beta < 3");
@@ -29,7 +29,7 @@ enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, bk_error *err)
                             "ask for beta within (1 + 1e-15, 3 - 1e-15)",
                             beta);
     fb->beta = beta;
-    fb->kmax = BKP_FBETA_KMAX;
+    fb->kmax = kmax < 2 ? 2 : (kmax > BKP_FBETA_KMAX ? BKP_FBETA_KMAX : kmax);
     fb->c[0] = 0.25 * exp2(0.25 * (beta - 1.0)) * g0.val;
     fb->c[1] = 0.25 * exp2(0.25 * (beta + 1.0)) * g1.val;
     fb->c_relerr = fmax(fabs(g0.err / g0.val), fabs(g1.err / g1.val)) + 2.0 * DBL_EPSILON;
@@ -48,21 +48,25 @@ enum bk_status bkp_fbeta_eval(const bkp_fbeta *fb, double psi, bk_value *F, bk_v
     double pkm1 = 0.0;                       /* psi^(k-1)                      */
     double psi2 = psi * psi;
     double last = INFINITY, prev = INFINITY; /* |terms| of the last two k     */
-    int k, converged = 0;
+    int k, converged = 0, want_h = H != NULL;
     for (k = 0; k <= fb->kmax; k++) {
         double c = fb->c[k];
-        double tf = c * pk, tdf = k * c * pkm1, th = c * pk * psi / (k + 1.0);
+        double tf = c * pk, tdf = k * c * pkm1;
         f += tf;
         df += tdf;
-        h += th;
         af += fabs(tf);
         adf += fabs(tdf);
-        ah += fabs(th);
         rf += k * fabs(tf);
         rdf += k * fabs(tdf);
-        rh += k * fabs(th);
         prev = last;
-        last = fabs(tf) + fabs(tdf) + fabs(th);
+        last = fabs(tf) + fabs(tdf);
+        if (want_h) {
+            double th = tf * psi / (k + 1.0);
+            h += th;
+            ah += fabs(th);
+            rh += k * fabs(th);
+            last += fabs(th);
+        }
         /* past the peak the two-step ratio of the terms is ~ psi^2 / k; once it
          * is below 1/2 the tail of each parity is bounded by its last term */
         if (k >= 4 && psi2 < 0.5 * k &&
@@ -131,9 +135,9 @@ enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *
         psi0 = fmin(psi0, sqrt(2.0 * log(-fb->c[0])) + 1.0);
     bk_value F;
     for (;;) {
-        if (bkp_fbeta_eval(fb, psi0, &F, NULL, NULL) != BK_OK || psi0 > 11.0)
+        if (bkp_fbeta_eval(fb, psi0, &F, NULL, NULL) != BK_OK || psi0 > 9.0)
             return bk_error_set(err, BK_ERANGE, "beta",
-                                "the root of F_beta lies beyond psi = 11 at beta = %.16g; "
+                                "the root of F_beta lies beyond psi = 9 at beta = %.16g; "
                                 "ask for beta >= 1 + 1e-12",
                                 fb->beta);
         if (F.val > 0.0)

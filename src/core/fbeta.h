@@ -14,8 +14,12 @@ typedef struct bkp_fbeta {
     double c_relerr;               /* relative error of c[0], c[1] (GSL)   */
 } bkp_fbeta;
 
-/* Coefficients for 1 < beta < 3 (BK_EDOM otherwise; BK_ERANGE if GSL fails). */
-enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, bk_error *err);
+/* Coefficients c_0 .. c_kmax for 1 < beta < 3 (BK_EDOM otherwise; BK_ERANGE
+ * if GSL fails).  The series at |psi| needs kmax > 2 psi^2 + ~20:
+ * BKP_FBETA_K_ROOT covers psi <= 9.5 (alpha_beta and the profiles),
+ * BKP_FBETA_KMAX covers |psi| <= 12 (the public F_beta). */
+#define BKP_FBETA_K_ROOT 200
+enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, int kmax, bk_error *err);
 
 /* Series sums at psi: F, F' and H (any may be NULL), each with a rounding
  * error bound.  Returns BK_ERANGE if the series does not converge within

@@ -23,7 +23,7 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
     if (fabs(psi) > 12.0)
         return bk_error_set(err, BK_EDOM, "psi", "F_beta is implemented for |psi| <= 12");
     bkp_fbeta fb;
-    if ((st = bkp_fbeta_init(&fb, beta, err)) != BK_OK)
+    if ((st = bkp_fbeta_init(&fb, beta, BKP_FBETA_KMAX, err)) != BK_OK)
         return st;
     bk_value f, df, h;
     if (bkp_fbeta_eval(&fb, psi, &f, &df, &h) != BK_OK)
@@ -65,7 +65,7 @@ enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_
                             "beta >= 3; ask for 1 < beta < 3",
                             beta);
     bkp_fbeta fb;
-    if ((st = bkp_fbeta_init(&fb, beta, err)) != BK_OK)
+    if ((st = bkp_fbeta_init(&fb, beta, BKP_FBETA_K_ROOT, err)) != BK_OK)
         return st;
     bk_value psi;
     if ((st = bkp_fbeta_root(&fb, &psi, err)) != BK_OK)

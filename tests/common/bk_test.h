@@ -15,7 +15,7 @@
 static int bkt_pass, bkt_fail;
 
 /* check a condition; the message says what was checked */
-static void bkt_ok(int cond, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void bkt_ok(int cond, const char *fmt, ...) __attribute__((format(printf, 2, 3), unused));
 static void bkt_ok(int cond, const char *fmt, ...)
 {
     va_list ap;

@@ -1,0 +1,257 @@
+/* bench_core — median times of the solver-core I computations (issue 2),
+ * side by side with the SciPy baseline ../shared/peer/peer_scipy.py.
+ *
+ *   bench_core [--no-peer] [PEER_DIR]
+ *
+ * Prints, per case: our median time, the error against the committed mpmath
+ * reference tables (tests/ref), the baseline's compute time (its own
+ * time.perf_counter around the computation, imports excluded) and error,
+ * and the speed ratio baseline/ours.  Not a test: numbers vary with load;
+ * quote the medians and ratios of one run. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "bk_test.h"
+#include "buckle/buckle.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmpd(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmpd);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* Median over `batches` of the time of one call, each batch `reps` calls. */
+#define MEDIAN_TIME(batches, reps, stmt)                                                        \
+    ({                                                                                          \
+        double ts_[batches];                                                                    \
+        for (int b_ = 0; b_ < (batches); b_++) {                                                \
+            double t0_ = now();                                                                 \
+            for (int r_ = 0; r_ < (reps); r_++) {                                               \
+                stmt;                                                                           \
+            }                                                                                   \
+            ts_[b_] = (now() - t0_) / (reps);                                                   \
+        }                                                                                       \
+        median(ts_, (batches));                                                                 \
+    })
+
+static const char *peer_dir;
+static int use_peer = 1;
+
+/* Runs the baseline; returns its stdout (malloc'd) or NULL. */
+static char *run_peer(const char *args)
+{
+    if (!use_peer)
+        return NULL;
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/peer_scipy.py %s 2>/dev/null", peer_dir,
+             args);
+    FILE *p = popen(cmd, "r");
+    if (p == NULL)
+        return NULL;
+    size_t cap = 1 << 16, len = 0;
+    char *out = malloc(cap);
+    size_t k;
+    while (out && (k = fread(out + len, 1, cap - len - 1, p)) > 0) {
+        len += k;
+        if (len + 1 == cap)
+            out = realloc(out, cap *= 2);
+    }
+    int rc = pclose(p);
+    if (out == NULL || len == 0 || rc == -1) {
+        free(out);
+        return NULL;
+    }
+    out[len] = '\0';
+    return out;
+}
+
+/* value after "key" at a line start (or after "# "). */
+static int peer_value(const char *out, const char *key, double *v)
+{
+    const char *p = out;
+    size_t kl = strlen(key);
+    while (p && *p) {
+        const char *line = p;
+        if (line[0] == '#' && line[1] == ' ')
+            line += 2;
+        if (strncmp(line, key, kl) == 0 && line[kl] == ' ') {
+            *v = strtod(line + kl + 1, NULL);
+            return 0;
+        }
+        p = strchr(p, '\n');
+        if (p)
+            p++;
+    }
+    return -1;
+}
+
+/* "# at xi=X: psi=... chi=C" */
+static int peer_chi_at(const char *out, double xi, double *chi)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "# at xi=%g:", xi);
+    const char *p = strstr(out, pat);
+    if (!p)
+        return -1;
+    p = strstr(p, "chi=");
+    if (!p)
+        return -1;
+    *chi = strtod(p + 4, NULL);
+    return 0;
+}
+
+static double ref_alpha(const bkt_table *t, double beta)
+{
+    for (int r = 0; r < t->nrow; r++)
+        if (BKT_AT(*t, r, 0) == beta)
+            return BKT_AT(*t, r, 1);
+    return NAN;
+}
+
+/* reference chi at (key columns..., xi) */
+static double ref_chi(const bkt_table *t, int nkey, const double *key, double xi, int chi_col)
+{
+    for (int r = 0; r < t->nrow; r++) {
+        int ok = BKT_AT(*t, r, nkey) == xi;
+        for (int k = 0; k < nkey; k++)
+            ok &= BKT_AT(*t, r, k) == key[k];
+        if (ok)
+            return BKT_AT(*t, r, chi_col);
+    }
+    return NAN;
+}
+
+static void bench_alpha(void)
+{
+    bkt_table t = bkt_read_table(BK_REF_DIR, "alpha.tsv");
+    static const double betas[] = {1.01, 1.05, 1.5, 2.0, 2.5, 2.95, 2.99};
+    printf("\n== alpha_beta (tol = 1e-13 here; baseline: quad default 1.49e-8) ==\n");
+    printf("%-6s %12s %10s | %12s %10s | %8s\n", "beta", "buckle [us]", "rel.err", "scipy [us]",
+           "rel.err", "ratio");
+    for (size_t i = 0; i < sizeof betas / sizeof betas[0]; i++) {
+        bk_value a;
+        double tm = MEDIAN_TIME(31, 200, (void)bk_similarity_alpha(betas[i], 1e-13, &a, NULL));
+        double ref = ref_alpha(&t, betas[i]);
+        double e = fabs(a.val - ref) / ref;
+        char args[128];
+        snprintf(args, sizeof args, "alpha %.17g --repeat 5", betas[i]);
+        char *out = run_peer(args);
+        double pa = NAN, pt = NAN;
+        if (out) {
+            peer_value(out, "alpha", &pa);
+            peer_value(out, "time_per_eval_s", &pt);
+            free(out);
+        }
+        printf("%-6g %12.3f %10.2g | %12.1f %10.2g | %8.0f\n", betas[i], tm * 1e6, e, pt * 1e6,
+               fabs(pa - ref) / ref, pt / tm);
+    }
+    free(t.v);
+}
+
+static void bench_profiles(void)
+{
+    bkt_table t2 = bkt_read_table(BK_REF_DIR, "profile2.tsv");
+    bkt_table t1 = bkt_read_table(BK_REF_DIR, "profile1.tsv");
+    static const double at[] = {0.5, 1.0, 2.0};
+    double xi[201], psi[201], chi[201];
+    printf("\n== 201-point profiles at tol = 1e-10 (baseline: solve_bvp tol 1e-6) ==\n");
+    printf("max |chi - ref| over xi = 0.5, 1, 2 (mpmath tables)\n");
+    printf("%-22s %12s %10s | %12s %10s | %8s\n", "case", "buckle [ms]", "chi err", "scipy [ms]",
+           "chi err", "ratio");
+    static const double b2[] = {1.05, 1.5, 2.0, 2.5, 2.95};
+    for (size_t i = 0; i < sizeof b2 / sizeof b2[0]; i++) {
+        for (int k = 0; k < 201; k++)
+            xi[k] = 8.0 * k / 200.0;
+        double tm = MEDIAN_TIME(21, 5,
+                                (void)bk_boundary_type2(b2[i], xi, 201, 1e-10, psi, NULL, chi,
+                                                        NULL, NULL));
+        double c3[3], err = 0.0;
+        (void)bk_boundary_type2(b2[i], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL);
+        for (int k = 0; k < 3; k++)
+            err = fmax(err, fabs(c3[k] - ref_chi(&t2, 1, &b2[i], at[k], 4)));
+        char args[128];
+        snprintf(args, sizeof args, "profile2 %.17g --xi-max 8 --n 201 --at 0.5,1,2", b2[i]);
+        char *out = run_peer(args);
+        double pt = NAN, perr = NAN;
+        if (out) {
+            peer_value(out, "wall_time_s", &pt);
+            perr = 0.0;
+            for (int k = 0; k < 3; k++) {
+                double c;
+                if (peer_chi_at(out, at[k], &c) == 0)
+                    perr = fmax(perr, fabs(c - ref_chi(&t2, 1, &b2[i], at[k], 4)));
+            }
+            free(out);
+        }
+        char name[64];
+        snprintf(name, sizeof name, "type II beta=%g", b2[i]);
+        printf("%-22s %12.4f %10.2g | %12.1f %10.2g | %8.0f\n", name, tm * 1e3, err, pt * 1e3,
+               perr, pt / tm);
+    }
+    static const double c1[][2] = {{0.0, 1.0}, {0.5, 3.0}, {-1.0, 1.0}, {-5.0, 10.0}};
+    for (size_t i = 0; i < sizeof c1 / sizeof c1[0]; i++) {
+        for (int k = 0; k < 201; k++)
+            xi[k] = 12.0 * k / 200.0;
+        double tm = MEDIAN_TIME(21, 5,
+                                (void)bk_boundary_type1(c1[i][0], c1[i][1], xi, 201, 1e-10, psi,
+                                                        NULL, chi, NULL, NULL));
+        double c3[3], err = 0.0;
+        (void)bk_boundary_type1(c1[i][0], c1[i][1], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL);
+        for (int k = 0; k < 3; k++)
+            err = fmax(err, fabs(c3[k] - ref_chi(&t1, 2, c1[i], at[k], 5)));
+        char args[128];
+        snprintf(args, sizeof args, "profile1 %.17g %.17g --xi-max 12 --n 201 --at 0.5,1,2",
+                 c1[i][0], c1[i][1]);
+        char *out = run_peer(args);
+        double pt = NAN, perr = NAN;
+        if (out) {
+            peer_value(out, "wall_time_s", &pt);
+            perr = 0.0;
+            for (int k = 0; k < 3; k++) {
+                double c;
+                if (peer_chi_at(out, at[k], &c) == 0)
+                    perr = fmax(perr, fabs(c - ref_chi(&t1, 2, c1[i], at[k], 5)));
+            }
+            free(out);
+        }
+        char name[64];
+        snprintf(name, sizeof name, "type I b=%g a_inf=%g", c1[i][0], c1[i][1]);
+        printf("%-22s %12.4f %10.2g | %12.1f %10.2g | %8.0f\n", name, tm * 1e3, err, pt * 1e3,
+               perr, pt / tm);
+    }
+    free(t1.v);
+    free(t2.v);
+}
+
+int main(int argc, char **argv)
+{
+    bk_library_init();
+    peer_dir = BK_PEER_DIR;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--no-peer") == 0)
+            use_peer = 0;
+        else
+            peer_dir = argv[i];
+    }
+    printf("bench_core: medians of repeated runs; baseline %s\n",
+           use_peer ? peer_dir : "(skipped)");
+    bench_alpha();
+    bench_profiles();
+    return 0;
+}
