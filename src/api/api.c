@@ -81,6 +81,25 @@ static char *dump(json_t *j)
     return t;
 }
 
+/* json_string, or, if s is not valid UTF-8 (a value echoed from the query,
+ * or one cut inside a character by a %.40s), a copy with every non-ASCII
+ * byte replaced by '?', so a problem always has all its members. */
+static json_t *string_lossy(const char *s)
+{
+    json_t *j = json_string(s);
+    if (j != NULL)
+        return j;
+    char *t = strdup(s);
+    if (t == NULL)
+        return NULL;
+    for (char *p = t; *p; p++)
+        if ((unsigned char)*p >= 0x80)
+            *p = '?';
+    j = json_string(t);
+    free(t);
+    return j;
+}
+
 void bk_response_problem(bk_response *r, int status, const char *slug, const char *title,
                          const char *param, const char *detail)
 {
@@ -88,11 +107,11 @@ void bk_response_problem(bk_response *r, int status, const char *slug, const cha
     snprintf(type, sizeof type, "/problems/%s", slug);
     json_t *j = json_object();
     json_object_set_new(j, "type", json_string(type));
-    json_object_set_new(j, "title", json_string(title));
+    json_object_set_new(j, "title", string_lossy(title));
     json_object_set_new(j, "status", json_integer(status));
-    json_object_set_new(j, "detail", json_string(detail ? detail : ""));
+    json_object_set_new(j, "detail", string_lossy(detail ? detail : ""));
     if (param && *param)
-        json_object_set_new(j, "param", json_string(param));
+        json_object_set_new(j, "param", string_lossy(param));
     else
         json_object_set_new(j, "param", json_null());
     char *s = dump(j);
