@@ -61,7 +61,8 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
  * the exponent of chi-equation; we follow eq-giving-b-of-t and bulk-Phi2.
  * Energy: psi'^2 = 4 K(psi), K(u) = int_u^1 (1 - v^-p e^{c(v^2-1)}) dv, with
  * int_0^u v^-p e^{c(v^2-1)} dv = u^(1-p)/(1-p) e^{-c(1-u^2)} 1F1(1; (3-p)/2; -c u^2)
- * (GSL gsl_sf_hyperg_1F1_e) and a Taylor series in 1-u near the bulk.
+ * (1F1 by a positive series / its asymptotic expansion: GSL's 1F1 loses
+ * three digits here) and a Taylor series in 1-u near the bulk.
  * A solution exists iff K > 0 on [0, 1); for -1 < beta < 1 that is
  * alpha_inf > alpha_c(beta) (bk_boundary_type1_bound).
  * xi = s / lambda, lambda = 2 (zeta eps0)^-1/2 (tau alpha_inf)^1/4 (Eq. b-of-t).

@@ -18,7 +18,6 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
-#include <gsl/gsl_sf_hyperg.h>
 
 #include "energy.h"
 #include "tolerance.h"
@@ -29,29 +28,59 @@
 typedef struct {
     double p, c, k;
     double K0, K0_err;
+    double J1;              /* J(1) = 1 - K0, computed directly         */
     double yT;              /* Taylor below, closed form above          */
     double g[NTAYLOR + 1];  /* Taylor coefficients of G(1 - yT t) in t  */
+    double gabs;            /* their largest magnitude                  */
+    double noise;           /* max rounding error of h (chebpanel)      */
     int bad;
 } t1ctx;
 
-/* 1F1(1; b; -x) for x >= 0 with its error. */
-static int kummer(double b, double x, double *val, double *err)
+/* M(x) = 1F1(1; b; -x), b = (3-p)/2 = 1 + a, a = (1-p)/2 > 0, to a few ulp.
+ *
+ * GSL's gsl_sf_hyperg_1F1 loses about three digits here (measured against
+ * mpmath: relative 3e-13 at b = 5/4, x = 8, with an error estimate of 9e-11),
+ * so we use two representations that have no cancellation:
+ *  - x <= 45: Kummer's transformation M(1;b;-x) = e^-x M(a;b;x) and
+ *    M(a; 1+a; x) = a sum_n x^n / (n! (n+a)), a series of positive terms;
+ *  - x > 45: the asymptotic series M(1;b;-x) ~ (b-1)/x sum_k (2-b)_k x^-k
+ *    (DLMF 13.7.2), truncated at its smallest term, below 1e-18 relative
+ *    there; the recessive part is O(e^-x). */
+static double kummer(double p, double x, double *rel_err)
 {
-    gsl_sf_result r;
-    int s = gsl_sf_hyperg_1F1_e(1.0, b, -x, &r);
-    *val = r.val;
-    *err = r.err;
-    return s == GSL_SUCCESS && isfinite(r.val) ? 0 : -1;
+    double a = 0.5 * (1.0 - p), b = 1.0 + a;
+    if (x <= 45.0) {
+        double term = 1.0, sum = 1.0 / a; /* n = 0 */
+        for (int n = 1; n < 400; n++) {
+            term *= x / n;
+            double t = term / (n + a);
+            sum += t;
+            if (n > x && t < 1e-18 * sum)
+                break;
+        }
+        *rel_err = 2.0 * DBL_EPSILON * (2.0 + 0.02 * x);
+        return a * sum * exp(-x);
+    }
+    double term = 1.0, sum = 1.0;
+    for (int k = 1; k < 200; k++) {
+        double next = term * (k - a) / x; /* (2-b)_k / x^k */
+        if (fabs(next) >= fabs(term))
+            break; /* past the smallest term */
+        term = next;
+        sum += term;
+        if (fabs(term) < 1e-18 * fabs(sum))
+            break;
+    }
+    *rel_err = 4.0 * DBL_EPSILON;
+    return (b - 1.0) / x * sum;
 }
 
 /* K0 = K(0) as a function of c (for the existence bound and the profile). */
 static int k0_of(double p, double c, double *K0, double *err)
 {
-    double m, me;
-    if (kummer(0.5 * (3.0 - p), c, &m, &me) != 0)
-        return -1;
+    double re, m = kummer(p, c, &re);
     *K0 = 1.0 - m / (1.0 - p);
-    *err = me / (1.0 - p) + 2.0 * DBL_EPSILON * (1.0 + fabs(m / (1.0 - p)));
+    *err = (re + DBL_EPSILON) * fabs(m / (1.0 - p)) + DBL_EPSILON;
     return 0;
 }
 
@@ -60,11 +89,8 @@ static double j_closed(t1ctx *t, double u)
 {
     if (u <= 0.0)
         return 0.0;
-    double m, me;
-    if (kummer(0.5 * (3.0 - t->p), t->c * u * u, &m, &me) != 0) {
-        t->bad = 1;
-        return 0.0;
-    }
+    double re;
+    double m = kummer(t->p, t->c * u * u, &re);
     return exp((1.0 - t->p) * log(u) - t->c * (1.0 - u) * (1.0 + u)) / (1.0 - t->p) * m;
 }
 
@@ -84,11 +110,13 @@ static void taylor_init(t1ctx *t)
         ym *= t->yT;
     }
     t->g[0] = 1.0;
+    t->gabs = 1.0;
     for (int n = 1; n <= NTAYLOR; n++) {
         double s = 0.0;
         for (int m = 1; m <= n; m++)
             s += m * L[m] * t->g[n - m];
         t->g[n] = s / n;
+        t->gabs = fmax(t->gabs, fabs(t->g[n]));
     }
 }
 
@@ -108,7 +136,8 @@ static void taylor_kd(const t1ctx *t, double y, double *kappa, double *D)
     *D = 4.0 * sd / (t->yT * t->yT);
 }
 
-/* K(1 - y), any 0 < y <= 1. */
+/* K(1 - y), any 0 < y <= 1.  Above the Taylor region K = y - (J(1) - J(1-y)):
+ * for large c both J are O(1/c), so this loses far less than K0 - u + J. */
 static double k_of_y(t1ctx *t, double y)
 {
     if (y <= t->yT) {
@@ -116,8 +145,7 @@ static double k_of_y(t1ctx *t, double y)
         taylor_kd(t, y, &kappa, &D);
         return kappa * y * y;
     }
-    double u = 1.0 - y;
-    return t->K0 - u + j_closed(t, u);
+    return y - (t->J1 - j_closed(t, 1.0 - y));
 }
 
 static double h1(double y, void *ctx)
@@ -127,13 +155,20 @@ static double h1(double y, void *ctx)
         double kappa, D;
         taylor_kd(t, y, &kappa, &D);
         double sk = sqrt(kappa);
-        return D / ((t->k + 2.0 * sk) * 2.0 * sk * t->k);
+        double h = D / ((t->k + 2.0 * sk) * 2.0 * sk * t->k);
+        /* the series' terms are at most gabs (in x = y/yT <= 1) */
+        double dD = 64.0 * DBL_EPSILON * t->gabs / (t->yT * t->yT);
+        t->noise = dD / ((t->k + 2.0 * sk) * 2.0 * sk * t->k) + 8.0 * DBL_EPSILON * fabs(h);
+        return h;
     }
     double K = k_of_y(t, y);
     if (!(K > 0.0)) {
         t->bad = 1;
         return 0.0;
     }
+    /* K = y - (J(1) - J(1-y)) cancels as K gets small: dK ~ eps (y + 2 J(1)) */
+    double dK = 3.0 * DBL_EPSILON * (y + 2.0 * t->J1);
+    t->noise = 0.25 * dK / (K * sqrt(K)) + 4.0 * DBL_EPSILON / (t->k * y);
     return 0.5 / sqrt(K) - 1.0 / (t->k * y);
 }
 
@@ -242,9 +277,14 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
     t.p = 0.5 * (1.0 + beta);
     t.c = 2.0 * alpha_inf;
     t.bad = 0;
+    t.noise = 0.0;
     double alpha_c = 0.0;
     if (k0_of(t.p, t.c, &t.K0, &t.K0_err) != 0)
         return bk_error_set(err, BK_ERANGE, "alpha_inf", "1F1 could not be evaluated");
+    {
+        double re;
+        t.J1 = kummer(t.p, t.c, &re) / (1.0 - t.p); /* directly: 1 - K0 would cancel */
+    }
     if (t.p > 0.0 && (t.K0 <= t.K0_err || 2.0 * t.c <= t.p)) {
         double c, ce;
         if (bound_c(t.p, &c, &ce, NULL) == BK_OK)
@@ -272,7 +312,7 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
 
     double xitol = 0.02 * tol;
     bkp_energy E;
-    st = bkp_energy_build(&E, 1.0, t.k, h1, &t, &t.yT, 1, xitol);
+    st = bkp_energy_build(&E, 1.0, t.k, h1, &t, &t.yT, 1, xitol, &t.noise);
     if (st != BK_OK || t.bad) {
         bkp_energy_free(&E);
         if (st == BK_ENOMEM)
@@ -285,20 +325,29 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
     double dpsi0 = 2.0 * sqrt(t.K0);
     double max_ep = 0.0, max_ec = 0.0;
     for (size_t i = 0; i < n; i++) {
-        double y, sp, xerr;
-        bkp_energy_solve(&E, xi[i], &y, &sp, &xerr);
+        double y, sp, xerr, serr;
+        bkp_energy_solve(&E, xi[i], &y, &sp, &xerr, &serr);
         double u = 1.0 - y;
-        if (xi[i] <= 0.0)
+        if (xi[i] <= 0.0) {
             sp = dpsi0;
+            serr = t.K0_err / sqrt(t.K0);
+        } else if (y > t.yT) {
+            /* closed form: psi' = 2 sqrt(K), dK from its rounding */
+            double dK = 3.0 * DBL_EPSILON * (y + 2.0 * t.J1);
+            serr += sp > 0.0 ? 2.0 * dK / sp : 0.0;
+        } else {
+            serr += sp * sp * bkp_panels_ferr(&E.P, y); /* Taylor region */
+        }
         double c = u - 0.5 * xi[i] * sp;
         /* u'' = 2 (G(u) - 1) for the error estimate */
         double d2 = 0.0;
         if (u > 0.0)
             d2 = 2.0 * expm1(t.c * (u - 1.0) * (u + 1.0) - t.p * log(u));
-        double dx = E.P.err + xerr;
-        double dchi = 0.5 * fabs(sp - xi[i] * d2);
-        double ep = sp * dx + 4.0 * DBL_EPSILON;
-        double ec = dchi * dx + 4.0 * DBL_EPSILON * (1.0 + xi[i] * sp);
+        /* (u, u') belong to xi + dxi: chi moves by (u' - xi u''/2) dxi/... and
+         * the speed's own error enters as xi du'/2 */
+        double ep = sp * xerr + 4.0 * DBL_EPSILON;
+        double ec = fabs(sp - 0.5 * xi[i] * d2) * xerr + 0.5 * xi[i] * serr +
+                    4.0 * DBL_EPSILON * (1.0 + xi[i] * sp);
         if (psi)
             psi[i] = u;
         if (dpsi)

@@ -26,7 +26,8 @@
 typedef struct {
     const bkp_fbeta *fb;
     double psi_inf;
-    double W1; /* W(1) = F'(psi_inf)/2 */
+    double W1;    /* W(1) = F'(psi_inf)/2               */
+    double noise; /* max rounding error of h (chebpanel) */
 } t2ctx;
 
 static void series_wv(const t2ctx *t, double r, double *W, double *V)
@@ -55,12 +56,16 @@ static void series_wv(const t2ctx *t, double r, double *W, double *V)
 
 static double h2(double y, void *ctx)
 {
-    const t2ctx *t = ctx;
+    t2ctx *t = ctx;
     double r = 1.0 - y / t->psi_inf;
     double W, V;
     series_wv(t, r, &W, &V);
     double a = sqrt(2.0 * t->W1), b = sqrt(2.0 * W);
-    return 2.0 * V / t->psi_inf / ((a + b) * a * b);
+    double h = 2.0 * V / t->psi_inf / ((a + b) * a * b);
+    /* sums of positive terms: a few ulp per operation, the coefficients'
+     * own relative error c_relerr */
+    t->noise = (16.0 * DBL_EPSILON + 2.0 * t->fb->c_relerr) * fabs(h);
+    return h;
 }
 
 static enum bk_status check_grid(const double *xi, size_t n, bk_error *err)
@@ -105,7 +110,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     double psi_inf = pinf.val;
     double alpha = 0.25 * psi_inf * psi_inf, sa = 0.5 * psi_inf;
     double delta = (3.0 - beta) / 8.0;
-    t2ctx t = {&fb, psi_inf, 0.0};
+    t2ctx t = {&fb, psi_inf, 0.0, 0.0};
     double W0, V0;
     series_wv(&t, 1.0, &t.W1, &V0);
     series_wv(&t, 0.0, &W0, &V0);
@@ -116,7 +121,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     double slope = dpsi0 / sa + k * 0.5 * psi_inf / sa;
     double xitol = 0.05 * tol / fmax(1.0, slope);
     bkp_energy E;
-    st = bkp_energy_build(&E, psi_inf, k, h2, &t, NULL, 0, xitol);
+    st = bkp_energy_build(&E, psi_inf, k, h2, &t, NULL, 0, xitol, &t.noise);
     if (st != BK_OK) {
         bkp_energy_free(&E);
         if (st == BK_ENOMEM)
@@ -132,8 +137,9 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     double rel_pinf = pinf.err / psi_inf;
     double max_ep = 0.0, max_ec = 0.0;
     for (size_t i = 0; i < n; i++) {
-        double y, sp, xerr;
-        bkp_energy_solve(&E, xi[i], &y, &sp, &xerr);
+        double y, sp, xerr, serr;
+        bkp_energy_solve(&E, xi[i], &y, &sp, &xerr, &serr);
+        serr += sp * sp * bkp_panels_ferr(&E.P, y); /* h's noise, bounded per panel */
         double ps = psi_inf - y;
         double c = (0.5 * ps - delta * xi[i] * sp) / sa;
         /* psi'' = F(psi) for the error estimate */
@@ -141,10 +147,11 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
         double d2 = 0.0;
         if (bkp_fbeta_eval(&fb, ps, &F, NULL, NULL) == BK_OK)
             d2 = F.val;
-        double dchi = fabs(0.5 * sp - delta * (sp + xi[i] * d2)) / sa;
-        double dx = E.P.err + xerr;
-        double ep = sp * dx + pinf.err + 4.0 * DBL_EPSILON * psi_inf;
-        double ec = dchi * dx + 2.0 * rel_pinf * fabs(c) +
+        /* (psi, psi') belong to xi + dxi: chi moves by (psi'/2 - delta xi psi'') dxi;
+         * the speed's own error enters as delta xi dpsi' */
+        double ep = sp * xerr + pinf.err + 4.0 * DBL_EPSILON * psi_inf;
+        double ec = (fabs(0.5 * sp - delta * xi[i] * d2) * xerr + delta * xi[i] * serr) / sa +
+                    2.0 * rel_pinf * fabs(c) +
                     4.0 * DBL_EPSILON * (1.0 + fabs(c) + delta * xi[i] * sp / sa);
         if (psi)
             psi[i] = ps;

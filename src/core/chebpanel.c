@@ -10,13 +10,21 @@ typedef struct {
     void *ctx;
     size_t evals;
     int bad;
+    double *noise;      /* f's report channel, or NULL     */
+    double nsum, nmax;  /* noise over the current panel    */
 } call_ctx;
 
 static double call(double x, void *p)
 {
     call_ctx *c = p;
     c->evals++;
+    if (c->noise)
+        *c->noise = 0.0;
     double v = c->f(x, c->ctx);
+    if (c->noise) {
+        c->nsum += *c->noise;
+        c->nmax = fmax(c->nmax, *c->noise);
+    }
     if (!isfinite(v)) {
         c->bad = 1;
         return 0.0;
@@ -46,9 +54,9 @@ void bkp_panels_free(bkp_panels *P)
 }
 
 enum bk_status bkp_panels_build(bkp_panels *P, bkp_panel_fn f, void *ctx, double a, double b,
-                                const double *brk, int nbrk, double abstol)
+                                const double *brk, int nbrk, double abstol, double *noise)
 {
-    call_ctx cc = {f, ctx, 0, 0};
+    call_ctx cc = {f, ctx, 0, 0, noise, 0.0, 0.0};
     P->n = 0;
     P->err = 0.0;
     P->evals = 0;
@@ -79,14 +87,20 @@ enum bk_status bkp_panels_build(bkp_panels *P, bkp_panel_fn f, void *ctx, double
             st = BK_ENOMEM;
             break;
         }
+        cc.nsum = cc.nmax = 0.0;
         double tail = fit(cs, &cc, lo, hi);
         if (cc.bad) {
             st = BK_ERANGE;
             break;
         }
-        double w = hi - lo;
-        /* the panel may use its share of abstol, and tiny panels a floor */
-        int accept = tail * (b - a) <= abstol || tail * w <= 1e-3 * abstol ||
+        /* rounding in the sum of the series itself */
+        double round = 4.0 * DBL_EPSILON * fabs(gsl_cheb_coeffs(cs)[0]);
+        double w = hi - lo, nz = cc.nmax + round;
+        double nmean = cc.nsum / (BKP_CHEB_ORDER + 1.0) + round;
+        double ie = tail / (BKP_CHEB_ORDER - 2.0);
+        /* the panel may use its share of abstol, tiny panels a floor, and a
+         * panel whose tail is noise cannot be improved by bisection */
+        int accept = ie * (b - a) <= abstol || ie * w <= 1e-3 * abstol || tail <= 8.0 * nz ||
                      w <= 64.0 * DBL_EPSILON * fmax(fabs(lo), fabs(hi));
         int room = P->n + top + 2 <= BKP_CHEB_MAXPAN;
         if (!accept && room) {
@@ -117,7 +131,11 @@ enum bk_status bkp_panels_build(bkp_panels *P, bkp_panel_fn f, void *ctx, double
         gsl_cheb_calc_integ(P->F[i], P->f[i]);
         P->x[i] = lo;
         P->x[i + 1] = hi;
-        P->err += tail * w + 4.0 * DBL_EPSILON * w * fabs(gsl_cheb_coeffs(P->f[i])[0]);
+        P->ftail[i] = tail;
+        P->fnoise[i] = nz;
+        /* independent rounding errors at the n+1 nodes average out in the
+         * integral: w <noise> / sqrt(n+1) */
+        P->err += w * (ie + nmean / sqrt(BKP_CHEB_ORDER + 1.0));
         P->n++;
     }
     if (cs)
@@ -161,4 +179,15 @@ double bkp_panels_integral(const bkp_panels *P, double x)
 {
     int i = bkp_panels_find(P, x);
     return P->cum[i] + gsl_cheb_eval(P->F[i], clamp(P, i, x));
+}
+
+double bkp_panels_ftail(const bkp_panels *P, double x)
+{
+    return P->ftail[bkp_panels_find(P, x)];
+}
+
+double bkp_panels_ferr(const bkp_panels *P, double x)
+{
+    int i = bkp_panels_find(P, x);
+    return P->ftail[i] + P->fnoise[i];
 }

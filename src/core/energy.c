@@ -5,11 +5,11 @@
 #include <math.h>
 
 enum bk_status bkp_energy_build(bkp_energy *E, double Y0, double k, bkp_panel_fn h, void *ctx,
-                                const double *brk, int nbrk, double xitol)
+                                const double *brk, int nbrk, double xitol, double *noise)
 {
     E->Y0 = Y0;
     E->k = k;
-    enum bk_status st = bkp_panels_build(&E->P, h, ctx, 0.0, Y0, brk, nbrk, xitol);
+    enum bk_status st = bkp_panels_build(&E->P, h, ctx, 0.0, Y0, brk, nbrk, xitol, noise);
     E->Itot = E->P.n > 0 ? E->P.cum[E->P.n] : 0.0;
     return st;
 }
@@ -34,13 +34,15 @@ static double xi_of_s(const bkp_energy *E, double s, double *dxi)
 }
 
 void bkp_energy_solve(const bkp_energy *E, double xi, double *y_out, double *speed,
-                      double *xi_err)
+                      double *xi_err, double *speed_err)
 {
     double lnY0 = log(E->Y0);
     *xi_err = 0.0;
+    *speed_err = 0.0;
     if (xi <= 0.0) {
         *y_out = E->Y0;
         *speed = 1.0 / (1.0 / (E->k * E->Y0) + bkp_panels_f(&E->P, E->Y0));
+        *speed_err = *speed * *speed * bkp_panels_ftail(&E->P, E->Y0);
         return;
     }
     /* far out, xi ~ (lnY0 - s)/k + Itot: start there; below ln DBL_MIN the
@@ -78,5 +80,8 @@ void bkp_energy_solve(const bkp_energy *E, double xi, double *y_out, double *spe
     double y = exp(s);
     *y_out = y;
     *speed = -y / d; /* d = dxi/ds = -y/psi' */
-    *xi_err = fabs(f) + 4.0 * DBL_EPSILON * (fabs(xi) + fabs(lnY0 / E->k));
+    /* psi' = y/(1/k + y h): an error dh in h moves it by psi'^2 dh */
+    *speed_err = *speed * *speed * bkp_panels_ftail(&E->P, y) + 4.0 * DBL_EPSILON * *speed;
+    /* the integral error accumulates from y to Y0: bounded by the total */
+    *xi_err = E->P.err + fabs(f) + 4.0 * DBL_EPSILON * (fabs(xi) + fabs(lnY0 / E->k));
 }

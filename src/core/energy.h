@@ -18,16 +18,20 @@ typedef struct bkp_energy {
     bkp_panels P;  /* h on [0, Y0]                                      */
 } bkp_energy;
 
-/* Build the panels of h to absolute tolerance xitol on xi. */
+/* Build the panels of h to absolute tolerance xitol on xi; noise as in
+ * bkp_panels_build (may be NULL). */
 enum bk_status bkp_energy_build(bkp_energy *E, double Y0, double k, bkp_panel_fn h, void *ctx,
-                                const double *brk, int nbrk, double xitol);
+                                const double *brk, int nbrk, double xitol, double *noise);
 void bkp_energy_free(bkp_energy *E);
 
 /* xi at distance y > 0 from the bulk value. */
 double bkp_energy_xi(const bkp_energy *E, double y);
 
-/* Inverse: y >= 0 with xi(y) = xi (y underflows to 0 far out), the speed
- * psi' there, and the error of the root in xi units in *xi_err. */
-void bkp_energy_solve(const bkp_energy *E, double xi, double *y, double *speed, double *xi_err);
+/* Inverse: y >= 0 with xi(y) = xi (y underflows to 0 far out) and the speed
+ * psi' there.  Errors: *xi_err, of xi(y) in xi units (quadrature up to y and
+ * root); *speed_err, of psi' from the fit error of h there (psi'^2 |dh|;
+ * the caller adds the rounding noise of its own h at that point). */
+void bkp_energy_solve(const bkp_energy *E, double xi, double *y, double *speed, double *xi_err,
+                      double *speed_err);
 
 #endif
