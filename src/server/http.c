@@ -1,0 +1,876 @@
+/* http.c — libmicrohttpd glue for buckled (http.h).
+ *
+ * Request phases (libmicrohttpd src/examples/demo.c style): the URI log
+ * callback allocates the per-request state (raw URI, start time) and counts
+ * the request in flight; the access handler answers on its first call (GET
+ * and HEAD carry no body: an announced body gets 413 at once); the
+ * completion callback writes the access-log line, records the metrics and
+ * frees the state.
+ *
+ * Order of checks per request: overload (503) before any work, then URI
+ * length (414), route (404), method (OPTIONS preflight 204, else 405 with
+ * Allow), body (413), then the resource.  API requests go through the same
+ * bk_api_prepare / bk_api_execute as the CLI, so bodies are byte-identical;
+ * the result cache is keyed by bk_request_key (the normalised query, which
+ * includes the format). */
+#include "http.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <netinet/in.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <microhttpd.h>
+
+#include "api.h"
+#include "buckle/buckle.h"
+#include "cache.h"
+#include "metrics.h"
+#include "sha256.h"
+
+/* The embedded dashboard (generated from dashboard.html at build time). */
+extern const unsigned char bks_dashboard_html[];
+extern const size_t bks_dashboard_html_len;
+
+#define CC_IMMUTABLE "public, max-age=31536000, immutable"
+#define CC_DOMAIN_ERROR "public, max-age=60"
+#define CC_NONE "no-store"
+#define CC_REVALIDATE "no-cache"
+#define ALLOW "GET, HEAD, OPTIONS"
+#define LOG_URI_MAX 1024
+
+#define CT_JSON "application/json"
+#define CT_PROBLEM "application/problem+json"
+
+typedef struct {
+    char *body;
+    size_t len;
+    char etag[BKS_ETAG_LEN];
+    const char *type, *cache_control;
+    struct MHD_Response *resp; /* prebuilt 200, shared by all requests */
+} static_res;
+
+enum route { R_UNKNOWN, R_API, R_DASHBOARD, R_HEALTHZ, R_METRICS, R_OPENAPI };
+
+struct bks_server {
+    struct MHD_Daemon *d;
+    bks_config cfg;
+    bks_cache *cache;
+    bks_metrics *metrics;
+    size_t max_uri;
+    long soft_connections;
+    int l_dashboard, l_healthz, l_metrics, l_openapi;
+    static_res dashboard, healthz, openapi;
+    unsigned port;
+};
+
+typedef struct {
+    double t0;
+    char uri[LOG_URI_MAX + 1]; /* truncated copy for the log */
+    size_t uri_len;            /* full length                 */
+    int status, label;
+    size_t bytes;
+    const char *cache; /* "hit", "miss", "collapsed" or "-" */
+    int answered, called;
+    char method[16];
+} req_state;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---- responses ---------------------------------------------------------- */
+
+static void add_common(struct MHD_Response *r)
+{
+    MHD_add_response_header(r, "Access-Control-Allow-Origin", "*");
+    MHD_add_response_header(r, "Access-Control-Expose-Headers",
+                            "ETag, Server-Timing, Cache-Status, Retry-After");
+    MHD_add_response_header(r, "Timing-Allow-Origin", "*");
+    MHD_add_response_header(r, "X-Content-Type-Options", "nosniff");
+}
+
+static enum MHD_Result queue(struct MHD_Connection *c, req_state *rs, int status,
+                             struct MHD_Response *r, size_t body_len, int destroy)
+{
+    if (r == NULL)
+        return MHD_NO; /* out of memory: libmicrohttpd closes the connection */
+    enum MHD_Result ret = MHD_queue_response(c, (unsigned)status, r);
+    if (destroy)
+        MHD_destroy_response(r);
+    rs->status = status;
+    rs->bytes = body_len;
+    rs->answered = 1;
+    return ret;
+}
+
+/* A bk_response (problem or result) sent as is; takes its body. */
+static enum MHD_Result send_bk(struct MHD_Connection *c, req_state *rs, bk_response *b,
+                               const char *cache_control, const char *extra_name,
+                               const char *extra_value)
+{
+    size_t len = b->body_len;
+    struct MHD_Response *r =
+        MHD_create_response_from_buffer(len, b->body ? b->body : (char *)"",
+                                        b->body ? MHD_RESPMEM_MUST_FREE : MHD_RESPMEM_PERSISTENT);
+    if (r == NULL) {
+        bk_response_clear(b);
+        return MHD_NO;
+    }
+    b->body = NULL;
+    MHD_add_response_header(r, "Content-Type", b->content_type);
+    MHD_add_response_header(r, "Cache-Control", cache_control);
+    if (extra_name)
+        MHD_add_response_header(r, extra_name, extra_value);
+    add_common(r);
+    int status = b->status;
+    bk_response_clear(b);
+    return queue(c, rs, status, r, len, 1);
+}
+
+static enum MHD_Result send_problem(struct MHD_Connection *c, req_state *rs, int status,
+                                    const char *slug, const char *title, const char *detail,
+                                    const char *extra_name, const char *extra_value)
+{
+    bk_response b;
+    memset(&b, 0, sizeof b);
+    bk_response_problem(&b, status, slug, title, NULL, detail);
+    return send_bk(c, rs, &b, CC_NONE, extra_name, extra_value);
+}
+
+/* Weak comparison (RFC 9110 13.1.2) of an If-None-Match list with etag. */
+static int etag_matches(const char *inm, const char *etag)
+{
+    if (inm == NULL)
+        return 0;
+    size_t elen = strlen(etag);
+    const char *p = inm;
+    while (*p) {
+        while (*p == ' ' || *p == '\t' || *p == ',')
+            p++;
+        if (*p == '*')
+            return 1;
+        if (p[0] == 'W' && p[1] == '/')
+            p += 2;
+        if (*p == '"') {
+            const char *q = strchr(p + 1, '"');
+            if (q == NULL)
+                return 0;
+            if ((size_t)(q + 1 - p) == elen && memcmp(p, etag, elen) == 0)
+                return 1;
+            p = q + 1;
+        } else {
+            while (*p && *p != ',')
+                p++;
+        }
+    }
+    return 0;
+}
+
+static enum MHD_Result send_304(struct MHD_Connection *c, req_state *rs, const char *etag,
+                                const char *cache_control, const char *cache_status)
+{
+    struct MHD_Response *r = MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
+    if (r == NULL)
+        return MHD_NO;
+    MHD_add_response_header(r, "ETag", etag);
+    MHD_add_response_header(r, "Cache-Control", cache_control);
+    if (cache_status)
+        MHD_add_response_header(r, "Cache-Status", cache_status);
+    add_common(r);
+    return queue(c, rs, 304, r, 0, 1);
+}
+
+/* ---- static resources --------------------------------------------------- */
+
+static int static_init(static_res *s, char *body, size_t len, const char *type,
+                       const char *cache_control)
+{
+    s->body = body;
+    s->len = len;
+    s->type = type;
+    s->cache_control = cache_control;
+    bks_etag(body, len, s->etag);
+    s->resp = MHD_create_response_from_buffer(len, body, MHD_RESPMEM_PERSISTENT);
+    if (s->resp == NULL)
+        return -1;
+    MHD_add_response_header(s->resp, "Content-Type", type);
+    MHD_add_response_header(s->resp, "Cache-Control", cache_control);
+    MHD_add_response_header(s->resp, "ETag", s->etag);
+    add_common(s->resp);
+    return 0;
+}
+
+static void static_free(static_res *s)
+{
+    if (s->resp)
+        MHD_destroy_response(s->resp);
+    free(s->body);
+    memset(s, 0, sizeof *s);
+}
+
+static char *read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (f == NULL)
+        return NULL;
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t k = fread(buf + n, 1, cap - n, f);
+        n += k;
+        if (n < cap)
+            break;
+        char *t = realloc(buf, 2 * cap);
+        if (t == NULL) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = t;
+        cap *= 2;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad) {
+        free(buf);
+        return NULL;
+    }
+    *len = n;
+    return buf;
+}
+
+static enum MHD_Result serve_static(struct MHD_Connection *c, req_state *rs, static_res *s)
+{
+    const char *inm = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "If-None-Match");
+    if (etag_matches(inm, s->etag))
+        return send_304(c, rs, s->etag, s->cache_control, NULL);
+    return queue(c, rs, 200, s->resp, s->len, 0);
+}
+
+static enum MHD_Result serve_metrics(bks_server *s, struct MHD_Connection *c, req_state *rs)
+{
+    bks_cache_stats cs;
+    bks_cache_stats_get(s->cache, &cs);
+    size_t len = 0;
+    char *text = bks_metrics_render(s->metrics, &cs, &len);
+    if (text == NULL)
+        return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
+                            "Retry-After", "1");
+    char etag[BKS_ETAG_LEN];
+    bks_etag(text, len, etag);
+    struct MHD_Response *r = MHD_create_response_from_buffer(len, text, MHD_RESPMEM_MUST_FREE);
+    if (r == NULL) {
+        free(text);
+        return MHD_NO;
+    }
+    MHD_add_response_header(r, "Content-Type", "text/plain; version=0.0.4; charset=utf-8");
+    MHD_add_response_header(r, "Cache-Control", CC_NONE);
+    MHD_add_response_header(r, "ETag", etag);
+    add_common(r);
+    return queue(c, rs, 200, r, len, 1);
+}
+
+/* ---- API ------------------------------------------------------------------ */
+
+typedef struct {
+    bk_query *q;
+    int bad, oom;
+    char word[128];
+} args_ctx;
+
+/* MHD's decoded GET arguments, in order, into the bk_query.  A key without
+ * '=' (value NULL) or an empty key is refused with the CLI's message for a
+ * word that is not key=value, so both give the same body. */
+static enum MHD_Result add_arg(void *cls, enum MHD_ValueKind kind, const char *key,
+                               const char *value)
+{
+    (void)kind;
+    args_ctx *a = cls;
+    if (a->bad || a->oom)
+        return MHD_NO;
+    if (value == NULL && key[0] == '\0')
+        return MHD_YES; /* an empty segment, as in "?&beta=2" */
+    if (value == NULL || key[0] == '\0') {
+        a->bad = 1;
+        snprintf(a->word, sizeof a->word, "%s%s%s", key, value ? "=" : "", value ? value : "");
+        return MHD_NO;
+    }
+    if (bk_query_add(a->q, key, value) != 0) {
+        a->oom = 1;
+        return MHD_NO;
+    }
+    return MHD_YES;
+}
+
+enum how { HOW_MISS, HOW_HIT, HOW_COLLAPSED };
+
+static void entry_unref_cb(void *cls)
+{
+    bks_entry_unref(cls);
+}
+
+static void response_free_cb(void *cls)
+{
+    MHD_destroy_response(cls);
+}
+
+/* The response for an entry; for HOW_HIT a copy of the body is made so the
+ * response can be prebuilt and outlive nothing (it is freed with the entry,
+ * and libmicrohttpd keeps it alive while a connection still sends it). */
+static struct MHD_Response *entry_response(const bks_result *res, bks_entry *e, enum how how,
+                                           enum bks_store st, double wait_s)
+{
+    struct MHD_Response *r;
+    if (how == HOW_HIT) {
+        r = MHD_create_response_from_buffer(res->body_len, (void *)res->body,
+                                            MHD_RESPMEM_MUST_COPY);
+    } else {
+        bks_entry_ref(e);
+        r = MHD_create_response_from_buffer_with_free_callback_cls(
+            res->body_len, (void *)res->body, entry_unref_cb, e);
+        if (r == NULL)
+            bks_entry_unref(e);
+    }
+    if (r == NULL)
+        return NULL;
+    MHD_add_response_header(r, "Content-Type", res->content_type);
+    if (res->status == 200) {
+        MHD_add_response_header(r, "ETag", res->etag);
+        MHD_add_response_header(r, "Cache-Control", CC_IMMUTABLE);
+    } else {
+        MHD_add_response_header(r, "Cache-Control",
+                                res->status == 422 ? CC_DOMAIN_ERROR : CC_NONE);
+    }
+    char timing[96];
+    switch (how) {
+    case HOW_HIT:
+        MHD_add_response_header(r, "Cache-Status", "buckled; hit");
+        MHD_add_response_header(r, "Server-Timing", "cache;desc=\"hit\", compute;dur=0");
+        break;
+    case HOW_COLLAPSED:
+        MHD_add_response_header(r, "Cache-Status", "buckled; fwd=miss; collapsed");
+        snprintf(timing, sizeof timing, "cache;desc=\"collapsed\";dur=%.3f, compute;dur=0",
+                 1e3 * wait_s);
+        MHD_add_response_header(r, "Server-Timing", timing);
+        break;
+    case HOW_MISS:
+        MHD_add_response_header(r, "Cache-Status",
+                                st == BKS_STORED      ? "buckled; fwd=miss; stored"
+                                : st == BKS_TOO_LARGE ? "buckled; fwd=miss; detail=too-large"
+                                                      : "buckled; fwd=miss");
+        snprintf(timing, sizeof timing, "compute;dur=%.3f", 1e3 * res->compute_seconds);
+        MHD_add_response_header(r, "Server-Timing", timing);
+        break;
+    }
+    add_common(r);
+    return r;
+}
+
+static enum MHD_Result reply_entry(struct MHD_Connection *c, req_state *rs, bks_entry *e,
+                                   enum how how, enum bks_store st, double wait_s)
+{
+    const bks_result *res = bks_entry_result(e);
+    rs->cache = how == HOW_HIT ? "hit" : how == HOW_COLLAPSED ? "collapsed" : "miss";
+    const char *inm = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "If-None-Match");
+    if (res->status == 200 && etag_matches(inm, res->etag))
+        return send_304(c, rs, res->etag, CC_IMMUTABLE,
+                        how == HOW_HIT ? "buckled; hit" : "buckled; fwd=miss");
+    if (how == HOW_HIT && res->aux)
+        return queue(c, rs, res->status, res->aux, res->body_len, 0);
+    return queue(c, rs, res->status, entry_response(res, e, how, st, wait_s), res->body_len, 1);
+}
+
+static enum MHD_Result serve_api(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                                 const char *endpoint)
+{
+    bk_response b;
+    memset(&b, 0, sizeof b);
+    args_ctx a = {bk_query_new(), 0, 0, ""};
+    if (a.q == NULL)
+        return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
+                            "Retry-After", "1");
+    MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, add_arg, &a);
+    enum MHD_Result ret;
+    bk_request *req = NULL;
+    if (a.oom) {
+        ret = send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
+                           "Retry-After", "1");
+    } else if (a.bad) {
+        char detail[200];
+        snprintf(detail, sizeof detail, "expected key=value, got \"%.80s\"", a.word);
+        ret = send_problem(c, rs, 400, "invalid-parameter", "Invalid parameter", detail, NULL,
+                           NULL);
+    } else if (bk_api_prepare(endpoint, a.q, &req, &b) != 0) {
+        ret = send_bk(c, rs, &b, CC_NONE, b.status == 503 ? "Retry-After" : NULL, "1");
+    } else {
+        const char *key = bk_request_key(req);
+        bks_entry *e = NULL;
+        bks_flight *f = NULL;
+        double t0 = now();
+        enum bks_lookup k = bks_cache_get(s->cache, key, &e, &f);
+        if (k == BKS_HIT || k == BKS_COLLAPSED) {
+            ret = reply_entry(c, rs, e, k == BKS_HIT ? HOW_HIT : HOW_COLLAPSED, BKS_NOT_STORED,
+                              now() - t0);
+        } else {
+            bk_api_execute(req, &b);
+            bks_metrics_solver(s->metrics, b.compute_seconds);
+            e = bks_entry_new(key, &b);
+            if (e == NULL) {
+                if (f)
+                    bks_cache_complete(s->cache, f, NULL, 0);
+                rs->cache = "miss";
+                ret = send_bk(c, rs, &b, CC_NONE, NULL, NULL);
+            } else {
+                const bks_result *res = bks_entry_result(e);
+                int cacheable = res->status == 200 || res->status == 422;
+                if (cacheable && s->cfg.cache_mb > 0) {
+                    struct MHD_Response *hit = entry_response(res, e, HOW_HIT, BKS_STORED, 0);
+                    if (hit)
+                        bks_entry_set_aux(e, hit, response_free_cb, res->body_len + 512);
+                }
+                enum bks_store st = bks_cache_complete(s->cache, f, e, cacheable);
+                ret = reply_entry(c, rs, e, HOW_MISS, st, 0);
+            }
+        }
+        bks_entry_unref(e);
+    }
+    bk_request_free(req);
+    bk_query_free(a.q);
+    return ret;
+}
+
+/* ---- routing -------------------------------------------------------------- */
+
+static int printable(const char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s <= 0x20 || (unsigned char)*s >= 0x7f)
+            return 0;
+    return 1;
+}
+
+/* A header value safe to echo: visible ASCII and spaces, not too long. */
+static int printable_header(const char *s)
+{
+    size_t n = 0;
+    for (; *s; s++, n++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s >= 0x7f || n > 200)
+            return 0;
+    return 1;
+}
+
+static enum route classify(bks_server *s, const char *url, int *label)
+{
+    (void)s;
+    if (strcmp(url, "/") == 0) {
+        *label = s->l_dashboard;
+        return R_DASHBOARD;
+    }
+    if (strcmp(url, "/healthz") == 0) {
+        *label = s->l_healthz;
+        return R_HEALTHZ;
+    }
+    if (strcmp(url, "/metrics") == 0) {
+        *label = s->l_metrics;
+        return R_METRICS;
+    }
+    if (strcmp(url, "/openapi.yaml") == 0) {
+        *label = s->l_openapi;
+        return R_OPENAPI;
+    }
+    if (url[0] == '/')
+        for (const char *const *e = bk_api_endpoints(); *e; e++)
+            if (strcmp(url + 1, *e) == 0) {
+                *label = bks_metrics_label(s->metrics, *e);
+                return R_API;
+            }
+    *label = bks_metrics_label(s->metrics, "other");
+    return R_UNKNOWN;
+}
+
+static int has_body(struct MHD_Connection *c)
+{
+    const char *cl = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Length");
+    if (cl && strspn(cl, "0 \t") != strlen(cl))
+        return 1;
+    return MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Transfer-Encoding") != NULL;
+}
+
+static enum MHD_Result not_found(struct MHD_Connection *c, req_state *rs, const char *url)
+{
+    if (url[0] == '/' && printable(url)) {
+        /* the CLI's body for `buckle NAME` */
+        bk_query *q = bk_query_new();
+        bk_request *req = NULL;
+        bk_response b;
+        memset(&b, 0, sizeof b);
+        if (q && bk_api_prepare(url + 1, q, &req, &b) != 0) {
+            bk_query_free(q);
+            return send_bk(c, rs, &b, CC_NONE, NULL, NULL);
+        }
+        bk_request_free(req);
+        bk_query_free(q);
+        bk_response_clear(&b);
+    }
+    return send_problem(c, rs, 404, "not-found", "Not found",
+                        "no such resource; see /openapi.yaml for the list", NULL, NULL);
+}
+
+static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs)
+{
+    struct MHD_Response *r = MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
+    if (r == NULL)
+        return MHD_NO;
+    const char *want =
+        MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Access-Control-Request-Headers");
+    char allow_headers[256];
+    snprintf(allow_headers, sizeof allow_headers, "%s",
+             want && printable_header(want) ? want : "If-None-Match");
+    MHD_add_response_header(r, "Allow", ALLOW);
+    MHD_add_response_header(r, "Access-Control-Allow-Methods", ALLOW);
+    MHD_add_response_header(r, "Access-Control-Allow-Headers", allow_headers);
+    MHD_add_response_header(r, "Access-Control-Max-Age", "86400");
+    MHD_add_response_header(r, "Cache-Control", CC_NONE);
+    add_common(r);
+    return queue(c, rs, 204, r, 0, 1);
+}
+
+static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *url,
+                               const char *method, const char *version, const char *upload_data,
+                               size_t *upload_data_size, void **req_cls)
+{
+    (void)version;
+    (void)upload_data;
+    bks_server *s = cls;
+    req_state *rs = *req_cls;
+    if (rs == NULL)
+        return MHD_NO; /* no memory for the state: close */
+    if (rs->answered) {
+        *upload_data_size = 0; /* discard a body sent anyway */
+        return MHD_YES;
+    }
+    /* Answer on the second call, when the request is complete: a response
+     * queued on the first call makes libmicrohttpd close the connection
+     * (it will not read past an unread body).  A request that announces a
+     * body is answered at once, so that body is never read. */
+    int body = has_body(c) || *upload_data_size != 0;
+    if (!rs->called && !body) {
+        rs->called = 1;
+        return MHD_YES;
+    }
+    snprintf(rs->method, sizeof rs->method, "%s", printable(method) ? method : "?");
+    enum route rt = classify(s, url, &rs->label);
+    if (bks_metrics_connections(s->metrics) > s->soft_connections)
+        return send_problem(c, rs, 503, "overloaded", "Service overloaded",
+                            "too many open connections; retry after the time in Retry-After",
+                            "Retry-After", "1");
+    if (rs->uri_len > s->max_uri) {
+        char detail[160];
+        snprintf(detail, sizeof detail,
+                 "the request target has %zu bytes; at most %zu are accepted", rs->uri_len,
+                 s->max_uri);
+        return send_problem(c, rs, 414, "uri-too-long", "URI too long", detail, NULL, NULL);
+    }
+    if (rt == R_UNKNOWN)
+        return not_found(c, rs, url);
+    if (strcmp(method, "OPTIONS") == 0)
+        return preflight(c, rs);
+    if (strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0) {
+        char detail[160];
+        snprintf(detail, sizeof detail, "%s answers GET, HEAD and OPTIONS only",
+                 rt == R_API || printable(url) ? url : "this resource");
+        return send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail,
+                            "Allow", ALLOW);
+    }
+    if (body) {
+        *upload_data_size = 0;
+        return send_problem(c, rs, 413, "payload-too-large", "Content too large",
+                            "GET and HEAD take no request body", NULL, NULL);
+    }
+    switch (rt) {
+    case R_API: return serve_api(s, c, rs, url + 1);
+    case R_DASHBOARD: return serve_static(c, rs, &s->dashboard);
+    case R_HEALTHZ: return serve_static(c, rs, &s->healthz);
+    case R_OPENAPI:
+        if (s->openapi.resp == NULL)
+            return send_problem(c, rs, 404, "not-found", "Not found",
+                                "openapi.yaml was not found when the daemon started", NULL,
+                                NULL);
+        return serve_static(c, rs, &s->openapi);
+    case R_METRICS: return serve_metrics(s, c, rs);
+    case R_UNKNOWN: break;
+    }
+    return not_found(c, rs, url);
+}
+
+/* ---- request state, log, metrics ------------------------------------------ */
+
+static void *uri_log(void *cls, const char *uri, struct MHD_Connection *c)
+{
+    (void)c;
+    bks_server *s = cls;
+    req_state *rs = malloc(sizeof *rs);
+    if (rs == NULL)
+        return NULL;
+    rs->t0 = now();
+    rs->uri_len = strlen(uri);
+    size_t n = rs->uri_len < LOG_URI_MAX ? rs->uri_len : LOG_URI_MAX;
+    memcpy(rs->uri, uri, n);
+    rs->uri[n] = '\0';
+    rs->status = 0;
+    rs->label = bks_metrics_label(s->metrics, "other");
+    rs->bytes = 0;
+    rs->cache = "-";
+    rs->answered = 0;
+    rs->called = 0;
+    snprintf(rs->method, sizeof rs->method, "-");
+    bks_metrics_request_begin(s->metrics);
+    return rs;
+}
+
+/* The access-log line: time, client, "METHOD target", status, body bytes,
+ * duration, cache outcome.  One write(2), so lines from different threads
+ * do not interleave. */
+static void access_log(struct MHD_Connection *c, const req_state *rs, double dt,
+                       enum MHD_RequestTerminationCode toe)
+{
+    char addr[INET6_ADDRSTRLEN] = "-";
+    const union MHD_ConnectionInfo *ci =
+        MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+    if (ci && ci->client_addr) {
+        const struct sockaddr *sa = ci->client_addr;
+        if (sa->sa_family == AF_INET)
+            inet_ntop(AF_INET, &((const struct sockaddr_in *)(const void *)sa)->sin_addr, addr,
+                      sizeof addr);
+        else if (sa->sa_family == AF_INET6)
+            inet_ntop(AF_INET6, &((const struct sockaddr_in6 *)(const void *)sa)->sin6_addr,
+                      addr, sizeof addr);
+    }
+    char target[4 * LOG_URI_MAX + 8];
+    size_t t = 0;
+    for (const unsigned char *p = (const unsigned char *)rs->uri; *p; p++) {
+        if (*p < 0x20 || *p >= 0x7f || *p == '"' || *p == '\\')
+            t += (size_t)snprintf(target + t, sizeof target - t, "\\x%02x", *p);
+        else
+            target[t++] = (char)*p;
+    }
+    target[t] = '\0';
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    struct tm tm;
+    gmtime_r(&ts.tv_sec, &tm);
+    char line[sizeof target + 256];
+    int n = snprintf(line, sizeof line,
+                     "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ %s \"%s %s%s\" %d %zu %.3fms %s%s\n",
+                     tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min,
+                     tm.tm_sec, ts.tv_nsec / 1000000, addr, rs->method, target,
+                     rs->uri_len > LOG_URI_MAX ? "..." : "", rs->status, rs->bytes, 1e3 * dt,
+                     rs->cache, toe == MHD_REQUEST_TERMINATED_COMPLETED_OK ? "" : " aborted");
+    if (n > 0) {
+        size_t len = (size_t)n < sizeof line ? (size_t)n : sizeof line - 1;
+        ssize_t w = write(STDERR_FILENO, line, len);
+        (void)w;
+    }
+}
+
+static void completed(void *cls, struct MHD_Connection *c, void **req_cls,
+                      enum MHD_RequestTerminationCode toe)
+{
+    bks_server *s = cls;
+    req_state *rs = *req_cls;
+    if (rs == NULL)
+        return;
+    *req_cls = NULL;
+    double dt = now() - rs->t0;
+    bks_metrics_request_end(s->metrics, rs->label, rs->status, dt);
+    if (s->cfg.access_log)
+        access_log(c, rs, dt, toe);
+    free(rs);
+}
+
+static void conn_notify(void *cls, struct MHD_Connection *c, void **socket_ctx,
+                        enum MHD_ConnectionNotificationCode code)
+{
+    (void)c;
+    (void)socket_ctx;
+    bks_server *s = cls;
+    bks_metrics_connection(s->metrics, code == MHD_CONNECTION_NOTIFY_STARTED ? 1 : -1);
+}
+
+/* ---- lifecycle ------------------------------------------------------------ */
+
+static int make_static(bks_server *s, char *err, size_t errlen)
+{
+    size_t len = bks_dashboard_html_len;
+    char *page = NULL;
+    if (s->cfg.dashboard[0]) {
+        page = read_file(s->cfg.dashboard, &len);
+        if (page == NULL) {
+            snprintf(err, errlen, "cannot read the dashboard %s: %s", s->cfg.dashboard,
+                     strerror(errno));
+            return -1;
+        }
+    } else if ((page = malloc(len + 1)) != NULL) {
+        memcpy(page, bks_dashboard_html, len);
+    }
+    char *health = malloc(128);
+    if (page == NULL || health == NULL) {
+        free(page);
+        free(health);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    snprintf(health, 128, "{\"status\":\"ok\",\"version\":\"%s\"}\n", BK_VERSION);
+    if (static_init(&s->dashboard, page, len, "text/html; charset=utf-8", CC_REVALIDATE) ||
+        static_init(&s->healthz, health, strlen(health), CT_JSON, CC_NONE)) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    size_t ylen;
+    char *yaml = read_file(s->cfg.openapi, &ylen);
+    if (yaml == NULL) {
+        fprintf(stderr, "buckled: warning: cannot read %s (%s); /openapi.yaml will be 404\n",
+                s->cfg.openapi, strerror(errno));
+        return 0;
+    }
+    if (static_init(&s->openapi, yaml, ylen, "application/yaml", CC_REVALIDATE)) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    return 0;
+}
+
+bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
+{
+    bks_server *s = calloc(1, sizeof *s);
+    if (s == NULL) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    s->cfg = *cfg;
+    s->max_uri = bks_config_max_uri(cfg);
+    s->soft_connections = cfg->max_connections - (cfg->max_connections + 7) / 8;
+    if (s->soft_connections < 1)
+        s->soft_connections = 1;
+    /* metric labels: the API endpoints, then the daemon's own resources */
+    const char *const *eps = bk_api_endpoints();
+    size_t n = 0;
+    while (eps[n])
+        n++;
+    const char **labels = calloc(n + 5, sizeof *labels);
+    if (labels == NULL) {
+        free(s);
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    for (size_t i = 0; i < n; i++)
+        labels[i] = eps[i];
+    labels[n] = "dashboard";
+    labels[n + 1] = "healthz";
+    labels[n + 2] = "metrics";
+    labels[n + 3] = "openapi.yaml";
+    s->metrics = bks_metrics_new(labels);
+    free(labels);
+    s->cache = bks_cache_new((size_t)(cfg->cache_mb * 1048576.0));
+    if (s->metrics == NULL || s->cache == NULL) {
+        snprintf(err, errlen, "out of memory");
+        bks_server_stop(s);
+        return NULL;
+    }
+    s->l_dashboard = bks_metrics_label(s->metrics, "dashboard");
+    s->l_healthz = bks_metrics_label(s->metrics, "healthz");
+    s->l_metrics = bks_metrics_label(s->metrics, "metrics");
+    s->l_openapi = bks_metrics_label(s->metrics, "openapi.yaml");
+    if (make_static(s, err, errlen) != 0) {
+        bks_server_stop(s);
+        return NULL;
+    }
+
+    struct sockaddr_storage ss;
+    memset(&ss, 0, sizeof ss);
+    unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO | MHD_USE_ITC |
+                     MHD_USE_ERROR_LOG;
+    struct sockaddr_in *v4 = (struct sockaddr_in *)&ss;
+    struct sockaddr_in6 *v6 = (struct sockaddr_in6 *)&ss;
+    if (inet_pton(AF_INET, cfg->bind, &v4->sin_addr) == 1) {
+        v4->sin_family = AF_INET;
+        v4->sin_port = htons((uint16_t)cfg->port);
+    } else if (inet_pton(AF_INET6, cfg->bind, &v6->sin6_addr) == 1) {
+        v6->sin6_family = AF_INET6;
+        v6->sin6_port = htons((uint16_t)cfg->port);
+        flags |= MHD_USE_IPv6;
+    } else {
+        snprintf(err, errlen, "--bind %s is not a numeric IPv4 or IPv6 address", cfg->bind);
+        bks_server_stop(s);
+        return NULL;
+    }
+    s->d = MHD_start_daemon(
+        flags, (uint16_t)cfg->port, NULL, NULL, handler, s,
+        MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
+        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads,
+        MHD_OPTION_CONNECTION_LIMIT, (unsigned)cfg->max_connections,
+        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout,
+        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)cfg->conn_memory_kb * 1024,
+        MHD_OPTION_LISTEN_BACKLOG_SIZE, (unsigned)1024,
+        MHD_OPTION_URI_LOG_CALLBACK, uri_log, s,
+        MHD_OPTION_NOTIFY_COMPLETED, completed, s,
+        MHD_OPTION_NOTIFY_CONNECTION, conn_notify, s,
+        MHD_OPTION_END);
+    if (s->d == NULL) {
+        snprintf(err, errlen, "cannot listen on %s port %ld: %s", cfg->bind, cfg->port,
+                 errno ? strerror(errno) : "libmicrohttpd refused the options");
+        bks_server_stop(s);
+        return NULL;
+    }
+    const union MHD_DaemonInfo *di = MHD_get_daemon_info(s->d, MHD_DAEMON_INFO_BIND_PORT);
+    s->port = di ? di->port : (unsigned)cfg->port;
+    return s;
+}
+
+unsigned bks_server_port(const bks_server *s)
+{
+    return s->port;
+}
+
+void bks_server_quiesce(bks_server *s)
+{
+    MHD_socket fd = MHD_quiesce_daemon(s->d);
+    if (fd != MHD_INVALID_SOCKET)
+        close(fd);
+}
+
+int bks_server_drain(bks_server *s, double timeout)
+{
+    double end = now() + timeout;
+    while (bks_metrics_in_flight(s->metrics) > 0) {
+        if (now() > end)
+            return -1;
+        struct timespec ts = {0, 5000000};
+        nanosleep(&ts, NULL);
+    }
+    return 0;
+}
+
+void bks_server_stop(bks_server *s)
+{
+    if (s == NULL)
+        return;
+    if (s->d)
+        MHD_stop_daemon(s->d);
+    static_free(&s->dashboard);
+    static_free(&s->healthz);
+    static_free(&s->openapi);
+    bks_cache_free(s->cache);
+    bks_metrics_free(s->metrics);
+    free(s);
+}

@@ -1,0 +1,64 @@
+/* buckled — the HTTP/JSON daemon of buckle.
+ *
+ *   buckled [--bind ADDR] [--port N] [--threads N] [--cache-mb MB] ...
+ *
+ * serves GET /ENDPOINT?key=value with the body `buckle ENDPOINT key=value`
+ * prints (src/api), plus /, /healthz, /metrics and /openapi.yaml (http.h).
+ * Prints "buckled listening on ADDR:PORT" on stdout once it accepts.
+ * SIGTERM or SIGINT: stop accepting, let in-flight requests finish (at most
+ * --shutdown-timeout seconds), exit 0.  Exit 1 if it cannot start, 2 on a
+ * bad option. */
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <jansson.h>
+
+#include "config.h"
+#include "http.h"
+
+int main(int argc, char **argv)
+{
+    bks_config cfg;
+    int r = bks_config_load(&cfg, argc, argv);
+    if (r != 0)
+        return r > 0 ? 0 : 2;
+
+    /* Before any thread exists: jansson's hash seed (doc/threadsafety.rst;
+     * fixed, as in the CLI, so bodies are identical), GSL's default handler
+     * aborts the process (every status is checked instead), and the signals
+     * are blocked so that only sigwait below receives them. */
+    json_object_seed(1);
+    gsl_set_error_handler_off();
+    signal(SIGPIPE, SIG_IGN);
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGINT);
+    pthread_sigmask(SIG_BLOCK, &set, NULL);
+
+    char err[256] = "";
+    bks_server *s = bks_server_start(&cfg, err, sizeof err);
+    if (s == NULL) {
+        fprintf(stderr, "buckled: %s\n", err);
+        return 1;
+    }
+    int v6 = strchr(cfg.bind, ':') != NULL;
+    printf("buckled listening on %s%s%s:%u\n", v6 ? "[" : "", cfg.bind, v6 ? "]" : "",
+           bks_server_port(s));
+    fflush(stdout);
+
+    int sig = 0;
+    sigwait(&set, &sig);
+    fprintf(stderr, "buckled: %s: stopping (in-flight requests finish first)\n",
+            sig == SIGINT ? "SIGINT" : "SIGTERM");
+    bks_server_quiesce(s);
+    int drained = bks_server_drain(s, (double)cfg.shutdown_timeout);
+    if (drained != 0)
+        fprintf(stderr, "buckled: requests still running after %ld s; closing them\n",
+                cfg.shutdown_timeout);
+    bks_server_stop(s);
+    fprintf(stderr, "buckled: stopped\n");
+    return 0;
+}
