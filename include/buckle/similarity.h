@@ -40,9 +40,14 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
  * iterates decrease monotonically to it.
  * Statuses: BK_EINVAL (NaN beta, bad tol); BK_EDOM for beta <= 1 (type I:
  * no finite amplitude, needs an upper cutoff — use the type I profile) and
- * beta >= 3 (ground state); BK_ETOL if the error estimate exceeds tol. */
+ * beta >= 3 (ground state); BK_ETOL if the error estimate exceeds tol (the
+ * value and its estimate are still stored: the best double precision gives). */
 enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha,
                                    bk_error *err);
+
+/* The same, also counting the evaluations of the F_beta series (may be NULL). */
+enum bk_status bk_similarity_alpha_ex(double beta, double tol, bk_value *alpha, size_t *evals,
+                                      bk_error *err);
 
 /* Regime of a roughness exponent beta (DESIGN 1.3, Fig. critical-alphas). */
 enum bk_regime {

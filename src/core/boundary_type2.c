@@ -105,7 +105,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     if ((st = bkp_fbeta_init(&fb, beta, BKP_FBETA_K_ROOT, err)) != BK_OK)
         return st;
     bk_value pinf;
-    if ((st = bkp_fbeta_root(&fb, &pinf, err)) != BK_OK)
+    if ((st = bkp_fbeta_root(&fb, &pinf, NULL, err)) != BK_OK)
         return st;
     double psi_inf = pinf.val;
     double alpha = 0.25 * psi_inf * psi_inf, sa = 0.5 * psi_inf;

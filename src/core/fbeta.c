@@ -123,8 +123,9 @@ static void root_fdf(double psi, void *params, double *f, double *df)
     *df = dF.val;
 }
 
-enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *err)
+enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, int *evals, bk_error *err)
 {
+    int nev = 0;
     /* F is increasing and convex on psi >= 0 (all c_k > 0 for k >= 1) with
      * F(0) = c_0 < 0.  Newton's method started anywhere right of the root
      * decreases monotonically to it.  The tangent at 0 gives such a start,
@@ -135,6 +136,7 @@ enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *
         psi0 = fmin(psi0, sqrt(2.0 * log(-fb->c[0])) + 1.0);
     bk_value F;
     for (;;) {
+        nev++;
         if (bkp_fbeta_eval(fb, psi0, &F, NULL, NULL) != BK_OK || psi0 > 9.0)
             return bk_error_set(err, BK_ERANGE, "beta",
                                 "the root of F_beta lies beyond psi = 9 at beta = %.16g; "
@@ -166,6 +168,9 @@ enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *
         status = gsl_root_test_delta(x, x0, 0.0, 2.0 * DBL_EPSILON);
     }
     gsl_root_fdfsolver_free(s);
+    nev += iter + 1; /* one fdf per Newton step, and the final check */
+    if (evals)
+        *evals = nev;
     if (status != GSL_SUCCESS || !isfinite(x))
         return bk_error_set(err, BK_EMAXITER, "beta",
                             "Newton's method for alpha_beta did not converge at beta = %.16g",

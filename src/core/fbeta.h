@@ -28,7 +28,7 @@ enum bk_status bkp_fbeta_eval(const bkp_fbeta *fb, double psi, bk_value *F, bk_v
                               bk_value *H);
 
 /* Root psi_inf = 2 sqrt(alpha_beta) of F (Newton, monotone from the right),
- * with its absolute error. */
-enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, bk_error *err);
+ * with its absolute error; *evals (may be NULL) counts series evaluations. */
+enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, int *evals, bk_error *err);
 
 #endif

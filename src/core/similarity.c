@@ -46,7 +46,8 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
     return BK_OK;
 }
 
-enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_error *err)
+enum bk_status bk_similarity_alpha_ex(double beta, double tol, bk_value *alpha, size_t *evals,
+                                      bk_error *err)
 {
     enum bk_status st;
     if ((st = bkp_check_tol(tol, err)) != BK_OK)
@@ -68,18 +69,26 @@ enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_
     if ((st = bkp_fbeta_init(&fb, beta, BKP_FBETA_K_ROOT, err)) != BK_OK)
         return st;
     bk_value psi;
-    if ((st = bkp_fbeta_root(&fb, &psi, err)) != BK_OK)
+    int psi_evals = 0;
+    if ((st = bkp_fbeta_root(&fb, &psi, &psi_evals, err)) != BK_OK)
         return st;
     double a = 0.25 * psi.val * psi.val;
     double e = 0.5 * psi.val * psi.err + DBL_EPSILON * a;
+    alpha->val = a;
+    alpha->err = e;
+    if (evals)
+        *evals = (size_t)psi_evals;
     if (e > tol * a)
         return bk_error_set(err, BK_ETOL, "tol",
                             "alpha_beta at beta = %.16g is known to a relative %.3g only; "
                             "ask tol >= %.3g",
                             beta, e / a, e / a);
-    alpha->val = a;
-    alpha->err = e;
     return BK_OK;
+}
+
+enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha, bk_error *err)
+{
+    return bk_similarity_alpha_ex(beta, tol, alpha, NULL, err);
 }
 
 const char *bk_regime_name(enum bk_regime regime)
