@@ -2,10 +2,12 @@
 set(BK_PEER_DIR "${PROJECT_SOURCE_DIR}/../shared/peer" CACHE PATH "SciPy baseline folder")
 function(bk_add_bench name src)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE buckle::buckle ${ARGN})
   target_compile_definitions(${name} PRIVATE BK_REF_DIR="${BK_REF_DIR}"
                                              BK_PEER_DIR="${BK_PEER_DIR}")
 endfunction()
 
 bk_add_bench(bench_core bench_core.c)
+bk_add_bench(bench_accuracy bench_accuracy.c)
+target_compile_definitions(bench_accuracy PRIVATE BK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

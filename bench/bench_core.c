@@ -16,105 +16,7 @@
 
 #include "bk_test.h"
 #include "buckle/buckle.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmpd(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmpd);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-/* Median over `batches` of the time of one call, each batch `reps` calls. */
-#define MEDIAN_TIME(batches, reps, stmt)                                                        \
-    ({                                                                                          \
-        double ts_[batches];                                                                    \
-        for (int b_ = 0; b_ < (batches); b_++) {                                                \
-            double t0_ = now();                                                                 \
-            for (int r_ = 0; r_ < (reps); r_++) {                                               \
-                stmt;                                                                           \
-            }                                                                                   \
-            ts_[b_] = (now() - t0_) / (reps);                                                   \
-        }                                                                                       \
-        median(ts_, (batches));                                                                 \
-    })
-
-static const char *peer_dir;
-static int use_peer = 1;
-
-/* Runs the baseline; returns its stdout (malloc'd) or NULL. */
-static char *run_peer(const char *args)
-{
-    if (!use_peer)
-        return NULL;
-    char cmd[1024];
-    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/peer_scipy.py %s 2>/dev/null", peer_dir,
-             args);
-    FILE *p = popen(cmd, "r");
-    if (p == NULL)
-        return NULL;
-    size_t cap = 1 << 16, len = 0;
-    char *out = malloc(cap);
-    size_t k;
-    while (out && (k = fread(out + len, 1, cap - len - 1, p)) > 0) {
-        len += k;
-        if (len + 1 == cap)
-            out = realloc(out, cap *= 2);
-    }
-    int rc = pclose(p);
-    if (out == NULL || len == 0 || rc == -1) {
-        free(out);
-        return NULL;
-    }
-    out[len] = '\0';
-    return out;
-}
-
-/* value after "key" at a line start (or after "# "). */
-static int peer_value(const char *out, const char *key, double *v)
-{
-    const char *p = out;
-    size_t kl = strlen(key);
-    while (p && *p) {
-        const char *line = p;
-        if (line[0] == '#' && line[1] == ' ')
-            line += 2;
-        if (strncmp(line, key, kl) == 0 && line[kl] == ' ') {
-            *v = strtod(line + kl + 1, NULL);
-            return 0;
-        }
-        p = strchr(p, '\n');
-        if (p)
-            p++;
-    }
-    return -1;
-}
-
-/* "# at xi=X: psi=... chi=C" */
-static int peer_chi_at(const char *out, double xi, double *chi)
-{
-    char pat[64];
-    snprintf(pat, sizeof pat, "# at xi=%g:", xi);
-    const char *p = strstr(out, pat);
-    if (!p)
-        return -1;
-    p = strstr(p, "chi=");
-    if (!p)
-        return -1;
-    *chi = strtod(p + 4, NULL);
-    return 0;
-}
+#include "peer.h"
 
 static double ref_alpha(const bkt_table *t, double beta)
 {
@@ -146,16 +48,16 @@ static void bench_alpha(void)
            "rel.err", "ratio");
     for (size_t i = 0; i < sizeof betas / sizeof betas[0]; i++) {
         bk_value a;
-        double tm = MEDIAN_TIME(31, 200, (void)bk_similarity_alpha(betas[i], 1e-13, &a, NULL));
+        double tm = BKB_MEDIAN_TIME(31, 200, (void)bk_similarity_alpha(betas[i], 1e-13, &a, NULL));
         double ref = ref_alpha(&t, betas[i]);
         double e = fabs(a.val - ref) / ref;
         char args[128];
         snprintf(args, sizeof args, "alpha %.17g --repeat 5", betas[i]);
-        char *out = run_peer(args);
+        char *out = bkb_run_peer(args);
         double pa = NAN, pt = NAN;
         if (out) {
-            peer_value(out, "alpha", &pa);
-            peer_value(out, "time_per_eval_s", &pt);
+            bkb_peer_value(out, "alpha", &pa);
+            bkb_peer_value(out, "time_per_eval_s", &pt);
             free(out);
         }
         printf("%-6g %12.3f %10.2g | %12.1f %10.2g | %8.0f\n", betas[i], tm * 1e6, e, pt * 1e6,
@@ -178,7 +80,7 @@ static void bench_profiles(void)
     for (size_t i = 0; i < sizeof b2 / sizeof b2[0]; i++) {
         for (int k = 0; k < 201; k++)
             xi[k] = 8.0 * k / 200.0;
-        double tm = MEDIAN_TIME(21, 5,
+        double tm = BKB_MEDIAN_TIME(21, 5,
                                 (void)bk_boundary_type2(b2[i], xi, 201, 1e-10, psi, NULL, chi,
                                                         NULL, NULL));
         double c3[3], err = 0.0;
@@ -187,14 +89,14 @@ static void bench_profiles(void)
             err = fmax(err, fabs(c3[k] - ref_chi(&t2, 1, &b2[i], at[k], 4)));
         char args[128];
         snprintf(args, sizeof args, "profile2 %.17g --xi-max 8 --n 201 --at 0.5,1,2", b2[i]);
-        char *out = run_peer(args);
+        char *out = bkb_run_peer(args);
         double pt = NAN, perr = NAN;
         if (out) {
-            peer_value(out, "wall_time_s", &pt);
+            bkb_peer_value(out, "wall_time_s", &pt);
             perr = 0.0;
             for (int k = 0; k < 3; k++) {
                 double c;
-                if (peer_chi_at(out, at[k], &c) == 0)
+                if (bkb_peer_chi_at(out, at[k], &c) == 0)
                     perr = fmax(perr, fabs(c - ref_chi(&t2, 1, &b2[i], at[k], 4)));
             }
             free(out);
@@ -208,7 +110,7 @@ static void bench_profiles(void)
     for (size_t i = 0; i < sizeof c1 / sizeof c1[0]; i++) {
         for (int k = 0; k < 201; k++)
             xi[k] = 12.0 * k / 200.0;
-        double tm = MEDIAN_TIME(21, 5,
+        double tm = BKB_MEDIAN_TIME(21, 5,
                                 (void)bk_boundary_type1(c1[i][0], c1[i][1], xi, 201, 1e-10, psi,
                                                         NULL, chi, NULL, NULL));
         double c3[3], err = 0.0;
@@ -218,14 +120,14 @@ static void bench_profiles(void)
         char args[128];
         snprintf(args, sizeof args, "profile1 %.17g %.17g --xi-max 12 --n 201 --at 0.5,1,2",
                  c1[i][0], c1[i][1]);
-        char *out = run_peer(args);
+        char *out = bkb_run_peer(args);
         double pt = NAN, perr = NAN;
         if (out) {
-            peer_value(out, "wall_time_s", &pt);
+            bkb_peer_value(out, "wall_time_s", &pt);
             perr = 0.0;
             for (int k = 0; k < 3; k++) {
                 double c;
-                if (peer_chi_at(out, at[k], &c) == 0)
+                if (bkb_peer_chi_at(out, at[k], &c) == 0)
                     perr = fmax(perr, fabs(c - ref_chi(&t1, 2, c1[i], at[k], 5)));
             }
             free(out);
@@ -242,15 +144,15 @@ static void bench_profiles(void)
 int main(int argc, char **argv)
 {
     bk_library_init();
-    peer_dir = BK_PEER_DIR;
+    bkb_peer_dir = BK_PEER_DIR;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--no-peer") == 0)
-            use_peer = 0;
+            bkb_use_peer = 0;
         else
-            peer_dir = argv[i];
+            bkb_peer_dir = argv[i];
     }
     printf("bench_core: medians of repeated runs; baseline %s\n",
-           use_peer ? peer_dir : "(skipped)");
+           bkb_use_peer ? bkb_peer_dir : "(skipped)");
     bench_alpha();
     bench_profiles();
     return 0;

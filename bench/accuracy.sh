@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Regenerates bench/results/accuracy.csv, docs/accuracy.png and the tables in
+# docs/ACCURACY.md (between the <!-- BEGIN ... --> / <!-- END ... --> marks):
+#   bench/accuracy.sh [--no-peer]
+# Builds first (build/), needs gnuplot (deploy/install-deps.sh installs it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./deploy/build.sh build >/dev/null
+mkdir -p bench/results docs
+build/bench/bench_accuracy "$@" --out bench/results
+gnuplot bench/accuracy.gp
+/usr/bin/python3 - <<'PY'
+import re
+md = open('docs/ACCURACY.md').read()
+for name, path in (('TABLE', 'bench/results/accuracy_table.md'),
+                   ('PEER', 'bench/results/peer_matched.md')):
+    body = open(path).read()
+    md = re.sub(r'(<!-- BEGIN %s -->\n).*?(<!-- END %s -->)' % (name, name),
+                lambda m: m.group(1) + body + m.group(2), md, flags=re.S)
+open('docs/ACCURACY.md', 'w').write(md)
+PY
+echo "wrote bench/results/accuracy.csv, docs/accuracy.png, docs/ACCURACY.md"

@@ -1,0 +1,229 @@
+/* bench_accuracy — what accuracy costs in time (issue 5).
+ *
+ *   bench_accuracy [--no-peer] [--out DIR]
+ *
+ * For every solver case of tests/common/accuracy_cases.h and tol = 1e-2 ...
+ * 1e-14 (one per decade): the true error against the mpmath tables, the
+ * solver's own error estimate, the median wall time of what a user runs
+ * (alpha_beta at one beta; a 201-point profile), the function evaluations
+ * and the status.  Writes DIR/accuracy.csv (default bench/results), the
+ * Markdown tables DIR/accuracy_table.md and DIR/peer_matched.md (the SciPy
+ * baseline at matched accuracy: the least time to reach 1e-6 and 1e-10).
+ * Not a test: times vary with load; quote one run's medians and ratios. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "accuracy_cases.h"
+#include "peer.h"
+
+/* median over 15 batches, each batch at least ~2 ms of calls */
+static double median_time(const bka_case *c, double tol)
+{
+    double t0 = bkb_now();
+    c->timed_work(c, tol);
+    double one = bkb_now() - t0;
+    int reps = one >= 2e-3 ? 1 : (int)(2e-3 / fmax(one, 1e-8)) + 1;
+    double ts[15];
+    for (int b = 0; b < 15; b++) {
+        t0 = bkb_now();
+        for (int r = 0; r < reps; r++)
+            c->timed_work(c, tol);
+        ts[b] = (bkb_now() - t0) / reps;
+    }
+    return bkb_median(ts, 15);
+}
+
+typedef struct {
+    double tol, err, t;
+} point;
+
+/* least time among the points whose error reaches target; -1: cannot */
+static double time_to_reach(const point *p, int n, double target)
+{
+    double best = -1.0;
+    for (int i = 0; i < n; i++)
+        if (p[i].err <= target && (best < 0 || p[i].t < best))
+            best = p[i].t;
+    return best;
+}
+
+static void fmt_time(char *buf, size_t len, double t)
+{
+    if (t < 0)
+        snprintf(buf, len, "cannot");
+    else if (t < 1e-3)
+        snprintf(buf, len, "%.3g us", t * 1e6);
+    else
+        snprintf(buf, len, "%.3g ms", t * 1e3);
+}
+
+/* the baseline at several of its tolerances: true error and compute time */
+static int peer_sweep(const char *kind, double beta, double ainf, point *out)
+{
+    static const double tols[] = {1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
+    int n = 0;
+    for (size_t i = 0; i < sizeof tols / sizeof tols[0]; i++) {
+        char args[256];
+        if (strcmp(kind, "alpha") == 0)
+            snprintf(args, sizeof args, "alpha %.17g --tol %g --repeat 3", beta, tols[i]);
+        else if (strcmp(kind, "type II") == 0)
+            snprintf(args, sizeof args,
+                     "profile2 %.17g --xi-max 8 --n 201 --at 0.5,1,2 --bvp-tol %g --tol %g", beta,
+                     tols[i], fmax(tols[i] * 1e-2, 1e-14));
+        else
+            snprintf(args, sizeof args,
+                     "profile1 %.17g %.17g --xi-max 12 --n 201 --at 0.5,1,2 --bvp-tol %g", beta,
+                     ainf, tols[i]);
+        char *o = bkb_run_peer(args);
+        if (o == NULL)
+            continue;
+        double t = NAN, err = 0.0;
+        if (strcmp(kind, "alpha") == 0) {
+            double a = NAN;
+            bkb_peer_value(o, "alpha", &a);
+            bkb_peer_value(o, "time_per_eval_s", &t);
+            double ref = NAN;
+            for (int r = 0; r < bka_alpha.nrow; r++)
+                if (BKT_AT(bka_alpha, r, 0) == beta)
+                    ref = BKT_AT(bka_alpha, r, 1);
+            err = fabs(a - ref) / ref;
+        } else {
+            bkb_peer_value(o, "wall_time_s", &t);
+            const bkt_table *tb = strcmp(kind, "type I") == 0 ? &bka_p1 : &bka_p2;
+            int nkey = strcmp(kind, "type I") == 0 ? 2 : 1;
+            double key[2] = {beta, ainf};
+            static const double at[] = {0.5, 1.0, 2.0};
+            for (int k = 0; k < 3; k++) {
+                double chi, ref = NAN;
+                for (int r = 0; r < tb->nrow; r++) {
+                    int ok = BKT_AT(*tb, r, nkey) == at[k];
+                    for (int j = 0; j < nkey; j++)
+                        ok &= BKT_AT(*tb, r, j) == key[j];
+                    if (ok)
+                        ref = BKT_AT(*tb, r, nkey + 3);
+                }
+                if (bkb_peer_chi_at(o, at[k], &chi) == 0)
+                    err = fmax(err, fabs(chi - ref));
+                else
+                    err = INFINITY;
+            }
+        }
+        free(o);
+        if (isfinite(t) && !isnan(err)) {
+            out[n].tol = tols[i];
+            out[n].err = err;
+            out[n].t = t;
+            n++;
+        }
+    }
+    return n;
+}
+
+int main(int argc, char **argv)
+{
+    const char *outdir = BK_SOURCE_DIR "/bench/results";
+    bkb_peer_dir = BK_PEER_DIR;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--no-peer") == 0)
+            bkb_use_peer = 0;
+        else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
+            outdir = argv[++i];
+    }
+    bk_library_init();
+    bka_load();
+    char path[1024];
+    snprintf(path, sizeof path, "%s/accuracy.csv", outdir);
+    FILE *csv = fopen(path, "w");
+    snprintf(path, sizeof path, "%s/accuracy_table.md", outdir);
+    FILE *md = fopen(path, "w");
+    if (csv == NULL || md == NULL) {
+        fprintf(stderr, "bench_accuracy: cannot write into %s\n", outdir);
+        return 1;
+    }
+    fprintf(csv, "solver,case,tol,true_error,error_estimate,time_s,evals,status\n");
+    fprintf(md, "| solver | case | tol | true error | estimate | median time | evals | status |\n"
+                "|---|---|---|---|---|---|---|---|\n");
+    static point ours[BKA_NCASES][13];
+    for (size_t c = 0; c < BKA_NCASES; c++) {
+        const bka_case *k = &bka_cases[c];
+        for (int d = 2; d <= 14; d++) {
+            double tol = pow(10.0, -d);
+            bka_result r;
+            k->run(k, tol, &r);
+            double t = median_time(k, tol);
+            const char *st = r.status == BK_OK ? "ok" : r.status == BK_ETOL ? "etol" : "error";
+            fprintf(csv, "%s,%s,%g,%.3e,%.3e,%.4e,%zu,%s\n", k->solver, k->name, tol, r.true_err,
+                    r.est, t, r.evals, st);
+            char ts[32];
+            fmt_time(ts, sizeof ts, t);
+            fprintf(md, "| %s | %s | 1e-%d | %.2g | %.2g | %s | %zu | %s |\n", k->solver, k->name,
+                    d, r.true_err, r.est, ts, r.evals, st);
+            printf("%-8s %-24s tol=1e-%-2d true=%-9.2g est=%-9.2g time=%-10s evals=%-6zu %s\n",
+                   k->solver, k->name, d, r.true_err, r.est, ts, r.evals, st);
+            fflush(stdout);
+            ours[c][d - 2].tol = tol;
+            ours[c][d - 2].err = r.status == BK_OK || r.status == BK_ETOL ? r.true_err : INFINITY;
+            ours[c][d - 2].t = t;
+        }
+    }
+    fclose(csv);
+    fclose(md);
+
+    /* matched accuracy against the baseline */
+    snprintf(path, sizeof path, "%s/peer_matched.md", outdir);
+    FILE *pm = fopen(path, "w");
+    if (pm == NULL)
+        return 1;
+    fprintf(pm, "| case | buckle to 1e-6 | SciPy to 1e-6 | ratio | buckle to 1e-10 | SciPy to "
+                "1e-10 | ratio |\n|---|---|---|---|---|---|---|\n");
+    static const struct {
+        const char *kind, *name;
+        double beta, ainf;
+        size_t ours; /* index in bka_cases */
+    } m[] = {{"alpha", "alpha beta=2.95", 2.95, 0, 0},
+             {"type II", "type II beta=2", 2.0, 0, 2},
+             {"type II", "type II beta=2.95", 2.95, 0, 3},
+             {"type I", "type I beta=0 alpha_inf=1", 0.0, 1.0, 4}};
+    for (size_t i = 0; i < sizeof m / sizeof m[0]; i++) {
+        point o[13];
+        memcpy(o, ours[m[i].ours], sizeof o);
+        if (strcmp(m[i].kind, "alpha") == 0) {
+            /* our alpha case spans 48 betas; time and error at this beta */
+            bka_case one = bka_cases[0];
+            one.p[0] = m[i].beta;
+            for (int d = 0; d < 13; d++) {
+                bk_value a;
+                (void)bk_similarity_alpha(m[i].beta, o[d].tol, &a, NULL);
+                double ref = NAN;
+                for (int r = 0; r < bka_alpha.nrow; r++)
+                    if (BKT_AT(bka_alpha, r, 0) == m[i].beta)
+                        ref = BKT_AT(bka_alpha, r, 1);
+                o[d].err = fabs(a.val - ref) / ref;
+                o[d].t = median_time(&one, o[d].tol);
+            }
+        }
+        point p[8];
+        int np = bkb_use_peer ? peer_sweep(m[i].kind, m[i].beta, m[i].ainf, p) : 0;
+        char a6[32], b6[32], a10[32], b10[32], r6[32] = "-", r10[32] = "-";
+        double o6 = time_to_reach(o, 13, 1e-6), p6 = time_to_reach(p, np, 1e-6);
+        double o10 = time_to_reach(o, 13, 1e-10), p10 = time_to_reach(p, np, 1e-10);
+        fmt_time(a6, sizeof a6, o6);
+        fmt_time(b6, sizeof b6, p6);
+        fmt_time(a10, sizeof a10, o10);
+        fmt_time(b10, sizeof b10, p10);
+        if (o6 > 0 && p6 > 0)
+            snprintf(r6, sizeof r6, "%.0f", p6 / o6);
+        if (o10 > 0 && p10 > 0)
+            snprintf(r10, sizeof r10, "%.0f", p10 / o10);
+        fprintf(pm, "| %s | %s | %s | %s | %s | %s | %s |\n", m[i].name, a6, b6, r6, a10, b10,
+                r10);
+        printf("matched %-28s 1e-6: %s vs %s (x%s)   1e-10: %s vs %s (x%s)\n", m[i].name, a6, b6,
+               r6, a10, b10, r10);
+        for (int j = 0; j < np; j++)
+            printf("   scipy tol %-6g err %-9.2g time %.3g s\n", p[j].tol, p[j].err, p[j].t);
+    }
+    fclose(pm);
+    return 0;
+}
