@@ -1,0 +1,43 @@
+# buckled integration tests (issue 4): test_http drives the built daemon
+# with libcurl, one ctest per group; validate.mjs checks every recorded body
+# against openapi.yaml (Ajv); openapi_lint runs @redocly/cli.  The npm
+# modules are installed from package-lock.json into node_modules/ here by
+# the server_npm fixture (npm_setup.sh, a no-op when they are current).
+if(NOT TARGET buckled)
+  return()
+endif()
+pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl)
+find_package(Threads REQUIRED)
+find_program(BK_NODE NAMES node nodejs REQUIRED)
+find_program(BK_NPM NAMES npm REQUIRED)
+
+add_executable(test_http test_http.c)
+target_include_directories(test_http PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_link_libraries(test_http PRIVATE bkapi PkgConfig::CURL Threads::Threads)
+
+set(BK_RESPONSES ${CMAKE_CURRENT_BINARY_DIR}/responses)
+foreach(group basic errors cache eviction concurrency overload shutdown identity)
+  add_test(NAME server_${group}
+    COMMAND test_http ${group} $<TARGET_FILE:buckled> $<TARGET_FILE:buckle_cli> ${BK_RESPONSES})
+  set_tests_properties(server_${group} PROPERTIES
+    FIXTURES_SETUP server_responses TIMEOUT 300 LABELS server)
+endforeach()
+
+add_test(NAME server_npm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/npm_setup.sh ${BK_NPM}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server_npm PROPERTIES FIXTURES_SETUP server_node TIMEOUT 900 LABELS server
+  RESOURCE_LOCK server_node_modules)
+
+add_test(NAME openapi_lint
+  COMMAND ${BK_NODE} node_modules/@redocly/cli/bin/cli.js lint --config redocly.yaml
+          ${PROJECT_SOURCE_DIR}/openapi.yaml
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(openapi_lint PROPERTIES FIXTURES_REQUIRED server_node TIMEOUT 300
+  LABELS server ENVIRONMENT "REDOCLY_TELEMETRY=off;REDOCLY_SUPPRESS_UPDATE_NOTICE=true")
+
+add_test(NAME server_schema
+  COMMAND ${BK_NODE} validate.mjs ${PROJECT_SOURCE_DIR}/openapi.yaml ${BK_RESPONSES}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(server_schema PROPERTIES
+  FIXTURES_REQUIRED "server_node;server_responses" TIMEOUT 300 LABELS server)
