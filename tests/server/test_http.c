@@ -69,7 +69,7 @@ static int start_server(const char *const *extra)
     if (pid == 0) {
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         dup2(pfd[1], STDOUT_FILENO);
-        int lf = open(logpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int lf = open(logpath, O_WRONLY | O_CREAT | O_APPEND, 0644);
         if (lf >= 0)
             dup2(lf, STDERR_FILENO);
         close(pfd[0]);
@@ -1017,6 +1017,8 @@ int main(int argc, char **argv)
     snprintf(gdir, sizeof gdir, "%s/%s", outdir, group);
     mkdir(gdir, 0755);
     char mpath[1100];
+    snprintf(mpath, sizeof mpath, "%s/server.log", gdir);
+    unlink(mpath); /* the servers of this run append to it */
     snprintf(mpath, sizeof mpath, "%s/manifest.tsv", gdir);
     manifest = fopen(mpath, "w");
     curl_global_init(CURL_GLOBAL_DEFAULT);
