@@ -30,7 +30,7 @@ info:
     malformed, missing, unknown or duplicated parameter; 422 for a valid
     request outside the solvable domain (the `detail` says why and what to
     ask instead); 404, 405, 413 (a request body on GET), 414 (request target
-    longer than half the per-connection memory: 64 KiB by default), 503
+    longer than half the per-connection memory: 16 KiB by default), 503
     with `Retry-After` when overloaded.  Never 500.
 
     `+` in a query value means a space (form encoding): write `1e%2B3` or

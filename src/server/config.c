@@ -42,7 +42,7 @@ static const option options[] = {
     {"--timeout", "BUCKLED_TIMEOUT", "S", K_LONG, OFF(timeout), 0, 1, 86400,
      "idle connection timeout in seconds (default 30)"},
     {"--conn-memory-kb", "BUCKLED_CONN_MEMORY_KB", "KB", K_LONG, OFF(conn_memory_kb), 0, 16,
-     65536, "memory per connection in KiB (default 128); URIs over half of it get 414"},
+     65536, "memory per connection in KiB (default 32); URIs over half of it get 414"},
     {"--shutdown-timeout", "BUCKLED_SHUTDOWN_TIMEOUT", "S", K_LONG, OFF(shutdown_timeout), 0, 0,
      3600, "seconds to let in-flight requests finish on SIGTERM (default 30)"},
     {"--openapi", "BUCKLED_OPENAPI", "PATH", K_STR, OFF(openapi),
@@ -113,7 +113,7 @@ static void defaults(bks_config *cfg)
     cfg->cache_mb = 64;
     cfg->max_connections = 1024;
     cfg->timeout = 30;
-    cfg->conn_memory_kb = 128;
+    cfg->conn_memory_kb = 32;
     cfg->shutdown_timeout = 30;
     cfg->access_log = 1;
     /* the build tree's copy, else the installed one */

@@ -612,15 +612,15 @@ static void group_errors(void)
     check_problem("GET with a chunked body", &r, 413, "payload-too-large");
     resp_free(&r);
 
-    /* 414: longer than the daemon's limit (64 KiB), within its memory */
-    size_t n = 80 * 1024;
+    /* 414: longer than the daemon's limit (16 KiB), within its memory (32 KiB) */
+    size_t n = 20 * 1024;
     char *t = malloc(n + 64);
     int k = snprintf(t, n + 64, "/profile?type=II&beta=2&xi=");
     while ((size_t)k < n)
         k += snprintf(t + k, n + 64 - (size_t)k, "1.5,");
     t[k - 1] = '\0';
     r = get(t);
-    check_problem("80 KiB URI", &r, 414, "uri-too-long");
+    check_problem("20 KiB URI", &r, 414, "uri-too-long");
     resp_free(&r);
     /* beyond the connection memory libmicrohttpd refuses by itself: still a
      * 4xx, never a 5xx (its own small HTML body, not recorded) */
