@@ -495,18 +495,18 @@ components:
       name: N
       in: query
       required: true
-      description: Highest mode number (up to 1e300; written e.g. `1e20`).
-      schema: {type: number, minimum: 1}
+      description: Modes n = 1 … floor(N); 1 ≤ N ≤ 1e300 (written e.g. `1e20`).
+      schema: {type: number, minimum: 1, maximum: 1.0e+300}
     spectrumBeta:
       name: beta
       in: query
-      description: Exponent of the `power` spectrum ε⁰_n ∝ n^−β (that spectrum only).
+      description: Exponent of the `power` spectrum ε⁰_n ∝ n^−β (that spectrum only; any finite value).
       schema: {type: number}
     n0:
       name: n0
       in: query
-      description: Centre mode of the `peaked` spectrum (that spectrum only).
-      schema: {type: number, minimum: 1}
+      description: Centre mode of the `peaked` spectrum (that spectrum only; any finite value, the modes are 1 … N).
+      schema: {type: number}
     w:
       name: w
       in: query

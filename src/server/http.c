@@ -350,6 +350,8 @@ static struct MHD_Response *entry_response(const bks_result *res, bks_entry *e, 
     } else {
         MHD_add_response_header(r, "Cache-Control",
                                 res->status == 422 ? CC_DOMAIN_ERROR : CC_NONE);
+        if (res->status == 503)
+            MHD_add_response_header(r, "Retry-After", "1");
     }
     char timing[96];
     switch (how) {
@@ -758,6 +760,10 @@ bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
         return NULL;
     }
     s->cfg = *cfg;
+    /* libmicrohttpd shares the connection limit among the pool's threads */
+    if (s->cfg.threads > s->cfg.max_connections)
+        s->cfg.threads = s->cfg.max_connections;
+    cfg = &s->cfg;
     s->max_uri = bks_config_max_uri(cfg);
     s->soft_connections = cfg->max_connections - (cfg->max_connections + 7) / 8;
     if (s->soft_connections < 1)

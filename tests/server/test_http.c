@@ -898,7 +898,8 @@ static void group_shutdown(void)
     resp_free(&b.r);
 
     /* SIGINT, idle, with a keep-alive connection open */
-    if (start_server(NULL) != 0)
+    const char *two[] = {"--threads", "2", NULL};
+    if (start_server(two) != 0)
         return;
     int fd = socket(AF_INET, SOCK_STREAM, 0);
     struct sockaddr_in a = {0};
@@ -1026,7 +1027,8 @@ int main(int argc, char **argv)
     const char *none[] = {NULL};
     const char *evict[] = {"--cache-mb", "1", NULL};
     const char *conc[] = {"--threads", "4", NULL};
-    const char *over[] = {"--max-connections", "8", NULL};
+    const char *over[] = {"--max-connections", "8", "--threads", "2", NULL};
+    const char *two[] = {"--threads", "2", NULL};
     const char *const *flags = none;
     if (strcmp(group, "eviction") == 0)
         flags = evict;
@@ -1034,6 +1036,8 @@ int main(int argc, char **argv)
         flags = conc;
     else if (strcmp(group, "overload") == 0)
         flags = over;
+    else if (strcmp(group, "shutdown") == 0)
+        flags = two;
     if (start_server(flags) != 0)
         return bkt_done(group);
 
