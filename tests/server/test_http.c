@@ -881,13 +881,16 @@ static void group_shutdown(void)
     b.target = "/profile?type=II&beta=2&n=100000";
     pthread_t th;
     pthread_create(&th, NULL, bg_get, &b);
-    double inflight = 0;
-    for (int i = 0; i < 200 && inflight < 2; i++) {
-        inflight = metric("buckled_requests_in_flight"); /* this one counts too */
-        if (inflight < 2)
+    /* its cache lookup (a miss) comes right before its computation */
+    double misses = 0, inflight = 0;
+    for (int i = 0; i < 1000 && misses < 1; i++) {
+        misses = metric("buckled_cache_misses_total");
+        if (misses < 1)
             sleep_ms(2);
     }
-    bkt_ok(inflight >= 2, "slow request in flight (%g)", inflight);
+    inflight = metric("buckled_requests_in_flight"); /* this one counts too */
+    bkt_ok(misses == 1 && inflight >= 2, "slow request computing (%g misses, %g in flight)",
+           misses, inflight);
     int st = stop_server(SIGTERM);
     pthread_join(th, NULL);
     bkt_ok(b.r.status == 200 && b.r.body.len > 1000000,
