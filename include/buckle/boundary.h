@@ -10,8 +10,11 @@
  * approximated by adaptive piecewise Chebyshev series (GSL gsl_cheb_*), and
  * each requested xi is found by safeguarded Newton iteration in ln y.
  *
- * tol is an absolute tolerance on psi and chi (both are O(1)), in
- * [BK_TOL_MIN, BK_TOL_MAX].  xi[] may be in any order; each xi >= 0 finite.
+ * tol bounds the absolute error of chi (which runs from 0 to 1) and the
+ * error of psi relative to its bulk value psi_inf (type I: psi_inf = 1), in
+ * [BK_TOL_MIN, BK_TOL_MAX]; info->err_chi and info->err_psi (absolute) are
+ * the estimates.  BK_ETOL: they exceed tol (the arrays and info are filled
+ * all the same, with the best double precision gives).  xi[] may be in any order; each xi >= 0 finite.
  * Outputs psi[], dpsi[] (= dpsi/dxi), chi[] have n elements (any may be NULL).
  */
 #ifndef BUCKLE_BOUNDARY_H

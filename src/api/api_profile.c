@@ -101,7 +101,8 @@ static void profile_compute(const void *p, bkp_out *o)
             sachi[i] = sa * chi[i];
         bkp_set_array(o, b, "sqrt_alpha_chi", sachi, n);
     }
-    bkp_set_accuracy(o, pp->tol, fmax(info.err_chi, info.err_psi));
+    /* as tol: chi absolute, psi relative to psi_inf */
+    bkp_set_accuracy(o, pp->tol, fmax(info.err_chi, info.err_psi / info.psi_inf));
     free(buf);
 }
 

@@ -313,14 +313,16 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
     double xitol = 0.02 * tol;
     bkp_energy E;
     st = bkp_energy_build(&E, 1.0, t.k, h1, &t, &t.yT, 1, xitol, &t.noise);
-    if (st != BK_OK || t.bad) {
+    if ((st != BK_OK && st != BK_ETOL) || t.bad) {
+        /* BK_ETOL: the panels reached what they could; the estimate below
+         * says how far that is, and the final check reports it */
         bkp_energy_free(&E);
         if (st == BK_ENOMEM)
             return bk_error_set(err, st, "", "out of memory");
-        return bk_error_set(err, BK_ETOL, "tol",
-                            "the energy-integral quadrature could not reach tol = %g for "
-                            "beta = %.16g, alpha_inf = %.16g; ask a larger tol",
-                            tol, beta, alpha_inf);
+        return bk_error_set(err, BK_ERANGE, "alpha_inf",
+                            "the energy integrand is not finite for beta = %.16g, alpha_inf = "
+                            "%.16g",
+                            beta, alpha_inf);
     }
     double dpsi0 = 2.0 * sqrt(t.K0);
     double max_ep = 0.0, max_ec = 0.0;

@@ -122,14 +122,14 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     double xitol = 0.05 * tol / fmax(1.0, slope);
     bkp_energy E;
     st = bkp_energy_build(&E, psi_inf, k, h2, &t, NULL, 0, xitol, &t.noise);
-    if (st != BK_OK) {
+    if (st != BK_OK && st != BK_ETOL) {
+        /* BK_ETOL: the panels reached what they could; the estimate below
+         * says how far that is, and the final check reports it */
         bkp_energy_free(&E);
         if (st == BK_ENOMEM)
             return bk_error_set(err, st, "", "out of memory");
-        return bk_error_set(err, BK_ETOL, "tol",
-                            "the energy-integral quadrature could not reach tol = %g at "
-                            "beta = %.16g; ask a larger tol",
-                            tol, beta);
+        return bk_error_set(err, BK_ERANGE, "beta",
+                            "the energy integrand is not finite at beta = %.16g", beta);
     }
 
     /* error of psi_inf moves the whole profile: psi by about dpsi_inf,
@@ -176,10 +176,11 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
         info->panels = E.P.n;
     }
     bkp_energy_free(&E);
-    if (fmax(max_ep, max_ec) > tol)
+    double worst = fmax(max_ep / psi_inf, max_ec);
+    if (worst > tol)
         return bk_error_set(err, BK_ETOL, "tol",
                             "the type II profile at beta = %.16g is accurate to %.3g only; "
                             "ask tol >= %.3g",
-                            beta, fmax(max_ep, max_ec), fmax(max_ep, max_ec));
+                            beta, worst, worst);
     return BK_OK;
 }
