@@ -5,6 +5,7 @@ Run from the project root (takes about 10 minutes on 2 cores):
 
     /usr/bin/python3 tests/ref/make_refs.py            # regenerate all tables
     /usr/bin/python3 tests/ref/make_refs.py --jobs 1   # one worker process
+    /usr/bin/python3 tests/ref/make_refs.py --only-alpha   # alpha.tsv alone
 
 Needs only Debian's python3-mpmath (no SciPy, no pip).  It writes, next to
 this script:
@@ -14,6 +15,7 @@ this script:
   alpha_c.tsv   type I existence bound alpha_c(beta), -1 < beta < 1
   profile1.tsv  type I boundary-layer profile u = psi-hat, u', chi
 
+All computations run at the stated dps plus GUARD = 15 guard digits.
 Every table starts with '#' comment lines (source, method, measured
 cross-check agreement) and a '#' column-header line; data lines are
 tab-separated, numbers printed with mpmath.nstr(x, 25).  Input columns
@@ -156,7 +158,7 @@ def breakpoints(a, b, grid):
     return pts
 
 
-def newton_monotone(xi_of, g_of, X, s0, x0, s_guess, s_min, stol):
+def newton_monotone(xi_of, g_of, X, s0, x0, s_guess, s_min, stol, s_max=None):
     """Solve xi(s) = X for an increasing xi(s) with derivative g(s) > 0.
     xi_of(s) returns xi(s) (uses an anchor), (s0, x0) is a known point with
     x0 <= X.  Safeguarded Newton with bracket [lo, hi]."""
@@ -168,20 +170,26 @@ def newton_monotone(xi_of, g_of, X, s0, x0, s_guess, s_min, stol):
     for it in range(200):
         if s_min is not None and s < s_min:
             s = s_min
+        if s_max is not None and s > s_max:
+            s = (max(lo, s_min if s_min is not None else lo) + s_max) / 2 \
+                if hi is None else (lo + hi) / 2
+            if hi is None:
+                hi = s_max
         x = xi_of(s)
         if x <= X:
             lo, xlo = s, x
         else:
             hi = s
-        gs = g_of(s)
-        snew = s - (x - X) / gs
-        if not (lo < snew and (hi is None or snew < hi)):
-            if hi is None:
-                snew = lo + 2 * (lo - s0 + 1)   # expand
-            else:
-                snew = (lo + hi) / 2
+        snew = s - (x - X) / g_of(s)
         if abs(snew - s) <= stol * max(1, abs(s)):
             return snew
+        if hi is not None and hi - lo <= stol * max(1, abs(s)):
+            return (lo + hi) / 2
+        if not (lo < snew and (hi is None or snew < hi)):
+            if hi is None:
+                snew = lo + 2 * (lo - s0) + 1   # expand (not reached for g > 0)
+            else:
+                snew = (lo + hi) / 2
         s = snew
     raise RuntimeError("newton_monotone did not converge")
 
@@ -273,13 +281,13 @@ def task_alpha(bstr):
     out = {}
     for d in (A_LO, A_HI):
         with mp.workdps(d + GUARD):
-            beta = mpf(bstr)
+            beta = mpf(float(bstr))  # the double the C code reads (see write_alpha)
             psi, cs = psi_inf_series(beta)
             out[d] = psi ** 2 / 4
             out['nterms%d' % d] = len(cs)
     # quadrature root (secant, started 0.1 % away from the series root)
     with mp.workdps(QUAD_DPS + GUARD):
-        beta = mpf(bstr)
+        beta = mpf(float(bstr))
         ps = 2 * mp.sqrt(out[A_HI])
         x0, x1 = ps * (1 - mpf('1e-3')), ps * (1 + mpf('1e-3'))
         f0, f1 = F_quad(beta, x0), F_quad(beta, x1)
@@ -582,7 +590,7 @@ class TypeI:
                 rg = vg ** (1 - self.p) if self.pos else vg
                 if rg <= sa:
                     rg = sa + (X - xa) / max(self.gA(sa), mpf(10) ** -30) if sa > 0 else sa + R / 100
-                r = newton_monotone(xiA, self.gA, X, sa, xa, rg, mpf(0), stol)
+                r = newton_monotone(xiA, self.gA, X, sa, xa, rg, mpf(0), stol, R)
                 if r > R:
                     r = R
                 anchorA[0], anchorA[1] = r, X
@@ -698,9 +706,9 @@ ALPHA_BETAS = [
     '2.7182', '2.75', '2.8', '2.85', '2.9', '2.95', '2.97', '2.98', '2.99',
     '2.997', '2.999', '2.9999', '2.99999', '2.999999']
 P2_BETAS = ['1.05', '1.2', '1.5', '2', '2.385', '2.5', '2.8', '2.95']
-ODE2_BETAS = ['1.2', '2', '2.8']
-ODE1_CASES = [('-1', '1'), ('-1', '3'), ('-5', '1'), ('-5', '0.1')]
-ODE1_CASES_MID = [('0', '1'), ('0.5', '1'), ('0', 'crit5e-2')]
+ODE2_BETAS = P2_BETAS
+ODE1_CASES = [('-1', '1'), ('-1', '10'), ('-5', '0.1'), ('-5', '3')]
+ODE1_CASES_MID = [('0', '1'), ('0.5', '1'), ('0.5', '10'), ('0', 'crit5e-2')]
 
 
 def run_task(args):
@@ -760,6 +768,12 @@ def main():
         jobs = int(sys.argv[sys.argv.index('--jobs') + 1])
     log("mpmath %s, %d worker(s)" % (mp.__version__, jobs))
     results = {}
+    if '--only-alpha' in sys.argv:  # regenerate alpha.tsv alone (a few minutes)
+        run_pool([('alpha', b) for b in ALPHA_BETAS], jobs, results)
+        if [k for k, v in results.items() if 'error' in v]:
+            sys.exit(1)
+        write_alpha(results)
+        return
 
     # stage 1: everything that does not need another task's output
     tasks = [('profile1', b, a) for b in P1_BETAS for a in p1_alphas(b)]
@@ -814,18 +828,20 @@ def write_alpha(results):
         'F_beta(psi) = int_0^inf q^-beta expm1(2 q^2 (psi - q^2)) dq (type II, 1 < beta < 3).',
         'Generated by tests/ref/make_refs.py (mpmath %s).' % mp.__version__,
         'Method: Gamma-function series F = sum_k c_k psi^k, c_k = 2^((2k-1+beta)/4) Gamma((2k+1-beta)/4)/(4 k!),',
-        'Newton on psi = 2 sqrt(alpha), at dps %d (printed) and dps %d: min agreement %.1f digits.' % (A_HI, A_LO, dprec),
-        'Independent check for EVERY row: root of F_beta by direct tanh-sinh quadrature at dps %d' % QUAD_DPS,
+        'Newton on psi = 2 sqrt(alpha), at dps %d (printed) and dps %d (each +%d guard digits): min agreement %.1f digits.' % (A_HI, A_LO, GUARD, dprec),
+        'Independent check for EVERY row: root of F_beta by direct tanh-sinh quadrature at dps %d+%d' % (QUAD_DPS, GUARD),
         '(pole terms 2 psi/(3-beta) and -Q^(1-beta)/(beta-1) in closed form), secant iteration:',
         'min agreement with the series %.1f digits (worst at beta = %s).' % (dquad, worst),
-        'Values: 25 significant digits. beta is exact as printed.',
+        'Values: 25 significant digits. beta: alpha is computed at the exact binary value of the',
+        'double nearest the printed decimal (what strtod gives the C tests), because alpha_beta is',
+        'ill-conditioned in beta near the ends (d ln alpha / d beta ~ 2/(3-beta) and ~ 1/(beta-1)).',
     ]
     write_table('alpha.tsv', comments, ['beta', 'alpha'], rows)
 
 
 def write_profile2(results):
     rows = []
-    dprec = 99
+    dprec, wp = 99, ''
     dpsi0 = 99
     ode = 99
     lines = []
@@ -834,11 +850,13 @@ def write_profile2(results):
         rh, ih = o[P_HI]
         rl, il = o[P_LO]
         with mp.workdps(P_HI + GUARD):
-            for (xh, ph, dh, ch, sh), (xl, pl, dl, cl, sl) in zip(rh, rl):
-                for a_, b_ in ((ph, pl), (dh, dl), (ch, cl), (sh, sl)):
+            for xs, (xh, ph, dh, ch, sh), (xl, pl, dl, cl, sl) in zip(P2_XI, rh, rl):
+                for nm, a_, b_ in (('psi', ph, pl), ('dpsi', dh, dl), ('chi', ch, cl), ('sqrt_alpha_chi', sh, sl)):
                     if b_ != 0 or a_ != 0:
-                        dprec = min(dprec, digits(a_, b_))
-                rows.append((b, mp.nstr(xh, 10), fmt(ph), fmt(dh), fmt(ch), fmt(sh)))
+                        dd = digits(a_, b_)
+                        if dd < dprec:
+                            dprec, wp = dd, '%s at beta=%s xi=%s' % (nm, b, xs)
+                rows.append((b, xs, fmt(ph), fmt(dh), fmt(ch), fmt(sh)))
             d0 = digits(ih['dpsi0'], ih['dpsi0_H'])
             dpsi0 = min(dpsi0, d0)
             lines.append("psi'(0) beta=%s: %s  (alpha=%s, %d series terms)"
@@ -860,7 +878,7 @@ def write_profile2(results):
         'Method: energy integral xi(psi) = int_0^psi dp/sqrt(2[H(p)-H(psi_inf)]), H\' = F_beta (Gamma series),',
         '2[H(p)-H(psi_inf)] = y^2 E(y), y = psi_inf - p, E from the Taylor shift of the series about psi_inf;',
         'integrated in z = -log y (tanh-sinh), inverted by safeguarded Newton for each xi.',
-        'Checks: dps %d (printed) vs dps %d: min agreement %.1f digits over psi, dpsi, chi;' % (P_HI, P_LO, dprec),
+        'Checks: dps %d (printed) vs dps %d (each +%d guard digits): min agreement %.1f digits over psi, dpsi, chi (%s);' % (P_HI, P_LO, GUARD, dprec, wp),
         "psi'(0) = psi_inf sqrt(E(psi_inf)) vs sqrt(-2 H(psi_inf)): %.1f digits;" % dpsi0,
         'independent mpmath.odefun (Taylor) integration of the ODE from xi = 0 (dps %d), beta = %s,' % (ODE_DPS, ', '.join(ODE2_BETAS)),
         'xi = 0.5, 1, 2, 3: min agreement %.1f digits in psi and dpsi.' % ode,
@@ -885,8 +903,8 @@ def write_alpha_c(results):
         'where K(0) = 1 - int_0^1 v^-p exp(2 alpha_inf (v^2-1)) dv = 0, p = (1+beta)/2 (-1 < beta < 1).',
         'Generated by tests/ref/make_refs.py (mpmath %s).' % mp.__version__,
         'Method: closed form int_0^1 G = 1F1(1; (3-p)/2; -c)/(1-p), c = 2 alpha_inf, Illinois root in c.',
-        'Checks: dps %d (printed) vs %d: %.1f digits; root with the integral by quadrature in r = v^(1-p): %.1f digits.'
-        % (P_HI, P_LO, dprec, dq),
+        'Checks: dps %d (printed) vs %d (each +%d guard digits): %.1f digits; root with the integral by quadrature' % (P_HI, P_LO, GUARD, dprec),
+        'in r = v^(1-p) (dps %d): %.1f digits.' % (P_LO, dq),
         'Values: 25 significant digits.',
     ]
     write_table('alpha_c.tsv', comments, ['beta', 'alpha_c'], rows)
@@ -894,7 +912,7 @@ def write_alpha_c(results):
 
 def write_profile1(results):
     rows = []
-    dprec = 99
+    dprec, wp = 99, ''
     kmin = 99
     ode = 99
     odelines = []
@@ -902,11 +920,13 @@ def write_profile1(results):
         for a in p1_alphas(b):
             o = results[('profile1', b, a)]
             with mp.workdps(P_HI + GUARD):
-                for (xh, uh, dh, ch), (xl, ul, dl, cl) in zip(o[P_HI], o[P_LO]):
-                    for a_, b_ in ((uh, ul), (dh, dl), (ch, cl)):
+                for xs, (xh, uh, dh, ch), (xl, ul, dl, cl) in zip(P1_XI, o[P_HI], o[P_LO]):
+                    for nm, a_, b_ in (('u', uh, ul), ('du', dh, dl), ('chi', ch, cl)):
                         if a_ != 0 or b_ != 0:
-                            dprec = min(dprec, digits(a_, b_))
-                    rows.append((b, o['alpha_inf'], mp.nstr(xh, 10), fmt(uh), fmt(dh), fmt(ch)))
+                            dd = digits(a_, b_)
+                            if dd < dprec:
+                                dprec, wp = dd, '%s at beta=%s alpha_inf=%s xi=%s' % (nm, b, o['alpha_inf'], xs)
+                    rows.append((b, o['alpha_inf'], xs, fmt(uh), fmt(dh), fmt(ch)))
                 km = min(d for _, d in o['kcheck'])
                 kmin = min(kmin, km)
                 log("profile1 beta=%s alpha_inf=%s: K check %.1f digits, taylor terms %d"
@@ -931,7 +951,8 @@ def write_profile1(results):
         'near u = 1); xi(u) = int_0^u dv/(2 sqrt K) by tanh-sinh in r = v^(1-p) and z = -log(2(1-v)),',
         'inverted by safeguarded Newton.  Near-critical alpha_inf = alpha_c (1+1e-3) and 1.05 alpha_c, rounded',
         'to 25 digits; the printed alpha_inf is the exact value used.  The xi = 0 row gives u\'(0) = 2 sqrt(K(0)).',
-        'Checks: dps %d (printed) vs %d: min agreement %.1f digits over u, du, chi;' % (P_HI, P_LO, dprec),
+        'Checks: dps %d (printed) vs %d (each +%d guard digits): min agreement %.1f digits over u, du, chi' % (P_HI, P_LO, GUARD, dprec),
+        '(worst: %s);' % wp,
         'K (closed form/Taylor) vs direct quadrature of -expm1(c(v^2-1) - p log v) at u = 0 ... 1-1e-8 and on',
         'both sides of the Taylor switch, all cases: min %.1f digits;' % kmin,
         'mpmath.odefun (Taylor) integration of the ODE (dps %d), min digits in u and du at xi = 0.5, 1, 1.5, 2:' % ODE_DPS,
