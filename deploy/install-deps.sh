@@ -7,7 +7,7 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config git ca-certificates
       libgsl-dev libjansson-dev libmicrohttpd-dev
       clang libclang-rt-14-dev curl libcurl4-openssl-dev
-      python3 python3-mpmath python3-numpy python3-scipy
+      python3 python3-mpmath python3-numpy python3-scipy python3-jsonschema python3-yaml
       nodejs npm wrk nginx-light gnuplot-nox procps)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,14 +1,15 @@
 # buckled integration tests (issue 4): test_http drives the built daemon
-# with libcurl, one ctest per group; validate.mjs checks every recorded body
-# against openapi.yaml (Ajv); openapi_lint runs @redocly/cli.  The npm
-# modules are installed from package-lock.json into node_modules/ here by
-# the server_npm fixture (npm_setup.sh, a no-op when they are current).
+# with libcurl, one ctest per group; server_schema checks every recorded
+# body against openapi.yaml (validate.mjs, Ajv); openapi_lint runs
+# @redocly/cli.  The npm modules are installed from package-lock.json into
+# node_modules/ here by the server_npm fixture (npm_setup.sh, a no-op when
+# they are current); where the npm registry cannot be reached both checks
+# fall back to python3-jsonschema (validators.sh, validate.py).
 if(NOT TARGET buckled)
   return()
 endif()
 pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl)
 find_package(Threads REQUIRED)
-find_program(BK_NODE NAMES node nodejs REQUIRED)
 find_program(BK_NPM NAMES npm REQUIRED)
 
 add_executable(test_http test_http.c)
@@ -30,14 +31,12 @@ set_tests_properties(server_npm PROPERTIES FIXTURES_SETUP server_node TIMEOUT 90
   RESOURCE_LOCK server_node_modules)
 
 add_test(NAME openapi_lint
-  COMMAND ${BK_NODE} node_modules/@redocly/cli/bin/cli.js lint --config redocly.yaml
-          ${PROJECT_SOURCE_DIR}/openapi.yaml
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validators.sh lint ${PROJECT_SOURCE_DIR}/openapi.yaml)
 set_tests_properties(openapi_lint PROPERTIES FIXTURES_REQUIRED server_node TIMEOUT 300
-  LABELS server ENVIRONMENT "REDOCLY_TELEMETRY=off;REDOCLY_SUPPRESS_UPDATE_NOTICE=true")
+  LABELS server)
 
 add_test(NAME server_schema
-  COMMAND ${BK_NODE} validate.mjs ${PROJECT_SOURCE_DIR}/openapi.yaml ${BK_RESPONSES}
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validators.sh schema ${PROJECT_SOURCE_DIR}/openapi.yaml
+          ${BK_RESPONSES})
 set_tests_properties(server_schema PROPERTIES
   FIXTURES_REQUIRED "server_node;server_responses" TIMEOUT 300 LABELS server)
