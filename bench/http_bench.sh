@@ -107,11 +107,12 @@ cold "/exponents?beta=0.5"
 cold "/profile?type=II&beta=2&xi_max=10&n=201"
 cold "/profile?type=I&beta=0&alpha_inf=1&xi_max=5&n=201"
 cold "/amplification?alpha=2&n=201"
-eps=$(curl -s "http://127.0.0.1:$bport/openapi.yaml" | sed -n 's#^  /\([a-z/]*\):$#\1#p')
-if echo "$eps" | grep -qx bulk; then
+exists() { [ "$(curl -s -o /dev/null -w '%{http_code}' "http://127.0.0.1:$bport/$1")" != 404 ]; }
+if exists bulk; then
   cold "/bulk?spectrum=flat&N=100&tau_min=1e-9&tau_max=1&n=50"
   cold "/bulk?spectrum=flat&N=1e20&tau_min=1e-80&tau_max=1&n=50"
+  cold "/bulk?spectrum=power&N=1e6&beta=2&tau_min=1e-20&tau_max=1&n=50"
 fi
-if echo "$eps" | grep -qx modes; then
+if exists modes; then
   cold "/modes?spectrum=flat&N=100&tau=1e-4"
 fi
