@@ -741,8 +741,7 @@ components:
         - $ref: '#/components/schemas/ProfileI'
     Spectrum:
       type: object
-      description: The spectrum as understood (normalised parameters).
-      required: [type, N]
+      description: The spectrum as understood (normalised parameters), e.g. its kind, N, beta, n0, w.
       properties:
         type: {type: string, enum: [flat, power, peaked]}
         N: {type: number}
