@@ -8,6 +8,14 @@ add_library(buckle
   energy.c
   boundary_type2.c
   boundary_type1.c
+  adiabatic_model.c
+  adiabatic_power.c
+  adiabatic_table.c
+  adiabatic_discrete.c
+  adiabatic_energy.c
+  adiabatic.c
+  units.c
+  scene.c
 )
 add_library(buckle::buckle ALIAS buckle)
 target_include_directories(buckle

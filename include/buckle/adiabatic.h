@@ -1,0 +1,234 @@
+/* buckle/adiabatic.h — the general adiabatic solver for a free rod of finite
+ * length (paper Sec. adiabatic_approximation; DESIGN 1.6).
+ *
+ * Equation (Eq. classical-mech-ode-for-Phi), reduced units (DESIGN 1):
+ *
+ *     Phi''(s) = zeta I(Phi, tau),   0 <= s <= L,   Phi(0) = Phi(L) = 0,
+ *     I(Phi, tau) = int eps0(q) [exp(2 q^2 (Phi - q^2 tau)) - 1] dq,
+ *
+ * zeta = zeta_par/zeta_perp = 1/2, Phi(s, tau) = int_0^tau phi the
+ * time-integrated coarse-grained tension, phi = dPhi/dtau (Eq.
+ * extract-tension1).  I is the stored-length release Delta eps_l (Eq.
+ * locally-stored-length); I(., tau) increases with Phi and has one root, the
+ * bulk value Phi_b (the confined-rod constraint, Eq. constr-continuum).
+ *
+ * Method (DESIGN 1.4, Eq. newton): the solution is symmetric about s = L/2,
+ * where Phi' = 0 and Phi = Phi_m <= Phi_b (Phi_b - Phi_m -> 0 exponentially
+ * for L >> lambda).  The energy integral Phi'^2 = 2 [V(Phi) - V(Phi_m)],
+ * V' = zeta I, gives s(Phi) by one quadrature.  The quadrature variable is
+ * sigma with Phi = Phi_m - t^2, t = t_c sinh(sigma), t_c^2 = 2 g / V''(Phi_m),
+ * g = -V'(Phi_m): the turning point (a square-root singularity in Phi) and
+ * the near-logarithmic growth when g -> 0 both become smooth, O(1)
+ * integrands, which adaptive piecewise-Chebyshev panels (GSL gsl_cheb_*, the
+ * quadrature of the boundary-layer solvers) integrate.  Phi_m follows from
+ * s(Phi_m) = L/2 (a 1-D root in ln[(Phi_b - Phi_m)/Phi_m]).  Everything is
+ * done in the similarity variables psi = Phi/sqrt(tau), x = s/ell,
+ * ell^2 = sqrt(tau)/(zeta eps_s), where F(psi) = I/eps_s and eps_s is the
+ * spectrum's amplitude at q ~ tau^(-1/4), so no overflow occurs for tau
+ * anywhere in [1e-300, 1e300].  F and the energy are series of moments,
+ *     F(psi) = C_0 + sum_{k>=1} C_k psi^k,
+ *     C_k = 2^k/k! int eps0(q) q^2k exp(-2 q^4 tau) dq / eps_s (scaled),
+ * written (as in boundary.h) as sums of positive terms: no cancellation near
+ * the turning point or the bulk value.
+ *
+ * The tension phi = dPhi/dtau is differentiated analytically: with s fixed
+ * and the profile parametrised from the end, the tau-derivatives of the
+ * energy quadrature at fixed t are again quadratures (of dV/dtau and of the
+ * sensitivity to Phi_m), and d(Phi_b - Phi_m)/dtau follows from
+ * d s(Phi_m)/dtau = 0 (the midpoint stays at L/2).  No finite difference is
+ * taken anywhere.
+ *
+ * Spectra eps0(q) (struct bk_spectrum):
+ *   power    eps0 = Lambda^(1-beta) q^-beta (Eq. self-affine-inicond) on
+ *            qmin <= q <= qmax.  Without cutoffs the moments are the
+ *            Gamma-function series of F_beta (similarity.h; 1 < beta < 3).
+ *            With cutoffs, t = 2 q^4 tau turns every moment into an
+ *            incomplete Gamma function (GSL gsl_sf_gamma_inc_P/_Q/_e),
+ *                int_a^b q^(2k-beta) e^(-2 q^4 tau) dq
+ *                    = (1/4) (2 tau)^(-s_k) int_{2 a^4 tau}^{2 b^4 tau} t^(s_k - 1) e^-t dt,
+ *                s_k = (2k + 1 - beta)/4,
+ *            and C_0 = int q^-beta expm1(-2 q^4 tau) dq is summed as its
+ *            power series for 2 q^4 tau <= 1 and as Gamma(s_0, .) plus an
+ *            elementary term above (no pole cancellation at beta -> 1).
+ *            beta <= 1 needs qmax (type I: the stored length sits at the
+ *            cutoff); beta >= 3 needs qmin (then the lowest modes dominate);
+ *            beta < 5.
+ *   thermal  beta = 2, Lambda = pi lp / 2 (2 Lambda/pi = persistence length,
+ *            Sec. similarity_solutions), optional cutoffs as for power.
+ *   table    eps0 given at n >= 2 points q_i (increasing, > 0) with values
+ *            eps_i > 0, interpolated in log-log (GSL gsl_interp_steffen,
+ *            monotone; linear for n = 2), zero outside [q_1, q_n].  Moments
+ *            by composite Gauss-Legendre quadrature (GSL
+ *            gsl_integration_glfixed) in ln q, with the error estimated from
+ *            a second rule of half the order.
+ *   modes    BK_MODES_DISCRETE replaces the integral over q by the sum over
+ *            the modes q_n = n pi / L, n >= 1 (n <= qmax L/pi), weight pi/L
+ *            (power and thermal only): the discreteness of a finite rod,
+ *            which the continuum leaves out.  Sums over at most 2e5 modes;
+ *            beyond, BK_EDOM says the continuum applies.
+ *
+ * Tolerance: tol (BK_TOL_MIN .. BK_TOL_MAX) is relative to the mid-rod
+ * values, |dPhi| <= tol Phi(L/2), |dphi| <= tol phi(L/2), and relative for
+ * the scalar observables.  Every result comes with an error estimate; a
+ * case that cannot meet tol returns BK_ETOL, never a NaN or an Inf.
+ *
+ * Thread safety: a bk_adiabatic handle is used by one thread at a time;
+ * distinct handles are independent.
+ */
+#ifndef BUCKLE_ADIABATIC_H
+#define BUCKLE_ADIABATIC_H
+
+#include <stddef.h>
+
+#include "buckle/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* zeta_par / zeta_perp (paper Sec. adiabatic_approximation). */
+#define BK_ZETA_HAT 0.5
+
+enum bk_spectrum_kind {
+    BK_SPECTRUM_POWER,   /* eps0 = Lambda^(1-beta) q^-beta             */
+    BK_SPECTRUM_THERMAL, /* power law with beta = 2, Lambda = pi lp/2  */
+    BK_SPECTRUM_TABLE    /* tabulated points, log-log interpolation     */
+};
+
+enum bk_modes {
+    BK_MODES_CONTINUUM = 0, /* integral over q (the paper's adiabatic eq.) */
+    BK_MODES_DISCRETE       /* sum over q_n = n pi / L                     */
+};
+
+/* An initial spectrum eps0(q) (reduced units: q in 1/length, eps0 dq the
+ * stored length per unit length).  A value type; the table arrays are
+ * borrowed (not copied) and must outlive the calls that use them. */
+typedef struct bk_spectrum {
+    enum bk_spectrum_kind kind;
+    double beta;           /* power law exponent (thermal: 2)               */
+    double Lambda;         /* power law length (thermal: pi lp / 2)         */
+    double qmin;           /* lower cutoff; 0 = none                        */
+    double qmax;           /* upper cutoff; 0 = none                        */
+    const double *q, *eps; /* table: n points                               */
+    size_t n;
+    enum bk_modes modes;
+} bk_spectrum;
+
+/* Constructors (no cutoffs, continuum modes). */
+bk_spectrum bk_spectrum_power(double beta, double Lambda);
+bk_spectrum bk_spectrum_thermal(double lp);
+bk_spectrum bk_spectrum_table(const double *q, const double *eps, size_t n);
+
+/* eps0(q) of the spectrum (0 outside its cutoffs), for checks and plots. */
+double bk_spectrum_eval(const bk_spectrum *sp, double q);
+
+/* Stored length int eps0 dq within the spectrum (sum for discrete modes, L
+ * needed then), or 0 when it diverges (no lower cutoff with beta >= 1 or no
+ * upper one with beta <= 1 ... reported in *finite).  Statuses: BK_EINVAL. */
+enum bk_status bk_spectrum_stored_length(const bk_spectrum *sp, double L, double *eps_total,
+                                         int *finite, bk_error *err);
+
+/* Check a spectrum (and L > 0 finite when its modes are discrete).
+ * Statuses: BK_EINVAL (malformed), BK_EDOM (no adiabatic solution exists:
+ * beta <= 1 without qmax, beta >= 3 without qmin, beta >= 5). */
+enum bk_status bk_spectrum_check(const bk_spectrum *sp, double L, bk_error *err);
+
+/* ---- bulk (L -> infinity, or mid-rod when the ends are independent) ------ */
+
+/* Bulk values at time tau: Phi_b (root of I(Phi, tau) = 0), phi_b = dPhi_b/dtau
+ * (= sqrt(alpha_beta/tau) for a power law without cutoffs, 1 < beta < 3),
+ * and alpha_b = Phi_b^2/(4 tau).  L is used for discrete modes only (pass
+ * any positive number otherwise).  Statuses: BK_EINVAL, BK_EDOM (also when
+ * alpha_b would exceed 150: the lowest mode has relaxed, or a type I bulk so
+ * peaked that chi = min(xi, 1) holds), BK_ETOL, BK_ERANGE. */
+enum bk_status bk_adiabatic_bulk(const bk_spectrum *sp, double L, double tau, double tol,
+                                 bk_value *Phi_b, bk_value *phi_b, double *alpha_b,
+                                 bk_error *err);
+
+/* Which formula the boundary-layer width lambda uses. */
+enum bk_lambda_def {
+    BK_LAMBDA_BETA,   /* Eq. lambda-beta: zeta^-1/2 Lambda^((beta-1)/2) tau^((3-beta)/8),
+                         power law (thermal) with 1 < beta < 3                 */
+    BK_LAMBDA_B_OF_T, /* Eq. b-of-t: 2 (zeta eps0)^-1/2 (tau alpha_b)^1/4, with
+                         eps0 = int eps0 dq, power law with beta <= 1 (type I) */
+    BK_LAMBDA_GENERAL /* lambda^2 = 2 Phi_b / (zeta |I(0, tau)|): the length over
+                         which the release at a tension-free end alone builds up
+                         Phi_b (Phi'' = zeta I(0) from Phi = 0); tables, beta >= 3.
+                         It equals Eq. b-of-t once the modes up to the cutoff have
+                         relaxed, and (2 psi_inf/|c_0|)^1/2 lambda_beta for type II. */
+};
+const char *bk_lambda_def_name(enum bk_lambda_def def); /* "lambda-beta", ... */
+
+/* lambda(tau) (relative error in ->err), and which definition was used.
+ * Statuses as bk_adiabatic_bulk. */
+enum bk_status bk_adiabatic_lambda(const bk_spectrum *sp, double L, double tau, double tol,
+                                   bk_value *lambda, enum bk_lambda_def *def, bk_error *err);
+
+/* Crossover time tau_f: lambda(tau_f) = L (Eq. tension-rel-time).  Closed
+ * form for lambda-beta; otherwise a root in ln tau (GSL Brent) of the bulk
+ * solution.  Statuses as bk_adiabatic_bulk; BK_ENOSOL if lambda(tau) = L
+ * has no root in 1e-300 <= tau <= 1e300. */
+enum bk_status bk_adiabatic_tau_f(const bk_spectrum *sp, double L, double tol, bk_value *tau_f,
+                                  bk_error *err);
+
+/* ---- the whole rod --------------------------------------------------------- */
+
+typedef struct bk_adiabatic bk_adiabatic;
+
+/* A workspace (about 200 kB).  NULL on allocation failure.  Owns no other
+ * workspace; free with bk_adiabatic_free (NULL-safe). */
+bk_adiabatic *bk_adiabatic_alloc(void) BK_WUR;
+void bk_adiabatic_free(bk_adiabatic *a);
+
+/* Solve at time tau > 0 on a rod of length L > 0 (finite).  The spectrum is
+ * copied (tables: the interpolant is built here, the arrays are not kept).
+ * Statuses: BK_EINVAL, BK_EDOM, BK_ETOL, BK_ERANGE, BK_EMAXITER, BK_ENOMEM. */
+enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_spectrum *sp, double L, double tau,
+                                  double tol, bk_error *err);
+
+/* The profile at n arc lengths s[i] in [0, L] (any order): Phi(s) and
+ * phi(s) = dPhi/dtau, each with an absolute error estimate.  Any output
+ * pointer may be NULL (phi costs two more quadratures, done once per solve).
+ * Statuses: BK_EINVAL (s outside [0, L], no solve yet), BK_ETOL, BK_ENOMEM. */
+enum bk_status bk_adiabatic_profile(bk_adiabatic *a, const double *s, size_t n, double *Phi,
+                                    double *phi, double *Phi_err, double *phi_err,
+                                    bk_error *err);
+
+/* Scalars of a solved rod.  All values finite; errors absolute. */
+typedef struct bk_adiabatic_result {
+    double tau, L, tol;
+    bk_value Phi_bulk, phi_bulk; /* L -> infinity                              */
+    bk_value Phi_mid, phi_mid;   /* at s = L/2                                  */
+    double alpha_bulk;           /* Phi_b^2 / (4 tau)                           */
+    double Q_bulk;               /* characteristic wave number sqrt(Phi_b/(2 tau)) */
+    bk_value lambda;             /* boundary-layer width (see lambda_def)       */
+    enum bk_lambda_def lambda_def;
+    double lambda_over_L;
+    double ell;                  /* the similarity length sqrt(sqrt(tau)/(zeta eps_s)) */
+    double mid_deficit;          /* (Phi_b - Phi_m)/Phi_b: how much the ends reach the middle */
+    int ends_independent;        /* mid_deficit below 1e-280: a semi-infinite end */
+    bk_value Phi_prime_0;        /* dPhi/ds at s = 0                             */
+    /* delta R_par(tau) = 2 Phi'(0)/zeta = -int_0^L I(Phi(s), tau) ds: the stored
+     * length released (Eqs. del-r-exact, del-r-exact2, rparsum; exact here, since
+     * the release integrates to the end slopes by Eq. classical-mech-ode-for-Phi) */
+    bk_value delta_R;
+    size_t evals;                /* integrand evaluations so far               */
+    int panels;                  /* Chebyshev panels of s(Phi)                  */
+    int K;                       /* moments C_k used                            */
+} bk_adiabatic_result;
+
+/* Statuses: BK_EINVAL (no solve yet). */
+enum bk_status bk_adiabatic_get(const bk_adiabatic *a, bk_adiabatic_result *out, bk_error *err);
+
+/* delta R_G_par(tau) (Eq. dtrg2, taken to leading order in r_par, with
+ * R_G(0) = L/(2 sqrt 3)): d(R_G^2)/dtau = (2/(zeta L)) int_0^L phi ds, hence
+ *     delta R_G = sqrt(3)/(zeta L^2) * 2 int_0^L Phi(s, tau) ds,
+ * which is 2 sqrt(3) Phi_b/(zeta L) ~ tau^(1/2) while lambda << L (the
+ * paper's R_G dR_G/dtau = phi_inf, with the factor 1/zeta it drops).  One more
+ * quadrature, done once per solve.  Statuses: BK_EINVAL, BK_ETOL, BK_ENOMEM. */
+enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG, bk_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
