@@ -38,7 +38,7 @@
  * d s(Phi_m)/dtau = 0 (the midpoint stays at L/2).  No finite difference is
  * taken anywhere.
  *
- * Spectra eps0(q) (struct bk_spectrum):
+ * Spectra eps0(q) (struct bk_eps0):
  *   power    eps0 = Lambda^(1-beta) q^-beta (Eq. self-affine-inicond) on
  *            qmin <= q <= qmax.  Without cutoffs the moments are the
  *            Gamma-function series of F_beta (similarity.h; 1 < beta < 3).
@@ -61,7 +61,7 @@
  *            by composite Gauss-Legendre quadrature (GSL
  *            gsl_integration_glfixed) in ln q, with the error estimated from
  *            a second rule of half the order.
- *   modes    BK_MODES_DISCRETE replaces the integral over q by the sum over
+ *   modes    BK_EPS0_DISCRETE replaces the integral over q by the sum over
  *            the modes q_n = n pi / L, n >= 1 (n <= qmax L/pi), weight pi/L
  *            (power and thermal only): the discreteness of a finite rod,
  *            which the continuum leaves out.  Sums over at most 2e5 modes;
@@ -89,49 +89,49 @@ extern "C" {
 /* zeta_par / zeta_perp (paper Sec. adiabatic_approximation). */
 #define BK_ZETA_HAT 0.5
 
-enum bk_spectrum_kind {
-    BK_SPECTRUM_POWER,   /* eps0 = Lambda^(1-beta) q^-beta             */
-    BK_SPECTRUM_THERMAL, /* power law with beta = 2, Lambda = pi lp/2  */
-    BK_SPECTRUM_TABLE    /* tabulated points, log-log interpolation     */
+enum bk_eps0_kind {
+    BK_EPS0_POWER,   /* eps0 = Lambda^(1-beta) q^-beta             */
+    BK_EPS0_THERMAL, /* power law with beta = 2, Lambda = pi lp/2  */
+    BK_EPS0_TABLE    /* tabulated points, log-log interpolation     */
 };
 
-enum bk_modes {
-    BK_MODES_CONTINUUM = 0, /* integral over q (the paper's adiabatic eq.) */
-    BK_MODES_DISCRETE       /* sum over q_n = n pi / L                     */
+enum bk_eps0_modes {
+    BK_EPS0_CONTINUUM = 0, /* integral over q (the paper's adiabatic eq.) */
+    BK_EPS0_DISCRETE       /* sum over q_n = n pi / L                     */
 };
 
 /* An initial spectrum eps0(q) (reduced units: q in 1/length, eps0 dq the
  * stored length per unit length).  A value type; the table arrays are
  * borrowed (not copied) and must outlive the calls that use them. */
-typedef struct bk_spectrum {
-    enum bk_spectrum_kind kind;
+typedef struct bk_eps0 {
+    enum bk_eps0_kind kind;
     double beta;           /* power law exponent (thermal: 2)               */
     double Lambda;         /* power law length (thermal: pi lp / 2)         */
     double qmin;           /* lower cutoff; 0 = none                        */
     double qmax;           /* upper cutoff; 0 = none                        */
     const double *q, *eps; /* table: n points                               */
     size_t n;
-    enum bk_modes modes;
-} bk_spectrum;
+    enum bk_eps0_modes modes;
+} bk_eps0;
 
 /* Constructors (no cutoffs, continuum modes). */
-bk_spectrum bk_spectrum_power(double beta, double Lambda);
-bk_spectrum bk_spectrum_thermal(double lp);
-bk_spectrum bk_spectrum_table(const double *q, const double *eps, size_t n);
+bk_eps0 bk_eps0_power(double beta, double Lambda);
+bk_eps0 bk_eps0_thermal(double lp);
+bk_eps0 bk_eps0_table(const double *q, const double *eps, size_t n);
 
 /* eps0(q) of the spectrum (0 outside its cutoffs), for checks and plots. */
-double bk_spectrum_eval(const bk_spectrum *sp, double q);
+double bk_eps0_eval(const bk_eps0 *sp, double q);
 
 /* Stored length int eps0 dq within the spectrum (sum for discrete modes, L
  * needed then), or 0 when it diverges (no lower cutoff with beta >= 1 or no
  * upper one with beta <= 1 ... reported in *finite).  Statuses: BK_EINVAL. */
-enum bk_status bk_spectrum_stored_length(const bk_spectrum *sp, double L, double *eps_total,
+enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_total,
                                          int *finite, bk_error *err);
 
 /* Check a spectrum (and L > 0 finite when its modes are discrete).
  * Statuses: BK_EINVAL (malformed), BK_EDOM (no adiabatic solution exists:
  * beta <= 1 without qmax, beta >= 3 without qmin, beta >= 5). */
-enum bk_status bk_spectrum_check(const bk_spectrum *sp, double L, bk_error *err);
+enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err);
 
 /* ---- bulk (L -> infinity, or mid-rod when the ends are independent) ------ */
 
@@ -141,7 +141,7 @@ enum bk_status bk_spectrum_check(const bk_spectrum *sp, double L, bk_error *err)
  * any positive number otherwise).  Statuses: BK_EINVAL, BK_EDOM (also when
  * alpha_b would exceed 150: the lowest mode has relaxed, or a type I bulk so
  * peaked that chi = min(xi, 1) holds), BK_ETOL, BK_ERANGE. */
-enum bk_status bk_adiabatic_bulk(const bk_spectrum *sp, double L, double tau, double tol,
+enum bk_status bk_adiabatic_bulk(const bk_eps0 *sp, double L, double tau, double tol,
                                  bk_value *Phi_b, bk_value *phi_b, double *alpha_b,
                                  bk_error *err);
 
@@ -161,14 +161,14 @@ const char *bk_lambda_def_name(enum bk_lambda_def def); /* "lambda-beta", ... */
 
 /* lambda(tau) (relative error in ->err), and which definition was used.
  * Statuses as bk_adiabatic_bulk. */
-enum bk_status bk_adiabatic_lambda(const bk_spectrum *sp, double L, double tau, double tol,
+enum bk_status bk_adiabatic_lambda(const bk_eps0 *sp, double L, double tau, double tol,
                                    bk_value *lambda, enum bk_lambda_def *def, bk_error *err);
 
 /* Crossover time tau_f: lambda(tau_f) = L (Eq. tension-rel-time).  Closed
  * form for lambda-beta; otherwise a root in ln tau (GSL Brent) of the bulk
  * solution.  Statuses as bk_adiabatic_bulk; BK_ENOSOL if lambda(tau) = L
  * has no root in 1e-300 <= tau <= 1e300. */
-enum bk_status bk_adiabatic_tau_f(const bk_spectrum *sp, double L, double tol, bk_value *tau_f,
+enum bk_status bk_adiabatic_tau_f(const bk_eps0 *sp, double L, double tol, bk_value *tau_f,
                                   bk_error *err);
 
 /* ---- the whole rod --------------------------------------------------------- */
@@ -183,7 +183,7 @@ void bk_adiabatic_free(bk_adiabatic *a);
 /* Solve at time tau > 0 on a rod of length L > 0 (finite).  The spectrum is
  * copied (tables: the interpolant is built here, the arrays are not kept).
  * Statuses: BK_EINVAL, BK_EDOM, BK_ETOL, BK_ERANGE, BK_EMAXITER, BK_ENOMEM. */
-enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_spectrum *sp, double L, double tau,
+enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_eps0 *sp, double L, double tau,
                                   double tol, bk_error *err);
 
 /* The profile at n arc lengths s[i] in [0, L] (any order): Phi(s) and

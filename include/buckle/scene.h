@@ -60,7 +60,7 @@ unsigned bk_observable_from_name(const char *name);
 typedef struct bk_scene {
     bk_rod rod;
     bk_solvent solvent;
-    bk_spectrum initial;   /* SI; thermal with Lambda = 0: the rod's lp   */
+    bk_eps0 initial;   /* SI; thermal with Lambda = 0: the rod's lp   */
     const double *t;       /* times, s (> 0, borrowed)                     */
     size_t nt;
     unsigned observables;  /* BK_OBS_* bits                                */

@@ -36,15 +36,15 @@ const char *bk_lambda_def_name(enum bk_lambda_def def)
 /* lambda of a built model, with its relative error */
 void bkp_adia_lambda(const bkp_adia_model *m, double *lam, double *rel, enum bk_lambda_def *def)
 {
-    const bk_spectrum *sp = &m->sp;
+    const bk_eps0 *sp = &m->sp;
     double lt = log(m->tau);
     double rb = m->psi_b_err / m->psi_b;
-    if (sp->kind != BK_SPECTRUM_TABLE && sp->beta > 1.0 && sp->beta < 3.0) {
+    if (sp->kind != BK_EPS0_TABLE && sp->beta > 1.0 && sp->beta < 3.0) {
         *def = BK_LAMBDA_BETA;
         *lam = exp(-0.5 * log(BK_ZETA_HAT) + 0.5 * (sp->beta - 1.0) * log(sp->Lambda) +
                    0.125 * (3.0 - sp->beta) * lt);
         *rel = 8.0 * DBL_EPSILON * (1.0 + fabs(lt));
-    } else if (sp->kind != BK_SPECTRUM_TABLE && sp->beta <= 1.0 && m->eps_total_finite) {
+    } else if (sp->kind != BK_EPS0_TABLE && sp->beta <= 1.0 && m->eps_total_finite) {
         *def = BK_LAMBDA_B_OF_T;
         /* 2 (zeta eps0)^-1/2 (tau alpha_b)^1/4, alpha_b = psi_b^2/4 */
         *lam = 2.0 * exp(-0.5 * log(BK_ZETA_HAT * m->eps_total) + 0.25 * lt +
@@ -70,7 +70,7 @@ static void model_delete(bkp_adia_model *m)
     }
 }
 
-enum bk_status bk_adiabatic_bulk(const bk_spectrum *sp, double L, double tau, double tol,
+enum bk_status bk_adiabatic_bulk(const bk_eps0 *sp, double L, double tau, double tol,
                                  bk_value *Phi_b, bk_value *phi_b, double *alpha_b,
                                  bk_error *err)
 {
@@ -103,7 +103,7 @@ enum bk_status bk_adiabatic_bulk(const bk_spectrum *sp, double L, double tau, do
     return st;
 }
 
-enum bk_status bk_adiabatic_lambda(const bk_spectrum *sp, double L, double tau, double tol,
+enum bk_status bk_adiabatic_lambda(const bk_eps0 *sp, double L, double tau, double tol,
                                    bk_value *lambda, enum bk_lambda_def *def, bk_error *err)
 {
     bkp_adia_model *m = model_new();
@@ -126,7 +126,7 @@ enum bk_status bk_adiabatic_lambda(const bk_spectrum *sp, double L, double tau, 
 /* ln lambda(theta) - ln L for the tau_f root */
 typedef struct {
     bkp_adia_model *m;
-    const bk_spectrum *sp;
+    const bk_eps0 *sp;
     double L, tol;
     enum bk_status st;
     bk_error *err;
@@ -148,7 +148,7 @@ static double tf_fn(double theta, void *p)
     return log(lam) - log(c->L);
 }
 
-enum bk_status bk_adiabatic_tau_f(const bk_spectrum *sp, double L, double tol, bk_value *tau_f,
+enum bk_status bk_adiabatic_tau_f(const bk_eps0 *sp, double L, double tol, bk_value *tau_f,
                                   bk_error *err)
 {
     enum bk_status st;
@@ -156,9 +156,9 @@ enum bk_status bk_adiabatic_tau_f(const bk_spectrum *sp, double L, double tol, b
         return st;
     if (!isfinite(L) || !(L > 0.0))
         return bk_error_set(err, BK_EINVAL, "L", "L must be a finite number > 0");
-    if ((st = bk_spectrum_check(sp, L, err)) != BK_OK)
+    if ((st = bk_eps0_check(sp, L, err)) != BK_OK)
         return st;
-    if (sp->kind != BK_SPECTRUM_TABLE && sp->beta > 1.0 && sp->beta < 3.0) {
+    if (sp->kind != BK_EPS0_TABLE && sp->beta > 1.0 && sp->beta < 3.0) {
         /* Eq. lambda-beta: tau_f = (L zeta^1/2 Lambda^((1-beta)/2))^(8/(3-beta)) */
         double dl = 0.125 * (3.0 - sp->beta);
         double lt = (log(L) + 0.5 * log(BK_ZETA_HAT) - 0.5 * (sp->beta - 1.0) * log(sp->Lambda)) /
@@ -245,7 +245,7 @@ void bk_adiabatic_free(bk_adiabatic *a)
     free(a);
 }
 
-enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_spectrum *sp, double L, double tau,
+enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_eps0 *sp, double L, double tau,
                                   double tol, bk_error *err)
 {
     if (a == NULL)

@@ -1,6 +1,6 @@
 /* adiabatic_discrete.c — moments of a power-law spectrum carried by the
  * discrete modes q_n = n pi / L of a rod of length L (adiabatic.h,
- * BK_MODES_DISCRETE): the integral over q of the continuum is replaced by
+ * BK_EPS0_DISCRETE): the integral over q of the continuum is replaced by
  * the sum over modes with weight dq = pi / L.
  *
  * Scaled (adiabatic_private.h): q~_n = n D, D = (pi/L) tau^(1/4), weight
@@ -51,7 +51,7 @@ double bkp_power_sum(double beta, double a, double b)
 
 enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err)
 {
-    const bk_spectrum *sp = &m->sp;
+    const bk_eps0 *sp = &m->sp;
     double beta = sp->beta, lt = log(m->tau);
     m->ln_eps_s = (1.0 - beta) * log(sp->Lambda) + 0.25 * (beta - 1.0) * lt;
     m->e_s = 0.25 * (beta - 1.0);

@@ -19,45 +19,45 @@
 
 /* ---- spectra ----------------------------------------------------------- */
 
-bk_spectrum bk_spectrum_power(double beta, double Lambda)
+bk_eps0 bk_eps0_power(double beta, double Lambda)
 {
-    bk_spectrum sp;
+    bk_eps0 sp;
     memset(&sp, 0, sizeof sp);
-    sp.kind = BK_SPECTRUM_POWER;
+    sp.kind = BK_EPS0_POWER;
     sp.beta = beta;
     sp.Lambda = Lambda;
     return sp;
 }
 
-bk_spectrum bk_spectrum_thermal(double lp)
+bk_eps0 bk_eps0_thermal(double lp)
 {
-    bk_spectrum sp = bk_spectrum_power(2.0, 0.5 * BKP_PI * lp);
-    sp.kind = BK_SPECTRUM_THERMAL;
+    bk_eps0 sp = bk_eps0_power(2.0, 0.5 * BKP_PI * lp);
+    sp.kind = BK_EPS0_THERMAL;
     return sp;
 }
 
-bk_spectrum bk_spectrum_table(const double *q, const double *eps, size_t n)
+bk_eps0 bk_eps0_table(const double *q, const double *eps, size_t n)
 {
-    bk_spectrum sp;
+    bk_eps0 sp;
     memset(&sp, 0, sizeof sp);
-    sp.kind = BK_SPECTRUM_TABLE;
+    sp.kind = BK_EPS0_TABLE;
     sp.q = q;
     sp.eps = eps;
     sp.n = n;
     return sp;
 }
 
-enum bk_status bk_spectrum_check(const bk_spectrum *sp, double L, bk_error *err)
+enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err)
 {
     if (sp == NULL)
         return bk_error_set(err, BK_EINVAL, "spectrum", "no spectrum given");
-    if (!(sp->modes == BK_MODES_CONTINUUM || sp->modes == BK_MODES_DISCRETE))
+    if (!(sp->modes == BK_EPS0_CONTINUUM || sp->modes == BK_EPS0_DISCRETE))
         return bk_error_set(err, BK_EINVAL, "modes", "modes must be continuum or discrete");
-    if (sp->modes == BK_MODES_DISCRETE && !(isfinite(L) && L > 0.0))
+    if (sp->modes == BK_EPS0_DISCRETE && !(isfinite(L) && L > 0.0))
         return bk_error_set(err, BK_EINVAL, "L",
                             "discrete modes q_n = n pi/L need a finite L > 0");
-    if (sp->kind == BK_SPECTRUM_TABLE) {
-        if (sp->modes == BK_MODES_DISCRETE)
+    if (sp->kind == BK_EPS0_TABLE) {
+        if (sp->modes == BK_EPS0_DISCRETE)
             return bk_error_set(err, BK_EINVAL, "modes",
                                 "a tabulated spectrum is continuous; discrete modes need "
                                 "spectrum=power or thermal");
@@ -82,23 +82,23 @@ enum bk_status bk_spectrum_check(const bk_spectrum *sp, double L, bk_error *err)
             return bk_error_set(err, BK_EDOM, "q", "the table spans more than 30 decades");
         return BK_OK;
     }
-    if (!(sp->kind == BK_SPECTRUM_POWER || sp->kind == BK_SPECTRUM_THERMAL))
+    if (!(sp->kind == BK_EPS0_POWER || sp->kind == BK_EPS0_THERMAL))
         return bk_error_set(err, BK_EINVAL, "spectrum", "unknown spectrum kind");
     if (!isfinite(sp->beta))
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
-    if (sp->kind == BK_SPECTRUM_THERMAL && sp->beta != 2.0)
+    if (sp->kind == BK_EPS0_THERMAL && sp->beta != 2.0)
         return bk_error_set(err, BK_EINVAL, "beta", "a thermal spectrum has beta = 2");
     if (!isfinite(sp->Lambda) || !(sp->Lambda > 0.0))
-        return bk_error_set(err, BK_EINVAL, sp->kind == BK_SPECTRUM_THERMAL ? "lp" : "Lambda",
+        return bk_error_set(err, BK_EINVAL, sp->kind == BK_EPS0_THERMAL ? "lp" : "Lambda",
                             "%s must be a finite number > 0",
-                            sp->kind == BK_SPECTRUM_THERMAL ? "lp" : "Lambda");
+                            sp->kind == BK_EPS0_THERMAL ? "lp" : "Lambda");
     if (!isfinite(sp->qmin) || sp->qmin < 0.0)
         return bk_error_set(err, BK_EINVAL, "qmin", "qmin must be >= 0 (0: no lower cutoff)");
     if (!isfinite(sp->qmax) || sp->qmax < 0.0)
         return bk_error_set(err, BK_EINVAL, "qmax", "qmax must be >= 0 (0: no upper cutoff)");
     if (sp->qmax > 0.0 && !(sp->qmax > sp->qmin))
         return bk_error_set(err, BK_EINVAL, "qmax", "qmax must be larger than qmin");
-    int has_lo = sp->qmin > 0.0 || sp->modes == BK_MODES_DISCRETE;
+    int has_lo = sp->qmin > 0.0 || sp->modes == BK_EPS0_DISCRETE;
     if (sp->beta <= 1.0 && !(sp->qmax > 0.0))
         return bk_error_set(err, BK_EDOM, "qmax",
                             "beta = %g <= 1 is type I: the stored length int eps0 dq diverges "
@@ -118,11 +118,11 @@ enum bk_status bk_spectrum_check(const bk_spectrum *sp, double L, bk_error *err)
     return BK_OK;
 }
 
-double bk_spectrum_eval(const bk_spectrum *sp, double q)
+double bk_eps0_eval(const bk_eps0 *sp, double q)
 {
     if (sp == NULL || !(q > 0.0) || !isfinite(q))
         return 0.0;
-    if (sp->kind == BK_SPECTRUM_TABLE) {
+    if (sp->kind == BK_EPS0_TABLE) {
         if (sp->n < 2 || q < sp->q[0] || q > sp->q[sp->n - 1])
             return 0.0;
         /* the same interpolant the solver uses */
@@ -140,15 +140,15 @@ double bk_spectrum_eval(const bk_spectrum *sp, double q)
     return exp((1.0 - sp->beta) * log(sp->Lambda) - sp->beta * log(q));
 }
 
-enum bk_status bk_spectrum_stored_length(const bk_spectrum *sp, double L, double *eps_total,
+enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_total,
                                          int *finite, bk_error *err)
 {
-    enum bk_status st = bk_spectrum_check(sp, L, err);
+    enum bk_status st = bk_eps0_check(sp, L, err);
     *eps_total = 0.0;
     *finite = 0;
     if (st != BK_OK && st != BK_EDOM)
         return st;
-    if (sp->kind == BK_SPECTRUM_TABLE) {
+    if (sp->kind == BK_EPS0_TABLE) {
         /* by the solver's quadrature: at tau -> inf every mode is released */
         bkp_adia_model m;
         memset(&m, 0, sizeof m);
@@ -165,7 +165,7 @@ enum bk_status bk_spectrum_stored_length(const bk_spectrum *sp, double L, double
         return BK_OK;
     }
     double beta = sp->beta, pre = exp((1.0 - beta) * log(sp->Lambda));
-    if (sp->modes == BK_MODES_DISCRETE) {
+    if (sp->modes == BK_EPS0_DISCRETE) {
         double nlo = sp->qmin > 0.0 ? fmax(1.0, ceil(sp->qmin * L / BKP_PI - 1e-9)) : 1.0;
         double nhi = sp->qmax > 0.0 ? floor(sp->qmax * L / BKP_PI + 1e-9) : INFINITY;
         if (!isfinite(nhi) && beta <= 1.0)
@@ -315,9 +315,9 @@ double bkp_adia_Wd1(const bkp_adia_model *m, double pm, double r)
 
 static enum bk_status coeffs(bkp_adia_model *m, int K, bk_error *err)
 {
-    if (m->sp.kind == BK_SPECTRUM_TABLE)
+    if (m->sp.kind == BK_EPS0_TABLE)
         return bkp_adia_table_coeffs(m, K, err);
-    if (m->sp.modes == BK_MODES_DISCRETE)
+    if (m->sp.modes == BK_EPS0_DISCRETE)
         return bkp_adia_discrete_coeffs(m, K, err);
     return bkp_adia_power_coeffs(m, K, err);
 }
@@ -442,7 +442,7 @@ void bkp_adia_model_free(bkp_adia_model *m)
         bkp_adia_table_free(m);
 }
 
-enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_spectrum *sp, double L,
+enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double L,
                                     double tau, double tol, bk_error *err)
 {
     enum bk_status st;
@@ -452,7 +452,7 @@ enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_spectrum *sp, do
         return bk_error_set(err, BK_EINVAL, "tau", "tau must be a finite number > 0");
     if (!(tau >= 1e-300 && tau <= 1e300))
         return bk_error_set(err, BK_EDOM, "tau", "tau must lie in [1e-300, 1e300]");
-    if ((st = bk_spectrum_check(sp, L, err)) != BK_OK)
+    if ((st = bk_eps0_check(sp, L, err)) != BK_OK)
         return st;
     bkp_adia_table_free(m);
     m->sp = *sp;
@@ -462,7 +462,7 @@ enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_spectrum *sp, do
     m->sqrt_tau = sqrt(tau);
     m->eps_total = 0.0;
     m->eps_total_finite = 0;
-    if (sp->kind == BK_SPECTRUM_TABLE) {
+    if (sp->kind == BK_EPS0_TABLE) {
         if ((st = bkp_adia_table_init(m, err)) != BK_OK)
             return st;
         /* the interpolant keeps copies; the caller's arrays are borrowed */
@@ -493,10 +493,10 @@ enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_spectrum *sp, do
         m->Cd[k] = -0.5 * (k + 1.0) * (k + 2.0) * m->C[k + 2];
     /* phi_b = dPhi_b/dtau = -I_tau/I_Phi; for F = F_beta exactly sqrt(alpha/tau) */
     m->v_b = m->theta_free ? 0.5 * m->psi_b : -bkp_adia_G(m, m->psi_b) / m->dF_b;
-    if (sp->kind != BK_SPECTRUM_TABLE) {
+    if (sp->kind != BK_EPS0_TABLE) {
         int fin;
         double et;
-        if (bk_spectrum_stored_length(sp, L, &et, &fin, NULL) == BK_OK) {
+        if (bk_eps0_stored_length(sp, L, &et, &fin, NULL) == BK_OK) {
             m->eps_total = et;
             m->eps_total_finite = fin;
         }

@@ -298,7 +298,7 @@ static double f0_narrow(double beta, double a, double b, double *err)
 
 enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
 {
-    const bk_spectrum *sp = &m->sp;
+    const bk_eps0 *sp = &m->sp;
     double beta = sp->beta;
     double lt = log(m->tau);
     m->ln_eps_s = (1.0 - beta) * log(sp->Lambda) + 0.25 * (beta - 1.0) * lt;

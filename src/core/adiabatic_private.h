@@ -31,7 +31,7 @@
 
 typedef struct bkp_adia_model {
     /* input */
-    bk_spectrum sp;
+    bk_eps0 sp;
     double L, tau, tol;
     /* series */
     int K;                           /* C[0..K] and Cd[0..K] used             */
@@ -54,7 +54,7 @@ typedef struct bkp_adia_model {
 
 /* Build the scaled model (coefficients and bulk root) at time tau.  L is
  * used for discrete modes.  Statuses as bk_adiabatic_bulk. */
-enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_spectrum *sp, double L,
+enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double L,
                                     double tau, double tol, bk_error *err);
 void bkp_adia_model_free(bkp_adia_model *m);
 

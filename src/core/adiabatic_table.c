@@ -45,7 +45,7 @@ void bkp_adia_table_free(bkp_adia_model *m)
 
 enum bk_status bkp_adia_table_init(bkp_adia_model *m, bk_error *err)
 {
-    const bk_spectrum *sp = &m->sp;
+    const bk_eps0 *sp = &m->sp;
     bkp_adia_table_free(m);
     table *t = calloc(1, sizeof *t);
     if (t == NULL)

@@ -154,13 +154,13 @@ static double zeta(double s)
 }
 
 /* local exponent -dln eps0/dln q of a spectrum at q */
-static double local_beta(const bk_spectrum *sp, double q)
+static double local_beta(const bk_eps0 *sp, double q)
 {
-    if (sp->kind != BK_SPECTRUM_TABLE)
+    if (sp->kind != BK_EPS0_TABLE)
         return sp->beta;
     double lo = sp->q[0] * 1.0001, hi = sp->q[sp->n - 1] / 1.0001;
     q = fmin(fmax(q, lo * 1.01), hi / 1.01);
-    double a = bk_spectrum_eval(sp, q / 1.01), b = bk_spectrum_eval(sp, q * 1.01);
+    double a = bk_eps0_eval(sp, q / 1.01), b = bk_eps0_eval(sp, q * 1.01);
     if (!(a > 0.0 && b > 0.0))
         return 2.0;
     return -(log(b) - log(a)) / (2.0 * log(1.01));
@@ -174,7 +174,7 @@ static const char *type_of(double beta)
 typedef struct {
     const bk_scene *sc;
     bk_units u;
-    bk_spectrum sp;          /* SI, continuum as given                     */
+    bk_eps0 sp;          /* SI, continuum as given                     */
     double tol;
     bkp_adia_model *m;       /* scratch                                    */
     bkp_adia_half *h;        /* scratch                                    */
@@ -187,7 +187,7 @@ typedef struct {
     int tau_f_found;
 } ctx_t;
 
-static double lambda_beta(const bk_spectrum *sp, double tau)
+static double lambda_beta(const bk_eps0 *sp, double tau)
 {
     return exp(-0.5 * log(BK_ZETA_HAT) + 0.5 * (sp->beta - 1.0) * log(sp->Lambda) +
                0.125 * (3.0 - sp->beta) * log(tau));
@@ -199,7 +199,7 @@ static enum bk_status prepare_sim(ctx_t *c, bk_error *err)
         return BK_OK;
     enum bk_status st;
     /* the scaled problem psi'' = F_beta(psi) does not depend on tau or Lambda */
-    bk_spectrum s1 = bk_spectrum_power(c->sp.beta, 1.0);
+    bk_eps0 s1 = bk_eps0_power(c->sp.beta, 1.0);
     if ((st = bkp_adia_model_build(c->m, &s1, 1.0, 1.0, c->tol, err)) != BK_OK)
         return st;
     if ((st = semi_solve(c->m, c->h, 1, &c->sim, err)) != BK_OK)
@@ -225,9 +225,9 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     T->t = sc->t[i];
     T->tau = bk_units_tau(u, T->t);
     double tau = T->tau, st4 = pow(tau, 0.25);
-    bk_spectrum sp = c->sp;
+    bk_eps0 sp = c->sp;
     T->beta_eff = local_beta(&sp, 1.0 / st4);
-    T->type = sp.kind == BK_SPECTRUM_TABLE ? type_of(T->beta_eff) : type_of(sp.beta);
+    T->type = sp.kind == BK_EPS0_TABLE ? type_of(T->beta_eff) : type_of(sp.beta);
     T->modes = "continuum";
 
     /* ---- the bulk and the scaled tail, by the cheapest route ---- */
@@ -271,10 +271,10 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     T->live_modes = sqrt(2.0) * Q * L / BKP_PI;
     T->tau_over_tau_f = c->tau_f_found ? tau / c->tau_f.val : 0.0;
 
-    /* ---- effect sizes (relative, x SAFETY) ---- */
+    /* ---- effect sizes (relative; skipped when SAFETY x size < tol) ---- */
     double lfar = sm.lnY - sm.k * Xh + log(2.0 * (1.0 + sm.k * Xh) / psi_b);
-    double e_far = SAFETY * (lfar < -700.0 ? 0.0 : exp(fmin(lfar, 700.0)));
-    double e_bl = SAFETY * 2.0 * ell * sm.D / (L * psi_b);
+    double e_far = lfar < -700.0 ? 0.0 : exp(fmin(lfar, 700.0));
+    double e_bl = 2.0 * ell * sm.D / (L * psi_b);
     double Dt = BKP_PI * st4 / L; /* scaled mode spacing */
     double be = T->beta_eff;
     double e_disc;
@@ -285,27 +285,26 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
         e_disc = 2.0 * psi_b * fabs(zeta(be - 2.0)) * pow(Dt, 3.0 - be) +
                  fabs(2.0 * psi_b * psi_b - 2.0) * fabs(zeta(be - 4.0)) * pow(Dt, 5.0 - be);
     }
-    e_disc = SAFETY * e_disc / (Fp * psi_b);
+    e_disc /= Fp * psi_b;
     if (!(be < 3.0) || !isfinite(e_disc))
         e_disc = DBL_MAX;
     double e_up = 0.0, e_lo = 0.0;
-    if (sp.kind != BK_SPECTRUM_TABLE && sp.qmax > 0.0)
-        e_up = sp.beta > 1.0 ? SAFETY * pow(sp.qmax * st4, 1.0 - sp.beta) / (sp.beta - 1.0) /
-                                   (Fp * psi_b)
+    if (sp.kind != BK_EPS0_TABLE && sp.qmax > 0.0)
+        e_up = sp.beta > 1.0 ? pow(sp.qmax * st4, 1.0 - sp.beta) / (sp.beta - 1.0) / (Fp * psi_b)
                              : DBL_MAX;
-    if (sp.kind != BK_SPECTRUM_TABLE && sp.qmin > 0.0)
-        e_lo = sp.beta < 3.0 ? SAFETY * 2.0 * psi_b * pow(sp.qmin * st4, 3.0 - sp.beta) /
-                                   (3.0 - sp.beta) / (Fp * psi_b)
+    if (sp.kind != BK_EPS0_TABLE && sp.qmin > 0.0)
+        e_lo = sp.beta < 3.0 ? 2.0 * pow(sp.qmin * st4, 3.0 - sp.beta) / (3.0 - sp.beta) / Fp
                              : DBL_MAX;
-    int ends_far = e_far < tol;
-    int bulk_rg = e_bl < tol;
-    int can_disc = sp.kind != BK_SPECTRUM_TABLE;
-    int inc_disc = e_disc >= tol && can_disc;
-    int inc_up = sp.kind != BK_SPECTRUM_TABLE && sp.qmax > 0.0 && e_up >= tol;
-    int inc_lo = sp.kind != BK_SPECTRUM_TABLE && sp.qmin > 0.0 && e_lo >= tol;
+    const double thr = tol / SAFETY;
+    int ends_far = e_far < thr;
+    int bulk_rg = e_bl < thr;
+    int can_disc = sp.kind != BK_EPS0_TABLE;
+    int inc_disc = e_disc >= thr && can_disc;
+    int inc_up = sp.kind != BK_EPS0_TABLE && sp.qmax > 0.0 && e_up >= thr;
+    int inc_lo = sp.kind != BK_EPS0_TABLE && sp.qmin > 0.0 && e_lo >= thr;
     /* the spectrum the computation uses */
-    bk_spectrum se = sp;
-    if (sp.kind != BK_SPECTRUM_TABLE) {
+    bk_eps0 se = sp;
+    if (sp.kind != BK_EPS0_TABLE) {
         if (!inc_up)
             se.qmax = 0.0;
         if (!inc_lo)
@@ -315,7 +314,7 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     int disc_fallback = 0;
     if (inc_disc) {
         if (nlive <= BKP_ADIA_MODES_MAX) {
-            se.modes = BK_MODES_DISCRETE;
+            se.modes = BK_EPS0_DISCRETE;
             T->modes = "discrete";
         } else {
             /* too many live modes to sum: the lowest mode as a cutoff */
@@ -407,7 +406,7 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
             return st;
         T->computed |= BK_OBS_TENSION_PROFILE;
     }
-    double es_ln = (1.0 - sp.beta) * log(sp.kind == BK_SPECTRUM_TABLE ? 1.0 : sp.Lambda) +
+    double es_ln = (1.0 - sp.beta) * log(sp.kind == BK_EPS0_TABLE ? 1.0 : sp.Lambda) +
                    0.25 * (sp.beta - 1.0) * log(tau);
     if (has(obs, BK_OBS_DELTA_R)) {
         if (sim_ok && ends_far) {
@@ -458,69 +457,82 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     int ends_used = has(obs, BK_OBS_TENSION_PROFILE) || has(obs, BK_OBS_DELTA_R) ||
                     (has(obs, BK_OBS_DELTA_RG) && !bulk_rg) ||
                     (has(obs, BK_OBS_TENSION_MID) && !ends_far);
+    double lL = lam / L;
     if (ends_used)
         add_effect(T, "free ends", 1, e_bl,
-                   "lambda/L = %.3g: the boundary layers hold a fraction %.2g of int Phi ds%s",
-                   lam / L, e_bl / SAFETY,
+                   "lambda/L = %.3g: the boundary layers hold a share 2 ell D/(L psi_b) = %.2g "
+                   "of int Phi ds%s",
+                   lL, e_bl,
                    has(obs, BK_OBS_TENSION_PROFILE) || has(obs, BK_OBS_DELTA_R)
                        ? "; the profile and delta_R are end effects"
                        : "");
     else
         add_effect(T, "free ends", 0, has(obs, BK_OBS_DELTA_RG) ? e_bl : e_far,
-                   "lambda/L = %.3g: the ends change the requested mid-rod values by ~%.1e < "
-                   "tol %.1e",
-                   lam / L, has(obs, BK_OBS_DELTA_RG) ? e_bl : e_far, tol);
-    if (need_gen || !ends_far)
-        add_effect(T, "end interaction", need_gen, e_far,
-                   need_gen ? "lambda/L = %.3g: %s (influence of the far end at L/2 ~ %.1e)"
-                            : "lambda/L = %.3g: %s (%.1e)",
-                   lam / L,
-                   ends_far ? "finite L included at no extra cost by the general solver"
-                            : "the two boundary layers overlap",
-                   e_far);
+                   "lambda/L = %.3g: the ends change the requested mid-rod values by ~%.1e "
+                   "(x10 < tol %.1e)",
+                   lL, has(obs, BK_OBS_DELTA_RG) ? e_bl : e_far, tol);
+    if (!ends_far)
+        add_effect(T, "end interaction", 1, e_far,
+                   "lambda/L = %.3g: the two boundary layers overlap (influence of the far end "
+                   "at L/2 ~ %.1e); general solver on the finite rod",
+                   lL, e_far);
+    else if (need_gen)
+        add_effect(T, "end interaction", 1, e_far,
+                   "lambda/L = %.3g: ends independent (influence at L/2 ~ %.1e), finite L "
+                   "included at no extra cost by the general solver",
+                   lL, e_far);
     else
         add_effect(T, "end interaction", 0, e_far,
-                   "lambda/L = %.3g: ends independent (influence of the far end at L/2 ~ %.1e "
-                   "< tol %.1e)",
-                   lam / L, e_far, tol);
+                   "lambda/L = %.3g: ends independent (influence of the far end at L/2 ~ %.1e, "
+                   "x10 < tol %.1e)",
+                   lL, e_far, tol);
     if (!can_disc)
         add_effect(T, "discreteness", 0, e_disc,
                    "pi tau^(1/4)/L = %.3g: discreteness ~ %.1e%s", Dt, e_disc,
-                   e_disc >= tol ? " EXCEEDS tol: mode sums need spectrum=power or thermal"
-                                 : " < tol");
+                   e_disc >= thr ? " EXCEEDS tol/10: mode sums need spectrum=power or thermal"
+                                 : " (x10 < tol)");
     else if (inc_disc && !disc_fallback)
         add_effect(T, "discreteness", 1, e_disc,
-                   "pi tau^(1/4)/L = %.3g, %.0f live modes: discreteness ~ %.1e >= tol; summed "
-                   "over the modes q_n = n pi/L",
+                   "pi tau^(1/4)/L = %.3g, %.3g live modes: discreteness ~ %.1e (x10 >= tol); "
+                   "summed over the modes q_n = n pi/L",
                    Dt, T->live_modes, e_disc);
     else if (inc_disc)
         add_effect(T, "discreteness", 1, e_disc,
-                   "pi tau^(1/4)/L = %.3g: discreteness ~ %.1e; %.3g live modes are too many "
-                   "to sum, included as the lower cutoff pi/L only",
+                   "pi tau^(1/4)/L = %.3g: discreteness ~ %.1e; %.3g modes are too many to sum, "
+                   "included as the lower cutoff pi/L only",
                    Dt, e_disc, nlive);
     else
         add_effect(T, "discreteness", 0, e_disc,
-                   "pi tau^(1/4)/L = %.3g, %.0f live modes: continuum (discreteness ~ %.1e < tol)",
+                   "pi tau^(1/4)/L = %.3g, %.3g live modes: continuum (discreteness ~ %.1e, x10 "
+                   "< tol)",
                    Dt, T->live_modes, e_disc);
-    if (sp.kind != BK_SPECTRUM_TABLE && sp.qmax > 0.0)
-        add_effect(T, "upper cutoff", inc_up, e_up,
-                   sp.beta <= 1.0 ? "type I (beta = %.3g): the stored length sits at the cutoff"
-                                  : "qmax tau^(1/4) = %.3g: released length above qmax ~ %.1e",
-                   sp.beta <= 1.0 ? sp.beta : sp.qmax * st4, e_up);
-    if (sp.kind != BK_SPECTRUM_TABLE && sp.qmin > 0.0)
-        add_effect(T, "lower cutoff", inc_lo, e_lo,
-                   sp.beta >= 3.0 ? "beta = %.3g >= 3: the lowest modes dominate"
-                                  : "qmin tau^(1/4) = %.3g: missing modes below qmin ~ %.1e",
-                   sp.beta >= 3.0 ? sp.beta : sp.qmin * st4, e_lo);
+    if (sp.kind != BK_EPS0_TABLE && sp.qmax > 0.0) {
+        if (sp.beta <= 1.0)
+            add_effect(T, "upper cutoff", 1, e_up,
+                       "type I (beta = %.3g <= 1): the stored length sits at the cutoff", sp.beta);
+        else
+            add_effect(T, "upper cutoff", inc_up, e_up,
+                       "qmax tau^(1/4) = %.3g: released length above qmax ~ %.1e (x10 %s tol)",
+                       sp.qmax * st4, e_up, inc_up ? ">=" : "<");
+    }
+    if (sp.kind != BK_EPS0_TABLE && sp.qmin > 0.0) {
+        if (sp.beta >= 3.0)
+            add_effect(T, "lower cutoff", 1, e_lo,
+                       "beta = %.3g >= 3: the lowest modes dominate", sp.beta);
+        else
+            add_effect(T, "lower cutoff", inc_lo, e_lo,
+                       "qmin tau^(1/4) = %.3g: modes missing below qmin ~ %.1e (x10 %s tol)",
+                       sp.qmin * st4, e_lo, inc_lo ? ">=" : "<");
+    }
 
     /* ---- the theory's assumptions ---- */
     double eps0 = 0.0;
     {
-        bk_spectrum sr = sp;
+        bk_eps0 sr = sp;
         int fin = 0;
-        if (sr.kind != BK_SPECTRUM_TABLE && sr.qmin < BKP_PI / L)
+        if (sr.kind != BK_EPS0_TABLE && sr.qmin < BKP_PI / L)
             sr.qmin = BKP_PI / L;
-        if (bk_spectrum_stored_length(&sr, L, &eps0, &fin, NULL) != BK_OK || !fin)
+        if (bk_eps0_stored_length(&sr, L, &eps0, &fin, NULL) != BK_OK || !fin)
             eps0 = 0.0;
     }
     add_check(T, "weakly bending", eps0 < 0.1,
@@ -559,15 +571,15 @@ enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error 
         return bk_error_set(err, BK_EINVAL, "n", "a profile needs at least 2 points");
     c.tol = sc->tol;
     c.sp = sc->initial;
-    if (c.sp.kind == BK_SPECTRUM_THERMAL && c.sp.Lambda == 0.0)
+    if (c.sp.kind == BK_EPS0_THERMAL && c.sp.Lambda == 0.0)
         c.sp.Lambda = 0.5 * BKP_PI * c.u.lp;
-    if (c.sp.modes != BK_MODES_CONTINUUM)
+    if (c.sp.modes != BK_EPS0_CONTINUUM)
         return bk_error_set(err, BK_EINVAL, "modes",
                             "the scene decides on discreteness itself; give a continuum "
                             "spectrum");
-    if ((st = bk_spectrum_check(&c.sp, c.u.L, err)) != BK_OK)
+    if ((st = bk_eps0_check(&c.sp, c.u.L, err)) != BK_OK)
         return st;
-    c.simclass = c.sp.kind != BK_SPECTRUM_TABLE && c.sp.beta > 1.0 && c.sp.beta < 3.0 &&
+    c.simclass = c.sp.kind != BK_EPS0_TABLE && c.sp.beta > 1.0 && c.sp.beta < 3.0 &&
                  c.sp.qmin == 0.0 && c.sp.qmax == 0.0;
     bk_scene_result *r = calloc(1, sizeof *r);
     c.m = calloc(1, sizeof *c.m);
@@ -594,11 +606,11 @@ enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error 
         r->tau_f_found = 1;
     }
     {
-        bk_spectrum sr = c.sp;
+        bk_eps0 sr = c.sp;
         int fin = 0;
-        if (sr.kind != BK_SPECTRUM_TABLE && sr.qmin < BKP_PI / c.u.L)
+        if (sr.kind != BK_EPS0_TABLE && sr.qmin < BKP_PI / c.u.L)
             sr.qmin = BKP_PI / c.u.L;
-        if (bk_spectrum_stored_length(&sr, c.u.L, &r->eps_total, &fin, NULL) != BK_OK || !fin)
+        if (bk_eps0_stored_length(&sr, c.u.L, &r->eps_total, &fin, NULL) != BK_OK || !fin)
             r->eps_total = 0.0;
     }
     r->lambda_def = c.simclass ? "lambda-beta" : NULL;
