@@ -6,6 +6,8 @@ add_library(bkapi STATIC
   api_alpha.c
   api_profile.c
   api_amplification.c
+  api_tension.c
+  api_scene.c
 )
 target_include_directories(bkapi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bkapi PUBLIC buckle::buckle PkgConfig::JANSSON)

@@ -74,6 +74,12 @@ void bk_request_free(bk_request *req);
 /* prepare + execute. */
 void bk_api_handle(const char *endpoint, const bk_query *q, bk_response *out);
 
+/* A JSON request body for endpoint ("scene": the POST /scene of the daemon
+ * and `buckle scene FILE.json`).  400 for malformed JSON or unknown and
+ * invalid members, 404 for other endpoints, 422 when nothing can be solved,
+ * 503 out of memory; the body is a pure function of the request body. */
+void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_response *out);
+
 /* Endpoint names, NULL-terminated (for help texts and the daemon's router). */
 const char *const *bk_api_endpoints(void);
 

@@ -7,8 +7,13 @@
  * Exit status: 0 success; 2 malformed, missing or unknown parameter, or
  * unknown endpoint (the HTTP 400/404 class); 3 valid request outside the
  * solvable domain (422); 4 out of memory (503).  On an error the RFC 9457
- * problem object goes to stdout and a one-line message to stderr. */
+ * problem object goes to stdout and a one-line message to stderr.
+ *
+ *   buckle scene FILE.json      (FILE "-": standard input)
+ *
+ * prints the body of POST /scene with that file as its JSON body. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <jansson.h>
@@ -20,6 +25,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: buckle ENDPOINT [key=value ...]\n"
+            "       buckle scene FILE.json   (POST /scene; FILE - reads stdin)\n"
             "       buckle --help | --version\n"
             "Prints the JSON body of GET /ENDPOINT?key=value&... of the buckled daemon.\n"
             "Endpoints:");
@@ -29,8 +35,81 @@ static void usage(FILE *f)
                "  buckle alpha beta=2\n"
                "  buckle profile type=II beta=2 xi=0.5,1,2\n"
                "  buckle profile type=I beta=0 alpha_inf=1 xi_max=5 n=11 format=csv\n"
+               "  buckle tension spectrum=thermal lp=1 L=10 tau=1 n=5\n"
+               "  buckle scene docs/scene-actin.json\n"
                "Parameters and bodies: openapi.yaml.  Exit status: 0 ok, 2 bad request,\n"
                "3 valid but not solvable (see the problem's detail), 4 out of memory.\n");
+}
+
+/* The whole file (or stdin for "-"), NUL-terminated; NULL if unreadable. */
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+    if (f == NULL)
+        return NULL;
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t r = fread(buf + n, 1, cap - n - 1, f);
+        n += r;
+        if (n + 1 < cap)
+            break;
+        char *nb = realloc(buf, cap * 2);
+        if (nb == NULL) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = nb;
+        cap *= 2;
+    }
+    if (buf && ferror(f)) {
+        free(buf);
+        buf = NULL;
+    }
+    if (f != stdin)
+        fclose(f);
+    if (buf) {
+        buf[n] = '\0';
+        *len = n;
+    }
+    return buf;
+}
+
+static int finish(bk_response *resp)
+{
+    fwrite(resp->body, 1, resp->body_len, stdout);
+    int code = bk_api_exit_code(resp->status);
+    if (code != 0) {
+        json_t *j = json_loads(resp->body, 0, NULL);
+        const char *detail = json_string_value(json_object_get(j, "detail"));
+        fprintf(stderr, "buckle: %d %s\n", resp->status, detail ? detail : "error");
+        json_decref(j);
+    }
+    bk_response_clear(resp);
+    return code;
+}
+
+static int run_scene(int argc, char **argv)
+{
+    bk_response resp;
+    memset(&resp, 0, sizeof resp);
+    if (argc != 3) {
+        bk_response_problem(&resp, 400, "invalid-parameter", "Invalid parameter", NULL,
+                            "usage: buckle scene FILE.json (FILE - reads standard input)");
+        return finish(&resp);
+    }
+    size_t len = 0;
+    char *body = slurp(argv[2], &len);
+    if (body == NULL) {
+        char detail[300];
+        snprintf(detail, sizeof detail, "cannot read %.200s", argv[2]);
+        bk_response_problem(&resp, 400, "invalid-parameter", "Invalid parameter", NULL, detail);
+        return finish(&resp);
+    }
+    bk_api_handle_json("scene", body, len, &resp);
+    free(body);
+    return finish(&resp);
 }
 
 int main(int argc, char **argv)
@@ -49,6 +128,8 @@ int main(int argc, char **argv)
     }
     bk_library_init();
     json_object_seed(1); /* deterministic, no entropy source needed */
+    if (strcmp(argv[1], "scene") == 0)
+        return run_scene(argc, argv);
     const char *endpoint = argv[1];
     if (endpoint[0] == '/')
         endpoint++;

@@ -1,0 +1,414 @@
+/* api_scene.c — POST /scene and `buckle scene FILE.json`: a rod in physical
+ * units (libbuckle: buckle/scene.h), JSON in and out.
+ *
+ * Request body (application/json; unknown members are a 400):
+ *   {
+ *     "rod":       {"L": m, "lp": m | "kappa": J m},
+ *     "solvent":   {"eta": Pa s, "T": K, ["zeta_perp": Pa s]},
+ *     "initial":   {"spectrum": "thermal", ["lp": m], ["qmin": 1/m], ["qmax": 1/m]}
+ *                | {"spectrum": "power", "beta": b, "Lambda": m, ["qmin"], ["qmax"]}
+ *                | {"spectrum": "table", "q": [1/m ...], "eps": [m ...]},
+ *     "times":       [s, ...]                         (1 .. 10000, each > 0),
+ *     "observables": ["tension_mid" | "tension_profile" | "lambda" | "delta_R" | "delta_RG", ...],
+ *     ["n": points of a profile, default 21], ["tol": relative, default 1e-8]
+ *   }
+ * thermal without lp: the rod's own persistence length (a contour
+ * equilibrated at the solvent temperature, then relaxing without noise:
+ * the paper's quench from finite to zero temperature).
+ *
+ * Response: units{}, spectrum{}, tol, tau_f{value, error} | null, t_f{},
+ * lambda_def, stored_length, times[]: per time t, tau, regime, type, modes,
+ * method, numbers of the classification, the requested observables as
+ * {value, error} (profile: s[], f[], f_err[]), effects{included[],
+ * skipped[]} each {effect, size, criterion}, checks[], or error{} for a time
+ * that cannot be solved.  Errors: 400 malformed JSON or invalid member
+ * (param names it, e.g. "rod.L"), 404 other endpoint, 422 no time solvable,
+ * 503 out of memory.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "api_private.h"
+#include "buckle/scene.h"
+
+#define SCENE_MAX_TIMES 10000
+#define SCENE_MAX_N 100000
+#define SCENE_DEFAULT_TOL 1e-8
+
+typedef struct {
+    bk_scene sc;
+    double *t, *q, *e;
+    char param[BK_ERROR_PARAM_LEN];
+    char detail[BK_ERROR_MSG_LEN + 64];
+} scene_in;
+
+static int bad(scene_in *in, const char *param, const char *fmt, ...) BK_PRINTF(3, 4);
+static int bad(scene_in *in, const char *param, const char *fmt, ...)
+{
+    snprintf(in->param, sizeof in->param, "%s", param);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(in->detail, sizeof in->detail, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int num_array(scene_in *in, json_t *a, const char *param, double **out, size_t *n,
+                     size_t maxn)
+{
+    if (!json_is_array(a))
+        return bad(in, param, "%s must be an array of numbers", param);
+    size_t k = json_array_size(a);
+    if (k == 0 || k > maxn)
+        return bad(in, param, "%s must hold 1 to %zu numbers (%zu given)", param, maxn, k);
+    double *v = malloc(k * sizeof *v);
+    if (v == NULL)
+        return bad(in, "", "out of memory");
+    for (size_t i = 0; i < k; i++) {
+        json_t *x = json_array_get(a, i);
+        if (!json_is_number(x)) {
+            free(v);
+            return bad(in, param, "%s[%zu] is not a number", param, i);
+        }
+        v[i] = json_number_value(x);
+        if (!isfinite(v[i])) {
+            free(v);
+            return bad(in, param, "%s[%zu] is not finite", param, i);
+        }
+    }
+    *out = v;
+    *n = k;
+    return 0;
+}
+
+static int unpack(scene_in *in, json_t *obj, const char *param, const char *fmt, ...)
+{
+    json_error_t je;
+    va_list ap;
+    va_start(ap, fmt);
+    int r = json_vunpack_ex(obj, &je, JSON_STRICT, fmt, ap);
+    va_end(ap);
+    if (r != 0)
+        return bad(in, param, "%s: %s", param, je.text);
+    return 0;
+}
+
+static int parse(scene_in *in, json_t *root)
+{
+    json_t *rod, *solv, *ini, *times, *obs;
+    json_int_t n = 21;
+    double tol = SCENE_DEFAULT_TOL;
+    memset(&in->sc, 0, sizeof in->sc);
+    if (!json_is_object(root))
+        return bad(in, "", "the body must be a JSON object");
+    if (unpack(in, root, "scene", "{s:o, s:o, s:o, s:o, s:o, s?I, s?F}", "rod", &rod, "solvent",
+               &solv, "initial", &ini, "times", &times, "observables", &obs, "n", &n, "tol",
+               &tol))
+        return -1;
+    bk_scene *sc = &in->sc;
+    sc->rod.kappa = sc->rod.lp = 0.0;
+    if (unpack(in, rod, "rod", "{s:F, s?F, s?F}", "L", &sc->rod.L, "lp", &sc->rod.lp, "kappa",
+               &sc->rod.kappa))
+        return -1;
+    if (sc->rod.lp != 0.0 && sc->rod.kappa != 0.0)
+        return bad(in, "rod.kappa", "give rod.lp or rod.kappa, not both");
+    if (unpack(in, solv, "solvent", "{s:F, s:F, s?F}", "eta", &sc->solvent.eta, "T",
+               &sc->solvent.T, "zeta_perp", &sc->solvent.zeta_perp))
+        return -1;
+    const char *kind = NULL;
+    json_error_t je;
+    if (!json_is_object(ini) || json_unpack_ex(ini, &je, 0, "{s:s}", "spectrum", &kind) != 0)
+        return bad(in, "initial.spectrum",
+                   "initial.spectrum must be \"thermal\", \"power\" or \"table\"");
+    if (strcmp(kind, "thermal") == 0) {
+        double lp = 0.0, qmin = 0.0, qmax = 0.0;
+        if (unpack(in, ini, "initial", "{s:s, s?F, s?F, s?F}", "spectrum", &kind, "lp", &lp,
+                   "qmin", &qmin, "qmax", &qmax))
+            return -1;
+        sc->initial = bk_eps0_thermal(lp);
+        if (lp == 0.0)
+            sc->initial.Lambda = 0.0; /* the rod's own lp */
+        else if (!(lp > 0.0))
+            return bad(in, "initial.lp", "initial.lp must be > 0 (m)");
+        sc->initial.qmin = qmin;
+        sc->initial.qmax = qmax;
+    } else if (strcmp(kind, "power") == 0) {
+        double beta, Lambda, qmin = 0.0, qmax = 0.0;
+        if (unpack(in, ini, "initial", "{s:s, s:F, s:F, s?F, s?F}", "spectrum", &kind, "beta",
+                   &beta, "Lambda", &Lambda, "qmin", &qmin, "qmax", &qmax))
+            return -1;
+        sc->initial = bk_eps0_power(beta, Lambda);
+        sc->initial.qmin = qmin;
+        sc->initial.qmax = qmax;
+    } else if (strcmp(kind, "table") == 0) {
+        json_t *jq, *jeps;
+        size_t nq, ne;
+        if (unpack(in, ini, "initial", "{s:s, s:o, s:o}", "spectrum", &kind, "q", &jq, "eps",
+                   &jeps))
+            return -1;
+        if (num_array(in, jq, "initial.q", &in->q, &nq, SCENE_MAX_N) ||
+            num_array(in, jeps, "initial.eps", &in->e, &ne, SCENE_MAX_N))
+            return -1;
+        if (nq != ne)
+            return bad(in, "initial.eps", "initial.q and initial.eps differ in length (%zu, %zu)",
+                       nq, ne);
+        sc->initial = bk_eps0_table(in->q, in->e, nq);
+    } else {
+        return bad(in, "initial.spectrum",
+                   "initial.spectrum must be \"thermal\", \"power\" or \"table\", got \"%.40s\"",
+                   kind);
+    }
+    if (num_array(in, times, "times", &in->t, &sc->nt, SCENE_MAX_TIMES))
+        return -1;
+    sc->t = in->t;
+    if (!json_is_array(obs) || json_array_size(obs) == 0)
+        return bad(in, "observables", "observables must be a non-empty array of names");
+    for (size_t i = 0; i < json_array_size(obs); i++) {
+        const char *s = json_string_value(json_array_get(obs, i));
+        unsigned bit = s ? bk_observable_from_name(s) : 0;
+        if (bit == 0)
+            return bad(in, "observables",
+                       "observables[%zu] must be one of tension_mid, tension_profile, lambda, "
+                       "delta_R, delta_RG",
+                       i);
+        sc->observables |= bit;
+    }
+    if (n < 2 || n > SCENE_MAX_N)
+        return bad(in, "n", "n must be between 2 and %d", SCENE_MAX_N);
+    sc->n_profile = (size_t)n;
+    sc->tol = tol;
+    return 0;
+}
+
+/* ---- output -------------------------------------------------------------- */
+
+static void put_value(bkp_out *o, json_t *obj, const char *key, bk_value v)
+{
+    json_t *j = json_object();
+    bkp_set_real(o, j, "value", v.val);
+    bkp_set_real(o, j, "error", v.err);
+    json_object_set_new(obj, key, j);
+}
+
+static void put_spectrum(bkp_out *o, json_t *b, const bk_eps0 *sp, const bk_units *u)
+{
+    json_t *j = json_object();
+    if (sp->kind == BK_EPS0_TABLE) {
+        bkp_set_str(o, j, "spectrum", "table");
+        bkp_set_array(o, j, "q", sp->q, sp->n);
+        bkp_set_array(o, j, "eps", sp->eps, sp->n);
+    } else {
+        bkp_set_str(o, j, "spectrum", sp->kind == BK_EPS0_THERMAL ? "thermal" : "power");
+        double Lambda = sp->Lambda;
+        if (sp->kind == BK_EPS0_THERMAL && Lambda == 0.0)
+            Lambda = 0.5 * 3.14159265358979323846 * u->lp;
+        bkp_set_real(o, j, "beta", sp->beta);
+        bkp_set_real(o, j, "Lambda", Lambda);
+        if (sp->kind == BK_EPS0_THERMAL)
+            bkp_set_real(o, j, "lp", 2.0 * Lambda / 3.14159265358979323846);
+        bkp_set_real(o, j, "qmin", sp->qmin);
+        bkp_set_real(o, j, "qmax", sp->qmax);
+    }
+    json_object_set_new(b, "spectrum", j);
+}
+
+static const char *slug_of(enum bk_status st)
+{
+    switch (st) {
+    case BK_EDOM: return "outside-domain";
+    case BK_ENOSOL: return "no-solution";
+    case BK_ETOL: return "tolerance-not-met";
+    case BK_ERANGE: return "out-of-range";
+    case BK_EMAXITER: return "not-converged";
+    case BK_ENOMEM: return "overloaded";
+    default: return "invalid-parameter";
+    }
+}
+
+static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene_time *T)
+{
+    json_t *j = json_object();
+    bkp_set_real(o, j, "t", T->t);
+    bkp_set_real(o, j, "tau", T->tau);
+    if (T->status != BK_OK) {
+        json_t *e = json_object();
+        bkp_set_str(o, e, "type", slug_of(T->status));
+        bkp_set_str(o, e, "detail", T->message);
+        json_object_set_new(j, "error", e);
+        json_array_append_new(arr, j);
+        return;
+    }
+    bkp_set_str(o, j, "regime", bk_scene_regime_name(T->regime));
+    bkp_set_str(o, j, "type", T->type);
+    bkp_set_real(o, j, "beta_eff", T->beta_eff);
+    bkp_set_str(o, j, "modes", T->modes);
+    bkp_set_str(o, j, "method", T->method);
+    bkp_set_real(o, j, "lambda_over_L", T->lambda_over_L);
+    bkp_set_real(o, j, "tau_over_tau_f", T->tau_over_tau_f);
+    bkp_set_real(o, j, "live_modes", T->live_modes);
+    bkp_set_real(o, j, "alpha_bulk", T->alpha_bulk);
+    if (T->computed & BK_OBS_LAMBDA)
+        put_value(o, j, "lambda", T->lambda);
+    if (T->computed & BK_OBS_TENSION_MID) {
+        put_value(o, j, "tension_mid", T->tension_mid);
+        put_value(o, j, "tension_bulk", T->tension_bulk);
+    }
+    if (T->computed & BK_OBS_TENSION_PROFILE) {
+        json_t *p = json_object();
+        bkp_set_array(o, p, "s", T->s, sc->n_profile);
+        bkp_set_array(o, p, "f", T->f, sc->n_profile);
+        bkp_set_array(o, p, "f_err", T->f_err, sc->n_profile);
+        json_object_set_new(j, "tension_profile", p);
+    }
+    if (T->computed & BK_OBS_DELTA_R)
+        put_value(o, j, "delta_R", T->delta_R);
+    if (T->computed & BK_OBS_DELTA_RG)
+        put_value(o, j, "delta_RG", T->delta_RG);
+    json_t *inc = json_array(), *skip = json_array();
+    for (int i = 0; i < T->neff; i++) {
+        const bk_scene_effect *e = &T->effects[i];
+        json_t *x = json_object();
+        bkp_set_str(o, x, "effect", e->name);
+        bkp_set_real(o, x, "size", e->size);
+        bkp_set_str(o, x, "criterion", e->criterion);
+        json_array_append_new(e->included ? inc : skip, x);
+    }
+    json_t *eff = json_object();
+    json_object_set_new(eff, "included", inc);
+    json_object_set_new(eff, "skipped", skip);
+    json_object_set_new(j, "effects", eff);
+    json_t *ch = json_array();
+    for (int i = 0; i < T->nchecks; i++) {
+        json_t *x = json_object();
+        bkp_set_str(o, x, "assumption", T->checks[i].name);
+        json_object_set_new(x, "holds", json_boolean(T->checks[i].holds));
+        bkp_set_str(o, x, "criterion", T->checks[i].criterion);
+        json_array_append_new(ch, x);
+    }
+    json_object_set_new(j, "checks", ch);
+    json_array_append_new(arr, j);
+}
+
+static void encode(bkp_out *o, const bk_scene *sc, const bk_scene_result *r)
+{
+    json_t *b = o->body;
+    json_t *u = json_object();
+    bkp_set_real(o, u, "L", r->units.L);
+    bkp_set_real(o, u, "kappa", r->units.kappa);
+    bkp_set_real(o, u, "lp", r->units.lp);
+    bkp_set_real(o, u, "T", r->units.T);
+    bkp_set_real(o, u, "eta", r->units.eta);
+    bkp_set_real(o, u, "zeta_perp", r->units.zeta_perp);
+    bkp_set_real(o, u, "zeta_par", r->units.zeta_par);
+    bkp_set_real(o, u, "zeta_hat", r->units.zeta_hat);
+    bkp_set_real(o, u, "tau_per_second", r->units.tau_per_s);
+    json_object_set_new(b, "units", u);
+    put_spectrum(o, b, &sc->initial, &r->units);
+    bkp_set_real(o, b, "tol", r->tol);
+    if (r->tau_f_found) {
+        put_value(o, b, "tau_f", r->tau_f);
+        put_value(o, b, "t_f", r->t_f);
+    } else {
+        json_object_set_new(b, "tau_f", json_null());
+        json_object_set_new(b, "t_f", json_null());
+    }
+    bkp_set_str(o, b, "lambda_def", r->lambda_def);
+    bkp_set_real(o, b, "stored_length", r->eps_total);
+    json_t *ob = json_array();
+    for (unsigned bit = 1; bit <= BK_OBS_DELTA_RG; bit <<= 1)
+        if (sc->observables & bit)
+            json_array_append_new(ob, json_string(bk_observable_name((enum bk_observable)bit)));
+    json_object_set_new(b, "observables", ob);
+    json_t *arr = json_array();
+    for (size_t i = 0; i < r->nt; i++)
+        put_time(o, arr, sc, &r->times[i]);
+    json_object_set_new(b, "times", arr);
+}
+
+static char *dump_nl(json_t *j)
+{
+    char *s = json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(17));
+    if (s == NULL)
+        return NULL;
+    size_t n = strlen(s);
+    char *t = realloc(s, n + 2);
+    if (t == NULL) {
+        free(s);
+        return NULL;
+    }
+    t[n] = '\n';
+    t[n + 1] = '\0';
+    return t;
+}
+
+void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_response *out)
+{
+    memset(out, 0, sizeof *out);
+    if (endpoint && endpoint[0] == '/')
+        endpoint++;
+    if (endpoint == NULL || strcmp(endpoint, "scene") != 0) {
+        char d[200];
+        snprintf(d, sizeof d, "no JSON endpoint /%.80s; POST /scene takes a JSON body",
+                 endpoint ? endpoint : "");
+        bk_response_problem(out, 404, "not-found", "Not found", NULL, d);
+        return;
+    }
+    json_error_t je;
+    json_t *root = json_loadb(body ? body : "", len, JSON_REJECT_DUPLICATES, &je);
+    if (root == NULL) {
+        char d[BK_ERROR_MSG_LEN];
+        snprintf(d, sizeof d, "malformed JSON at line %d, column %d: %s", je.line, je.column,
+                 je.text);
+        bk_response_problem(out, 400, "malformed-body", "Malformed JSON body", NULL, d);
+        return;
+    }
+    scene_in in;
+    memset(&in, 0, sizeof in);
+    if (parse(&in, root) != 0) {
+        bk_response_problem(out, 400, "invalid-parameter", "Invalid parameter", in.param,
+                            in.detail);
+        json_decref(root);
+        free(in.t);
+        free(in.q);
+        free(in.e);
+        return;
+    }
+    bkp_out o;
+    memset(&o, 0, sizeof o);
+    o.status = 200;
+    o.body = json_object();
+    double t0 = bkp_now();
+    bk_scene_result *r = NULL;
+    bk_error err;
+    bk_error_clear(&err);
+    enum bk_status st = o.body ? bk_scene_run(&in.sc, &r, &err) : BK_ENOMEM;
+    out->compute_seconds = bkp_now() - t0;
+    if (st != BK_OK) {
+        bkp_out_fail(&o, st, &err);
+    } else {
+        encode(&o, &in.sc, r);
+    }
+    if (o.status != 200) {
+        bk_response_problem(out, o.status, o.slug, o.title, o.param, o.detail);
+    } else {
+        char *s = dump_nl(o.body);
+        if (s == NULL) {
+            bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
+        } else {
+            out->status = 200;
+            out->content_type = "application/json";
+            out->body = s;
+            out->body_len = strlen(s);
+        }
+    }
+    out->compute_seconds = bkp_now() - t0;
+    bk_scene_result_free(r);
+    json_decref(o.body);
+    json_decref(root);
+    free(in.t);
+    free(in.q);
+    free(in.e);
+}
