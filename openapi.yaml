@@ -251,15 +251,15 @@ paths:
         - name: tau_min
           in: query
           description: First τ of the logarithmic grid (without `tau`).
-          schema: {type: number, exclusiveMinimum: 0}
+          schema: {type: number, default: 1.0e-12, exclusiveMinimum: 0}
         - name: tau_max
           in: query
-          description: Last τ of the logarithmic grid (without `tau`).
-          schema: {type: number, exclusiveMinimum: 0}
+          description: Last τ of the logarithmic grid (without `tau`); ≥ tau_min.
+          schema: {type: number, default: 1000}
         - name: n
           in: query
-          description: Points of the logarithmic grid (without `tau`).
-          schema: {type: integer, default: 100, minimum: 1, maximum: 10000}
+          description: Points of the logarithmic grid (without `tau`; tau_min = tau_max needs n = 1).
+          schema: {type: integer, default: 200, minimum: 1, maximum: 100000}
         - $ref: '#/components/parameters/tol'
         - $ref: '#/components/parameters/formatArray'
       responses:
@@ -297,11 +297,114 @@ paths:
           required: true
           description: Time τ > 0.
           schema: {type: number, exclusiveMinimum: 0}
+        - name: rel_min
+          in: query
+          description: List the modes with ε_n ≥ rel_min · max ε.
+          schema: {type: number, default: 1.0e-16, minimum: 1.0e-300, maximum: 1}
+        - name: max_rows
+          in: query
+          description: At most this many rows; more carrying modes are sampled with a uniform stride in n.
+          schema: {type: integer, default: 10000, minimum: 1, maximum: 10000}
         - $ref: '#/components/parameters/tol'
         - $ref: '#/components/parameters/formatArray'
       responses:
         '200':
           $ref: '#/components/responses/Modes'
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /tension:
+    get:
+      tags: [profiles]
+      operationId: getTension
+      summary: Whole-rod tension profile of a free rod of length L (adiabatic solver), reduced units
+      description: |
+        Eq. classical-mech-ode-for-Phi on 0 ≤ s ≤ L with Φ(0) = Φ(L) = 0 for
+        the initial spectrum ε⁰(q): `power` (ε⁰ = Λ^{1−β} q^−β), `thermal`
+        (persistence length lp) or `table` (q and ε⁰ given point by point);
+        the crossover time τ_f (λ(τ_f) = L; null with `tau_f_detail` when
+        it has no root), δR∥ and R_G∥.  The grid is either `s=a,b,c` (in
+        [0, L]) or `n=` points uniform on [0, L].
+      parameters:
+        - name: spectrum
+          in: query
+          required: true
+          description: Kind of initial spectrum.
+          schema: {type: string, enum: [power, thermal, table]}
+        - name: beta
+          in: query
+          description: Exponent of the `power` spectrum (required there, refused otherwise).
+          schema: {type: number}
+        - name: Lambda
+          in: query
+          description: Length scale Λ of the `power` spectrum.
+          schema: {type: number, default: 1}
+        - name: lp
+          in: query
+          description: Persistence length of the `thermal` spectrum (required there), > 0.
+          schema: {type: number, exclusiveMinimum: 0}
+        - name: q
+          in: query
+          description: Wave numbers of the `table` spectrum (with `eps`, same length).
+          style: form
+          explode: false
+          schema: {type: array, minItems: 1, maxItems: 10000, items: {type: number}}
+        - name: eps
+          in: query
+          description: Stored length ε⁰ at each `q` of the `table` spectrum.
+          style: form
+          explode: false
+          schema: {type: array, minItems: 1, maxItems: 10000, items: {type: number}}
+        - name: qmin
+          in: query
+          description: Lower cutoff of a `power` or `thermal` spectrum (0 = none).
+          schema: {type: number, default: 0}
+        - name: qmax
+          in: query
+          description: Upper cutoff of a `power` or `thermal` spectrum (0 = none).
+          schema: {type: number, default: 0}
+        - name: modes
+          in: query
+          description: Continuum of modes or the discrete modes of the rod.
+          schema: {type: string, enum: [continuum, discrete], default: continuum}
+        - name: L
+          in: query
+          required: true
+          description: Rod length, > 0.
+          schema: {type: number, exclusiveMinimum: 0}
+        - name: tau
+          in: query
+          required: true
+          description: Time τ, > 0.
+          schema: {type: number, exclusiveMinimum: 0}
+        - name: s
+          in: query
+          description: Arc-length positions in [0, L] (1 to 10000 values).
+          style: form
+          explode: false
+          schema: {type: array, minItems: 1, maxItems: 10000, items: {type: number, minimum: 0}}
+        - name: n
+          in: query
+          description: Points of the uniform grid on [0, L] (without `s`).
+          schema: {type: integer, default: 201, minimum: 2, maximum: 100000}
+        - $ref: '#/components/parameters/tol'
+        - $ref: '#/components/parameters/formatArray'
+      responses:
+        '200':
+          $ref: '#/components/responses/Tension'
         '304':
           $ref: '#/components/responses/NotModified'
         '400':
@@ -573,7 +676,7 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Bulk'}
         text/csv:
-          schema: {type: string, description: 'Columns tau,Phi,phi,phi_over_phi1,Q,alpha,w2,dominant_mode.'}
+          schema: {type: string, description: 'Columns tau,Phi,phi,phi_over_phi1,Q,alpha,w2,dominant_mode (as present).'}
     Modes:
       description: The normalised mode spectrum at τ.
       headers: *resultHeaders
@@ -581,7 +684,15 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Modes'}
         text/csv:
-          schema: {type: string, description: 'Columns n,q,eps.'}
+          schema: {type: string, description: 'Columns n,q,eps,eps0,log_A.'}
+    Tension:
+      description: The tension profile and the rod's observables.
+      headers: *resultHeaders
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Tension'}
+        text/csv:
+          schema: {type: string, description: 'Columns s,Phi,phi.'}
     Amplification:
       description: A(u) and log A(u).
       headers: *resultHeaders
@@ -761,14 +872,62 @@ components:
         alpha: {$ref: '#/components/schemas/NumberArray'}
         w2: {$ref: '#/components/schemas/NumberArray'}
         dominant_mode: {$ref: '#/components/schemas/NumberArray'}
+        method:
+          type: array
+          description: Summation method per point.
+          items: {type: string}
         accuracy: {$ref: '#/components/schemas/Accuracy'}
     Modes:
       type: object
       required: [n, q, eps]
       properties:
+        spectrum: {$ref: '#/components/schemas/Spectrum'}
+        tau: {type: number}
+        Phi: {type: number}
+        phi_over_phi1: {type: number}
+        dominant_mode: {type: number}
+        carrying: {type: number, description: Modes with ε_n ≥ rel_min · max ε.}
+        stride: {type: number, description: 1 if every carrying mode is listed.}
         n: {$ref: '#/components/schemas/NumberArray'}
         q: {$ref: '#/components/schemas/NumberArray'}
-        eps: {$ref: '#/components/schemas/NumberArray'}
+        eps: {$ref: '#/components/schemas/NumberArray', description: ε_n(τ) as a fraction of the total stored length.}
+        eps0: {$ref: '#/components/schemas/NumberArray'}
+        log_A: {$ref: '#/components/schemas/NumberArray'}
+        accuracy: {$ref: '#/components/schemas/Accuracy'}
+    Tension:
+      type: object
+      required: [spectrum, L, tau, s, Phi, phi, accuracy]
+      properties:
+        spectrum: {$ref: '#/components/schemas/Spectrum'}
+        L: {type: number}
+        tau: {type: number}
+        s: {$ref: '#/components/schemas/NumberArray'}
+        Phi: {$ref: '#/components/schemas/NumberArray'}
+        phi: {$ref: '#/components/schemas/NumberArray'}
+        Phi_err: {$ref: '#/components/schemas/NumberArray'}
+        phi_err: {$ref: '#/components/schemas/NumberArray'}
+        Phi_bulk: {type: number}
+        phi_bulk: {type: number}
+        Phi_mid: {type: number}
+        phi_mid: {type: number}
+        alpha_bulk: {type: number}
+        Q_bulk: {type: number}
+        lambda: {type: number}
+        lambda_def: {type: string}
+        lambda_over_L: {type: number}
+        tau_f: {type: [number, 'null'], description: 'Crossover time λ(τ_f) = L, null if there is no root.'}
+        tau_f_detail: {type: string}
+        delta_R: {type: number}
+        delta_RG: {type: number}
+        Phi_prime_0: {type: number}
+        ends_independent: {type: boolean}
+        mid_deficit: {type: number}
+        regime: {type: [string, 'null'], description: 'I, II or ground; null where it is not defined (table spectra).'}
+        errors:
+          type: object
+          description: Absolute error estimates of the scalars (null where the scalar is null).
+          additionalProperties: {type: [number, 'null']}
+        accuracy: {$ref: '#/components/schemas/Accuracy'}
     Amplification:
       type: object
       required: [alpha, u, A, log_A]

@@ -115,13 +115,13 @@ static int start_server(const char *const *extra)
     return 0;
 }
 
-/* SIGTERM (or sig) and wait at most 20 s; returns the exit status or -1. */
+/* SIGTERM (or sig) and wait at most 90 s; returns the exit status or -1. */
 static int stop_server(int sig)
 {
     if (server_pid <= 0)
         return -1;
     kill(server_pid, sig);
-    for (int i = 0; i < 400; i++) {
+    for (int i = 0; i < 1800; i++) {
         int st;
         pid_t r = waitpid(server_pid, &st, WNOHANG);
         if (r == server_pid) {
@@ -325,6 +325,10 @@ static const example examples[] = {
     {"bulk", "spectrum=flat&N=100&tau_min=1e-8&tau_max=1&n=5", 1},
     {"bulk", "spectrum=power&N=1e6&beta=2&tau=1e-6,1e-3", 0},
     {"modes", "spectrum=flat&N=20&tau=1e-3", 1},
+    {"modes", "spectrum=peaked&N=100&n0=20&w=3&tau=1e-4&rel_min=1e-6&max_rows=50", 0},
+    {"tension", "spectrum=power&beta=2&L=10&tau=1&n=5", 1},
+    {"tension", "spectrum=thermal&lp=100&L=10&tau=1e-3&s=0,5,10", 0},
+    {"tension", "spectrum=table&q=1,2,3&eps=1,0.5,0.2&L=5&tau=0.1&n=3", 0},
 };
 #define NEXAMPLES (sizeof examples / sizeof examples[0])
 
@@ -875,26 +879,42 @@ static int try_connect(void)
 
 static void group_shutdown(void)
 {
-    /* a slow request (about 0.3 s) in flight when SIGTERM arrives */
+    /* a slow request (0.4 s; seconds under the sanitizers) in flight when
+     * SIGTERM arrives */
     bg b;
     memset(&b, 0, sizeof b);
     b.target = "/profile?type=II&beta=2&n=100000";
     pthread_t th;
     pthread_create(&th, NULL, bg_get, &b);
     /* its cache lookup (a miss) comes right before its computation */
-    double misses = 0, inflight = 0;
+    double misses = 0;
     for (int i = 0; i < 1000 && misses < 1; i++) {
         misses = metric("buckled_cache_misses_total");
         if (misses < 1)
             sleep_ms(2);
     }
-    inflight = metric("buckled_requests_in_flight"); /* this one counts too */
-    bkt_ok(misses == 1 && inflight >= 2, "slow request computing (%g misses, %g in flight)",
-           misses, inflight);
+    bkt_ok(misses == 1, "slow request computing (%g misses)", misses);
     int st = stop_server(SIGTERM);
     pthread_join(th, NULL);
     bkt_ok(b.r.status == 200 && b.r.body.len > 1000000,
            "in-flight request finished after SIGTERM (%ld, %zu bytes)", b.r.status, b.r.body.len);
+    /* it really was in flight: its access-log line (written on completion)
+     * comes after the daemon's "stopping" line */
+    char lpath[1100], line[8192];
+    snprintf(lpath, sizeof lpath, "%s/server.log", gdir);
+    FILE *lf = fopen(lpath, "r");
+    int n = 0, stop_at = -1, done_at = -1;
+    while (lf && fgets(line, sizeof line, lf)) {
+        if (strstr(line, "SIGTERM: stopping") && stop_at < 0)
+            stop_at = n;
+        if (strstr(line, b.target) && strstr(line, " 200 "))
+            done_at = n;
+        n++;
+    }
+    if (lf)
+        fclose(lf);
+    bkt_ok(stop_at >= 0 && done_at > stop_at,
+           "the slow request completed after SIGTERM (log lines %d, %d)", stop_at, done_at);
     bkt_ok(st == 0, "SIGTERM: exit status 0 (%d)", st);
     bkt_ok(!try_connect(), "no longer accepting after shutdown");
     nrequests++;
@@ -966,6 +986,9 @@ static void group_identity(void)
         "amplification alpha=0.5 u_max=1.5 n=4 format=csv",
         "bulk spectrum=flat N=100 tau_min=1e-8 tau_max=1 n=5",
         "modes spectrum=flat N=20 tau=1e-3",
+        "modes spectrum=power N=1e20 beta=1.5 tau=1e-6 max_rows=20 format=csv",
+        "tension spectrum=power beta=2 L=10 tau=1 n=5",
+        "tension spectrum=thermal lp=100 L=10 tau=1e-3 s=0,5,10 format=csv",
         /* errors: same problem bodies */
         "alpha",
         "alpha beta=two",
@@ -981,9 +1004,9 @@ static void group_identity(void)
         char copy[512], *words[40], *save = NULL;
         snprintf(copy, sizeof copy, "%s", lines[i]);
         char *endpoint = strtok_r(copy, " ", &save);
-        if (strcmp(endpoint, "bulk") == 0 || strcmp(endpoint, "modes") == 0)
-            if (!endpoint_exists(endpoint))
-                continue;
+        if (strcmp(endpoint, "nope") != 0 && strcmp(endpoint, "alpha") != 0 &&
+            !endpoint_exists(endpoint))
+            continue;
         int n = 0;
         char *w;
         while ((w = strtok_r(NULL, " ", &save)) && n < 36)
@@ -1031,7 +1054,7 @@ int main(int argc, char **argv)
     const char *evict[] = {"--cache-mb", "1", NULL};
     const char *conc[] = {"--threads", "4", NULL};
     const char *over[] = {"--max-connections", "8", "--threads", "2", NULL};
-    const char *two[] = {"--threads", "2", NULL};
+    const char *two[] = {"--threads", "2", "--shutdown-timeout", "120", NULL};
     const char *const *flags = none;
     if (strcmp(group, "eviction") == 0)
         flags = evict;
