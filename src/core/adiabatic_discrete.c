@@ -88,7 +88,7 @@ enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err)
         double t = w * expm1(-x);
         c0 += t;
         a0 += fabs(t);
-        double p = w * exp(-x), z = 2.0 * q2;
+        double p = w * exp(-x), z = 2.0 * q2 * m->rho;
         for (int k = 1; k <= K + 2; k++) {
             p *= z / k;
             m->C[k] += p;

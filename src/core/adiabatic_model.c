@@ -188,11 +188,16 @@ enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_to
 
 /* ---- series ------------------------------------------------------------ */
 
+/* The coefficients are stored scaled, C[k] = C_k rho^k, and every sum runs
+ * in z = psi/rho: with rho ~ psi_b no term under- or overflows even when the
+ * live modes sit far above tau^(-1/4) (C_k ~ e^(-2 q~^4) tiny, psi^k huge). */
+
 void bkp_adia_F(const bkp_adia_model *m, double psi, double *F, double *dF, double *d2F,
                 double *abs)
 {
+    double rho = m->rho, z = psi / rho;
     double f = 0.0, df = 0.0, d2f = 0.0, af = 0.0;
-    double pk = 1.0, pk1 = 0.0, pk2 = 0.0; /* psi^k, psi^(k-1), psi^(k-2) */
+    double pk = 1.0, pk1 = 0.0, pk2 = 0.0; /* z^k, z^(k-1), z^(k-2) */
     double prev = INFINITY, p2 = psi * psi;
     for (int k = 0; k <= m->K; k++) {
         double c = m->C[k];
@@ -207,20 +212,21 @@ void bkp_adia_F(const bkp_adia_model *m, double psi, double *F, double *dF, doub
         prev = last;
         pk2 = pk1;
         pk1 = pk;
-        pk *= psi;
+        pk *= z;
     }
     if (F)
         *F = f;
     if (dF)
-        *dF = df;
+        *dF = df / rho;
     if (d2F)
-        *d2F = d2f;
+        *d2F = d2f / (rho * rho);
     if (abs)
         *abs = af;
 }
 
 double bkp_adia_G(const bkp_adia_model *m, double psi)
 {
+    double rho = m->rho, z = psi / rho;
     double f = 0.0, pk = 1.0, prev = INFINITY;
     for (int k = 0; k <= m->K; k++) {
         double t = m->Cd[k] * pk;
@@ -228,31 +234,33 @@ double bkp_adia_G(const bkp_adia_model *m, double psi)
         if (k > 8 && psi * psi < 0.5 * k && fabs(t) + prev <= 1e-18 * fabs(f))
             break;
         prev = fabs(t);
-        pk *= psi;
+        pk *= z;
     }
-    return f;
+    return f / (rho * rho);
 }
 
 double bkp_adia_dd(const bkp_adia_model *m, double pb, double pm)
 {
-    double e = 1.0;  /* e_k, k = 1 */
-    double pbk = pb; /* psi_b^k */
+    double rho = m->rho, zb = pb / rho, zm = pm / rho;
+    double e = 1.0;  /* e_k(zb, zm), k = 1 */
+    double pbk = zb; /* zb^k */
     double a = 0.0;
     for (int k = 1; k <= m->K; k++) {
         double t = m->C[k] * e;
         a += t;
         if (k > 8 && pb * pb < 0.5 * k && t <= 1e-18 * a)
             break;
-        e = pbk + pm * e;
-        pbk *= pb;
+        e = pbk + zm * e;
+        pbk *= zb;
     }
-    return a;
+    return a / rho;
 }
 
 void bkp_adia_W(const bkp_adia_model *m, double pm, double r, double *W, double *WPhi,
                 double *Wdot)
 {
-    double S = 0.0, T = 0.0, rk = 1.0, pk = 1.0; /* r^(k-1), pm^(k-1) */
+    double rho = m->rho, zm = pm / rho;
+    double S = 0.0, T = 0.0, rk = 1.0, pk = 1.0; /* r^(k-1), zm^(k-1) */
     double w = 0.0, wp = 0.0, wd = 0.0, aw = 0.0;
     double prev = INFINITY;
     int want_p = WPhi != NULL, want_d = Wdot != NULL;
@@ -265,13 +273,13 @@ void bkp_adia_W(const bkp_adia_model *m, double pm, double r, double *W, double 
         aw += tw;
         double last = tw;
         if (want_p) {
-            double tp = (k + 1.0) * m->C[k + 1] * f;
+            double tp = (k + 1.0) * m->C[k + 1] * f / rho;
             wp += tp;
             last += tp;
             aw += tp;
         }
         if (want_d) {
-            double td = m->Cd[k] * f;
+            double td = m->Cd[k] * f / (rho * rho);
             wd += td;
             last += fabs(td);
             aw += fabs(td);
@@ -280,21 +288,22 @@ void bkp_adia_W(const bkp_adia_model *m, double pm, double r, double *W, double 
             break;
         prev = last;
         rk *= r;
-        pk *= pm;
+        pk *= zm;
     }
     if (W)
-        *W = w;
+        *W = w / rho;
     if (WPhi)
-        *WPhi = wp;
+        *WPhi = wp / rho;
     if (Wdot)
-        *Wdot = want_d ? wd : 0.0;
+        *Wdot = want_d ? wd / rho : 0.0;
 }
 
 double bkp_adia_Wd1(const bkp_adia_model *m, double pm, double r)
 {
+    double rho = m->rho, zm = pm / rho;
     double S = 1.0, T = 1.0, U = 0.0; /* S_1, T_1, U_1 */
     double rk = r;                     /* r^(k-1) for k = 2 */
-    double pk = 1.0;                   /* pm^(k-2) */
+    double pk = 1.0;                   /* zm^(k-2) */
     double w = 0.0, prev = INFINITY;
     for (int k = 2; k <= m->K; k++) {
         U += T;
@@ -306,9 +315,9 @@ double bkp_adia_Wd1(const bkp_adia_model *m, double pm, double r)
             break;
         prev = t;
         rk *= r;
-        pk *= pm;
+        pk *= zm;
     }
-    return w;
+    return w / (rho * rho);
 }
 
 /* ---- the model --------------------------------------------------------- */
@@ -325,18 +334,15 @@ static enum bk_status coeffs(bkp_adia_model *m, int K, bk_error *err)
 /* The terms of F at psi beyond K are negligible (the series converged). */
 static int covers(const bkp_adia_model *m, double psi)
 {
-    double af = 0.0, pk = 1.0;
+    double z = psi / m->rho, af = 0.0, pk = 1.0, tail = 0.0;
     for (int k = 0; k <= m->K; k++) {
-        af += fabs(m->C[k]) * pk;
-        pk *= psi;
+        double t = fabs(m->C[k]) * pk;
+        af += t;
+        if (k >= m->K - 3)
+            tail += (k + 1.0) * (k + 1.0) * t;
+        pk *= z;
     }
-    double tail = 0.0;
-    pk = pow(psi, m->K - 3);
-    for (int k = m->K - 3; k <= m->K; k++) {
-        tail += (k + 1.0) * (k + 1.0) * fabs(m->C[k]) * pk;
-        pk *= psi;
-    }
-    return tail <= 1e-17 * af && psi * psi < 0.5 * m->K;
+    return isfinite(af) && tail <= 1e-17 * af && psi * psi < 0.5 * m->K;
 }
 
 static double rf(double psi, void *p)
@@ -360,7 +366,10 @@ static void rfdf(double psi, void *p, double *f, double *df)
 
 static int k_for(double psi)
 {
-    double k = 2.0 * psi * psi + 90.0;
+    /* F_beta-like decay needs 2 psi^2 + O(1) terms; a few modes at q~^2 ~ psi
+     * (discrete or cut-off spectra late on) give (2 q~^2 psi)^k / k!, which
+     * needs about 2 psi^2 + 10 sqrt(2) psi more */
+    double k = 2.0 * psi * psi + 15.0 * psi + 90.0;
     return k > BKP_ADIA_KMAX ? BKP_ADIA_KMAX : (int)k;
 }
 
@@ -368,7 +377,7 @@ static enum bk_status bulk_root(bkp_adia_model *m, bk_error *err)
 {
     const double psi_cap = 2.0 * sqrt((double)BKP_ADIA_ALPHA_MAX);
     /* a start right of the root: the tangent at 0, then steps up */
-    double psi = -m->C[0] / m->C[1];
+    double psi = -m->C[0] * m->rho / m->C[1];
     if (!(psi > 0.0) || !isfinite(psi))
         psi = 1.0;
     psi = fmin(psi, 3.0);
@@ -378,8 +387,17 @@ static enum bk_status bulk_root(bkp_adia_model *m, bk_error *err)
             enum bk_status st;
             int K = k_for(psi * 1.05 + 0.5);
             if (K <= m->K)
+                K = m->K + m->K / 2;
+            if (m->K >= BKP_ADIA_KMAX)
                 return bk_error_set(err, BK_ERANGE, "tau",
-                                    "the moment series does not converge at psi = %g", psi);
+                                    "the moment series does not converge at psi = %g with %d "
+                                    "terms: the live modes sit too far above tau^(-1/4); ask "
+                                    "an earlier tau",
+                                    psi, m->K);
+            if (K > BKP_ADIA_KMAX)
+                K = BKP_ADIA_KMAX;
+            /* rescale so that z = psi/rho stays O(1) where the root is sought */
+            m->rho = fmax(1.0, 1.1 * psi);
             if ((st = coeffs(m, K, err)) != BK_OK)
                 return st;
             continue;
@@ -423,10 +441,10 @@ static enum bk_status bulk_root(bkp_adia_model *m, bk_error *err)
     double Fx, dFx, af;
     bkp_adia_F(m, x, &Fx, &dFx, NULL, &af);
     /* relative error of the terms of F that matter at the root */
-    double ae = 0.0, pk = 1.0;
+    double ae = 0.0, pk = 1.0, zx = x / m->rho;
     for (int k = 0; k <= m->K; k++) {
         ae += fabs(m->C[k]) * pk * m->Crel[k];
-        pk *= x;
+        pk *= zx;
     }
     m->c_relerr = ae / af + 2.0 * DBL_EPSILON;
     m->psi_b = x;
@@ -469,6 +487,7 @@ enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double
         m->sp.q = NULL;
         m->sp.eps = NULL;
     }
+    m->rho = 1.0;
     if ((st = coeffs(m, 120, err)) != BK_OK)
         return st;
     if ((st = bulk_root(m, err)) != BK_OK)
@@ -490,7 +509,7 @@ enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double
     m->delta = 0.25 - 0.5 * m->e_s;
     /* G: the tau-derivative of I at fixed Phi, in the scaled units */
     for (int k = 0; k <= m->K; k++)
-        m->Cd[k] = -0.5 * (k + 1.0) * (k + 2.0) * m->C[k + 2];
+        m->Cd[k] = -0.5 * (k + 1.0) * (k + 2.0) * m->C[k + 2]; /* Cd_k rho^(k+2) */
     /* phi_b = dPhi_b/dtau = -I_tau/I_Phi; for F = F_beta exactly sqrt(alpha/tau) */
     m->v_b = m->theta_free ? 0.5 * m->psi_b : -bkp_adia_G(m, m->psi_b) / m->dF_b;
     if (sp->kind != BK_EPS0_TABLE) {

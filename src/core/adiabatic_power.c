@@ -342,8 +342,9 @@ enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
             return st;
         if (K + 2 > fb.kmax)
             K = m->K = fb.kmax - 2;
-        for (int k = 0; k <= K + 2; k++) {
-            m->C[k] = fb.c[k];
+        double rk = 1.0;
+        for (int k = 0; k <= K + 2; k++, rk *= m->rho) {
+            m->C[k] = fb.c[k] * rk;
             m->Crel[k] = fb.c_relerr + 4.0 * DBL_EPSILON * k;
         }
         m->theta_free = 1;
@@ -382,7 +383,7 @@ enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
         double lf;
         gsl_sf_result lk;
         gsl_sf_lnfact_e((unsigned)k, &lk);
-        lf = log(0.25) + (k - s) * LN2 + lnD - lk.val;
+        lf = log(0.25) + (k - s) * LN2 + lnD - lk.val + k * log(m->rho);
         m->C[k] = lnD == -INFINITY || lf < -745.0 ? 0.0 : exp(lf);
         if (!isfinite(m->C[k]))
             return bk_error_set(err, BK_ERANGE, "tau",

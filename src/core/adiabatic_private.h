@@ -35,6 +35,7 @@ typedef struct bkp_adia_model {
     double L, tau, tol;
     /* series */
     int K;                           /* C[0..K] and Cd[0..K] used             */
+    double rho;                      /* scale: C[k] = C_k rho^k, Cd[k] = Cd_k rho^(k+2) */
     double C[BKP_ADIA_KMAX + 3];
     double Cd[BKP_ADIA_KMAX + 1];    /* G = (tau/eps_s) dI/dtau|_Phi          */
     int theta_free;                  /* power law without cutoffs: F = F_beta */
@@ -61,8 +62,9 @@ void bkp_adia_model_free(bkp_adia_model *m);
 /* lambda of a built model (adiabatic.h's definitions), relative error */
 void bkp_adia_lambda(const bkp_adia_model *m, double *lam, double *rel, enum bk_lambda_def *def);
 
-/* Coefficient builders (one file per spectrum method).  They fill C[0..K+2],
- * Crel[0..K+2], theta_free, ln_eps_s, e_s for the given K. */
+/* Coefficient builders (one file per spectrum method).  They fill C[0..K+2]
+ * (scaled by rho^k, m->rho set by the caller), Crel[0..K+2], theta_free,
+ * ln_eps_s, e_s for the given K. */
 enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err);
 enum bk_status bkp_adia_table_coeffs(bkp_adia_model *m, int K, bk_error *err);
 enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err);

@@ -116,7 +116,7 @@ static int table_sums(const bkp_adia_model *m, const table *t, size_t order, int
                 es += -we * expm1(-x);
                 if (x > 745.0)
                     continue;
-                double z = 2.0 * exp(2.0 * u + 0.5 * lt); /* 2 q~^2 */
+                double z = 2.0 * exp(2.0 * u + 0.5 * lt) * m->rho; /* 2 q~^2 rho */
                 double pr = we * exp(-x);
                 for (int k = 1; k <= K + 2; k++) {
                     pr *= z / k;
@@ -168,7 +168,7 @@ enum bk_status bkp_adia_table_coeffs(bkp_adia_model *m, int K, bk_error *err)
         m->C[k] /= es1;
     m->C[0] = -1.0;
     m->ln_eps_s = log(es1);
-    m->e_s = m->C[2];
+    m->e_s = m->C[2] / (m->rho * m->rho); /* C_2 */
     m->eps_total = et1;
     m->eps_total_finite = 1;
     return BK_OK;

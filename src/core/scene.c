@@ -508,7 +508,7 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
                    Dt, T->live_modes, e_disc);
     if (sp.kind != BK_EPS0_TABLE && sp.qmax > 0.0) {
         if (sp.beta <= 1.0)
-            add_effect(T, "upper cutoff", 1, e_up,
+            add_effect(T, "upper cutoff", 1, 1.0,
                        "type I (beta = %.3g <= 1): the stored length sits at the cutoff", sp.beta);
         else
             add_effect(T, "upper cutoff", inc_up, e_up,
@@ -517,7 +517,7 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     }
     if (sp.kind != BK_EPS0_TABLE && sp.qmin > 0.0) {
         if (sp.beta >= 3.0)
-            add_effect(T, "lower cutoff", 1, e_lo,
+            add_effect(T, "lower cutoff", 1, 1.0,
                        "beta = %.3g >= 3: the lowest modes dominate", sp.beta);
         else
             add_effect(T, "lower cutoff", inc_lo, e_lo,
