@@ -461,6 +461,49 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
+  /scene:
+    post:
+      tags: [profiles]
+      operationId: postScene
+      summary: A rod in physical units (SI) — tension, λ, δR∥, R_G∥ at given times
+      description: |
+        The one endpoint with a JSON request body (`buckle scene FILE.json`
+        prints the same body).  The rod (length and persistence length or
+        bending stiffness), the solvent (viscosity, temperature) and the
+        initial spectrum (thermal, power law or a table) are given in SI
+        units; each requested time is classified (regime, boundary-layer
+        type, discrete or continuum modes, which effects matter) and solved.
+        The result is a pure function of the body and is cached by its
+        SHA-256.  Bodies over 1 MiB (--max-body-kb) get 413.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/SceneRequest'}
+      responses:
+        '200':
+          description: The classified and solved times.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+            Cache-Status: {$ref: '#/components/headers/CacheStatus'}
+            Server-Timing: {$ref: '#/components/headers/ServerTiming'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Scene'}
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /healthz:
     get:
       tags: [service]
@@ -937,6 +980,57 @@ components:
         u: {$ref: '#/components/schemas/NumberArray'}
         A: {$ref: '#/components/schemas/NumberArray'}
         log_A: {$ref: '#/components/schemas/NumberArray'}
+    SceneRequest:
+      type: object
+      required: [rod, solvent, initial, times, observables]
+      additionalProperties: false
+      properties:
+        rod:
+          type: object
+          description: '`L` (m) and `lp` (m) or `kappa` (J m).'
+          properties:
+            L: {type: number, exclusiveMinimum: 0}
+            lp: {type: number, exclusiveMinimum: 0}
+            kappa: {type: number, exclusiveMinimum: 0}
+        solvent:
+          type: object
+          description: '`eta` (Pa s), `T` (K), optionally `zeta_perp` (Pa s).'
+          properties:
+            eta: {type: number, exclusiveMinimum: 0}
+            T: {type: number, exclusiveMinimum: 0}
+            zeta_perp: {type: number, exclusiveMinimum: 0}
+        initial:
+          type: object
+          description: '{"spectrum": "thermal", [lp], [qmin], [qmax]} | {"spectrum": "power", beta, Lambda, ...} | {"spectrum": "table", q[], eps[]}.'
+          required: [spectrum]
+          properties:
+            spectrum: {type: string, enum: [thermal, power, table]}
+        times:
+          type: array
+          description: Times in seconds, each > 0.
+          minItems: 1
+          maxItems: 10000
+          items: {type: number, exclusiveMinimum: 0}
+        observables:
+          type: array
+          items: {type: string, enum: [tension_mid, tension_profile, lambda, delta_R, delta_RG]}
+        n: {type: integer, default: 21, minimum: 2, maximum: 100000, description: Points of a profile.}
+        tol: {type: number, default: 1.0e-8, description: Relative tolerance.}
+    Scene:
+      type: object
+      required: [units, spectrum, tol, times]
+      properties:
+        units: {type: object}
+        spectrum: {type: object}
+        tol: {type: number}
+        tau_f: {type: [object, 'null']}
+        t_f: {type: [object, 'null']}
+        lambda_def: {type: string}
+        stored_length: {type: [object, number, 'null']}
+        observables: {type: array}
+        times:
+          type: array
+          items: {type: object}
     Health:
       type: object
       required: [status, version]

@@ -43,6 +43,8 @@ static const option options[] = {
      "idle connection timeout in seconds (default 30)"},
     {"--conn-memory-kb", "BUCKLED_CONN_MEMORY_KB", "KB", K_LONG, OFF(conn_memory_kb), 0, 16,
      65536, "memory per connection in KiB (default 32); URIs over half of it get 414"},
+    {"--max-body-kb", "BUCKLED_MAX_BODY_KB", "KB", K_LONG, OFF(max_body_kb), 0, 1, 1048576,
+     "largest POST /scene body in KiB (default 1024); larger ones get 413"},
     {"--shutdown-timeout", "BUCKLED_SHUTDOWN_TIMEOUT", "S", K_LONG, OFF(shutdown_timeout), 0, 0,
      3600, "seconds to let in-flight requests finish on SIGTERM (default 30)"},
     {"--openapi", "BUCKLED_OPENAPI", "PATH", K_STR, OFF(openapi),
@@ -114,6 +116,7 @@ static void defaults(bks_config *cfg)
     cfg->max_connections = 1024;
     cfg->timeout = 30;
     cfg->conn_memory_kb = 32;
+    cfg->max_body_kb = 1024;
     cfg->shutdown_timeout = 30;
     cfg->access_log = 1;
     /* the build tree's copy, else the installed one */

@@ -14,6 +14,7 @@ typedef struct bks_config {
     long max_connections;      /* hard limit; 503 above 7/8 of it            */
     long timeout;              /* idle seconds before a connection is closed */
     long conn_memory_kb;       /* per-connection memory (request line, headers) */
+    long max_body_kb;          /* largest POST /scene body                   */
     long shutdown_timeout;     /* seconds to wait for in-flight requests     */
     char openapi[1024];        /* path of openapi.yaml                       */
     char dashboard[1024];      /* "" = the embedded page                     */

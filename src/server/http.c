@@ -5,7 +5,8 @@
  * the request in flight; the access handler answers on its first call (GET
  * and HEAD carry no body: an announced body gets 413 at once); the
  * completion callback writes the access-log line, records the metrics and
- * frees the state.
+ * frees the state.  POST /scene (a JSON body, bk_api_handle_json) collects
+ * its body first, at most max_body bytes.
  *
  * Order of checks per request: overload (503) before any work, then URI
  * length (414), route (404), method (OPTIONS preflight 204, else 405 with
@@ -43,6 +44,7 @@ extern const size_t bks_dashboard_html_len;
 #define CC_NONE "no-store"
 #define CC_REVALIDATE "no-cache"
 #define ALLOW "GET, HEAD, OPTIONS"
+#define ALLOW_POST "POST, OPTIONS"
 #define LOG_URI_MAX 1024
 
 #define CT_JSON "application/json"
@@ -56,7 +58,7 @@ typedef struct {
     struct MHD_Response *resp; /* prebuilt 200, shared by all requests */
 } static_res;
 
-enum route { R_UNKNOWN, R_API, R_DASHBOARD, R_HEALTHZ, R_METRICS, R_OPENAPI };
+enum route { R_UNKNOWN, R_API, R_SCENE, R_DASHBOARD, R_HEALTHZ, R_METRICS, R_OPENAPI };
 
 struct bks_server {
     struct MHD_Daemon *d;
@@ -65,7 +67,8 @@ struct bks_server {
     bks_metrics *metrics;
     size_t max_uri;
     long soft_connections;
-    int l_dashboard, l_healthz, l_metrics, l_openapi;
+    int l_dashboard, l_healthz, l_metrics, l_openapi, l_scene;
+    size_t max_body;
     static_res dashboard, healthz, openapi;
     unsigned port;
 };
@@ -79,6 +82,9 @@ typedef struct {
     const char *cache; /* "hit", "miss", "collapsed" or "-" */
     int answered, called;
     char method[16];
+    char *body; /* POST /scene: the request body, at most max_body bytes */
+    size_t body_len;
+    int body_too_large;
 } req_state;
 
 static double now(void)
@@ -392,6 +398,55 @@ static enum MHD_Result reply_entry(struct MHD_Connection *c, req_state *rs, bks_
     return queue(c, rs, res->status, entry_response(res, e, how, st, wait_s), res->body_len, 1);
 }
 
+/* A computation behind the cache: fills *out (a bk_response). */
+typedef void (*compute_fn)(const void *ctx, bk_response *out);
+
+/* Look key up; on a miss compute (once, whatever the number of identical
+ * requests waiting), store 200 and 422 results, answer. */
+static enum MHD_Result serve_cached(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                                    const char *key, compute_fn compute, const void *ctx)
+{
+    bk_response b;
+    memset(&b, 0, sizeof b);
+    bks_entry *e = NULL;
+    bks_flight *f = NULL;
+    enum MHD_Result ret;
+    double t0 = now();
+    enum bks_lookup k = bks_cache_get(s->cache, key, &e, &f);
+    if (k == BKS_HIT || k == BKS_COLLAPSED) {
+        ret = reply_entry(c, rs, e, k == BKS_HIT ? HOW_HIT : HOW_COLLAPSED, BKS_NOT_STORED,
+                          now() - t0);
+    } else {
+        compute(ctx, &b);
+        bks_metrics_solver(s->metrics, b.compute_seconds);
+        e = bks_entry_new(key, &b);
+        if (e == NULL) {
+            if (f)
+                bks_cache_complete(s->cache, f, NULL, 0);
+            rs->cache = "miss";
+            ret = send_bk(c, rs, &b, CC_NONE, b.status == 503 ? "Retry-After" : NULL, "1");
+        } else {
+            const bks_result *res = bks_entry_result(e);
+            int cacheable = res->status == 200 || res->status == 422;
+            if (cacheable && s->cfg.cache_mb > 0) {
+                struct MHD_Response *hit = entry_response(res, e, HOW_HIT, BKS_STORED, 0);
+                if (hit)
+                    bks_entry_set_aux(e, hit, response_free_cb, res->body_len + 512);
+            }
+            enum bks_store st = bks_cache_complete(s->cache, f, e, cacheable);
+            ret = reply_entry(c, rs, e, HOW_MISS, st, 0);
+        }
+    }
+    bk_response_clear(&b);
+    bks_entry_unref(e);
+    return ret;
+}
+
+static void compute_query(const void *ctx, bk_response *out)
+{
+    bk_api_execute(ctx, out);
+}
+
 static enum MHD_Result serve_api(bks_server *s, struct MHD_Connection *c, req_state *rs,
                                  const char *endpoint)
 {
@@ -415,40 +470,36 @@ static enum MHD_Result serve_api(bks_server *s, struct MHD_Connection *c, req_st
     } else if (bk_api_prepare(endpoint, a.q, &req, &b) != 0) {
         ret = send_bk(c, rs, &b, CC_NONE, b.status == 503 ? "Retry-After" : NULL, "1");
     } else {
-        const char *key = bk_request_key(req);
-        bks_entry *e = NULL;
-        bks_flight *f = NULL;
-        double t0 = now();
-        enum bks_lookup k = bks_cache_get(s->cache, key, &e, &f);
-        if (k == BKS_HIT || k == BKS_COLLAPSED) {
-            ret = reply_entry(c, rs, e, k == BKS_HIT ? HOW_HIT : HOW_COLLAPSED, BKS_NOT_STORED,
-                              now() - t0);
-        } else {
-            bk_api_execute(req, &b);
-            bks_metrics_solver(s->metrics, b.compute_seconds);
-            e = bks_entry_new(key, &b);
-            if (e == NULL) {
-                if (f)
-                    bks_cache_complete(s->cache, f, NULL, 0);
-                rs->cache = "miss";
-                ret = send_bk(c, rs, &b, CC_NONE, NULL, NULL);
-            } else {
-                const bks_result *res = bks_entry_result(e);
-                int cacheable = res->status == 200 || res->status == 422;
-                if (cacheable && s->cfg.cache_mb > 0) {
-                    struct MHD_Response *hit = entry_response(res, e, HOW_HIT, BKS_STORED, 0);
-                    if (hit)
-                        bks_entry_set_aux(e, hit, response_free_cb, res->body_len + 512);
-                }
-                enum bks_store st = bks_cache_complete(s->cache, f, e, cacheable);
-                ret = reply_entry(c, rs, e, HOW_MISS, st, 0);
-            }
-        }
-        bks_entry_unref(e);
+        ret = serve_cached(s, c, rs, bk_request_key(req), compute_query, req);
     }
     bk_request_free(req);
     bk_query_free(a.q);
     return ret;
+}
+
+/* POST /scene: the JSON body through bk_api_handle_json, cached by the
+ * SHA-256 of the body (the result is a pure function of it). */
+typedef struct {
+    const char *body;
+    size_t len;
+} json_ctx;
+
+static void compute_scene(const void *ctx, bk_response *out)
+{
+    const json_ctx *j = ctx;
+    bk_api_handle_json("scene", j->body, j->len, out);
+}
+
+static enum MHD_Result serve_scene(bks_server *s, struct MHD_Connection *c, req_state *rs)
+{
+    uint8_t d[32];
+    bks_sha256(rs->body ? rs->body : "", rs->body_len, d);
+    char key[80] = "POST scene#";
+    size_t k = strlen(key);
+    for (int i = 0; i < 32; i++)
+        k += (size_t)snprintf(key + k, sizeof key - k, "%02x", d[i]);
+    json_ctx j = {rs->body ? rs->body : "", rs->body_len};
+    return serve_cached(s, c, rs, key, compute_scene, &j);
 }
 
 /* ---- routing -------------------------------------------------------------- */
@@ -490,6 +541,10 @@ static enum route classify(bks_server *s, const char *url, int *label)
         *label = s->l_openapi;
         return R_OPENAPI;
     }
+    if (strcmp(url, "/scene") == 0) {
+        *label = s->l_scene;
+        return R_SCENE;
+    }
     if (url[0] == '/')
         for (const char *const *e = bk_api_endpoints(); *e; e++)
             if (strcmp(url + 1, *e) == 0) {
@@ -528,7 +583,7 @@ static enum MHD_Result not_found(struct MHD_Connection *c, req_state *rs, const 
                         "no such resource; see /openapi.yaml for the list", NULL, NULL);
 }
 
-static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs)
+static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs, const char *allow)
 {
     struct MHD_Response *r = MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
     if (r == NULL)
@@ -537,9 +592,9 @@ static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs)
         MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Access-Control-Request-Headers");
     char allow_headers[256];
     snprintf(allow_headers, sizeof allow_headers, "%s",
-             want && printable_header(want) ? want : "If-None-Match");
-    MHD_add_response_header(r, "Allow", ALLOW);
-    MHD_add_response_header(r, "Access-Control-Allow-Methods", ALLOW);
+             want && printable_header(want) ? want : "If-None-Match, Content-Type");
+    MHD_add_response_header(r, "Allow", allow);
+    MHD_add_response_header(r, "Access-Control-Allow-Methods", allow);
     MHD_add_response_header(r, "Access-Control-Allow-Headers", allow_headers);
     MHD_add_response_header(r, "Access-Control-Max-Age", "86400");
     MHD_add_response_header(r, "Cache-Control", CC_NONE);
@@ -552,7 +607,6 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
                                size_t *upload_data_size, void **req_cls)
 {
     (void)version;
-    (void)upload_data;
     bks_server *s = cls;
     req_state *rs = *req_cls;
     if (rs == NULL)
@@ -561,17 +615,54 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
         *upload_data_size = 0; /* discard a body sent anyway */
         return MHD_YES;
     }
-    /* Answer on the second call, when the request is complete: a response
-     * queued on the first call makes libmicrohttpd close the connection
-     * (it will not read past an unread body).  A request that announces a
-     * body is answered at once, so that body is never read. */
-    int body = has_body(c) || *upload_data_size != 0;
-    if (!rs->called && !body) {
-        rs->called = 1;
-        return MHD_YES;
-    }
     snprintf(rs->method, sizeof rs->method, "%s", printable(method) ? method : "?");
     enum route rt = classify(s, url, &rs->label);
+    int post_scene = rt == R_SCENE && strcmp(method, "POST") == 0;
+    int body = 0;
+    if (post_scene) {
+        /* POST /scene: collect the body (at most max_body bytes; a larger
+         * announced one is refused at once, a larger chunked one is read
+         * to its end and then refused), answer on the last call */
+        if (!rs->called) {
+            rs->called = 1;
+            const char *cl = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Length");
+            if (cl && strtoull(cl, NULL, 10) > s->max_body) {
+                char detail[160];
+                snprintf(detail, sizeof detail, "the request body has %.20s bytes; at most %zu "
+                                                "are accepted", cl, s->max_body);
+                return send_problem(c, rs, 413, "payload-too-large", "Content too large",
+                                    detail, NULL, NULL);
+            }
+            return MHD_YES;
+        }
+        if (*upload_data_size != 0) {
+            size_t n = *upload_data_size;
+            *upload_data_size = 0;
+            if (rs->body_too_large || rs->body_len + n > s->max_body) {
+                rs->body_too_large = 1;
+                return MHD_YES;
+            }
+            char *t = realloc(rs->body, rs->body_len + n + 1);
+            if (t == NULL)
+                return MHD_NO;
+            memcpy(t + rs->body_len, upload_data, n);
+            rs->body = t;
+            rs->body_len += n;
+            rs->body[rs->body_len] = '\0';
+            return MHD_YES;
+        }
+    } else {
+        /* Answer on the second call, when the request is complete: a
+         * response queued on the first call makes libmicrohttpd close the
+         * connection (it will not read past an unread body).  A request
+         * that announces a body is answered at once, so that body is never
+         * read. */
+        body = has_body(c) || *upload_data_size != 0;
+        if (!rs->called && !body) {
+            rs->called = 1;
+            return MHD_YES;
+        }
+    }
     if (bks_metrics_connections(s->metrics) > s->soft_connections)
         return send_problem(c, rs, 503, "overloaded", "Service overloaded",
                             "too many open connections; retry after the time in Retry-After",
@@ -585,22 +676,33 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
     }
     if (rt == R_UNKNOWN)
         return not_found(c, rs, url);
+    const char *allow = rt == R_SCENE ? ALLOW_POST : ALLOW;
     if (strcmp(method, "OPTIONS") == 0)
-        return preflight(c, rs);
-    if (strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0) {
+        return preflight(c, rs, allow);
+    if (rt == R_SCENE ? !post_scene
+                      : strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0) {
         char detail[160];
-        snprintf(detail, sizeof detail, "%s answers GET, HEAD and OPTIONS only",
-                 rt == R_API || printable(url) ? url : "this resource");
+        snprintf(detail, sizeof detail, "%s answers %s only",
+                 rt == R_API || printable(url) ? url : "this resource",
+                 rt == R_SCENE ? "POST (a JSON body) and OPTIONS" : "GET, HEAD and OPTIONS");
         return send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail,
-                            "Allow", ALLOW);
+                            "Allow", allow);
     }
     if (body) {
         *upload_data_size = 0;
         return send_problem(c, rs, 413, "payload-too-large", "Content too large",
                             "GET and HEAD take no request body", NULL, NULL);
     }
+    if (rs->body_too_large) {
+        char detail[160];
+        snprintf(detail, sizeof detail, "the request body is larger than %zu bytes",
+                 s->max_body);
+        return send_problem(c, rs, 413, "payload-too-large", "Content too large", detail, NULL,
+                            NULL);
+    }
     switch (rt) {
     case R_API: return serve_api(s, c, rs, url + 1);
+    case R_SCENE: return serve_scene(s, c, rs);
     case R_DASHBOARD: return serve_static(c, rs, &s->dashboard);
     case R_HEALTHZ: return serve_static(c, rs, &s->healthz);
     case R_OPENAPI:
@@ -635,6 +737,9 @@ static void *uri_log(void *cls, const char *uri, struct MHD_Connection *c)
     rs->cache = "-";
     rs->answered = 0;
     rs->called = 0;
+    rs->body = NULL;
+    rs->body_len = 0;
+    rs->body_too_large = 0;
     snprintf(rs->method, sizeof rs->method, "-");
     bks_metrics_request_begin(s->metrics);
     return rs;
@@ -697,6 +802,7 @@ static void completed(void *cls, struct MHD_Connection *c, void **req_cls,
     bks_metrics_request_end(s->metrics, rs->label, rs->status, dt);
     if (s->cfg.access_log)
         access_log(c, rs, dt, toe);
+    free(rs->body);
     free(rs);
 }
 
@@ -773,7 +879,7 @@ bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
     size_t n = 0;
     while (eps[n])
         n++;
-    const char **labels = calloc(n + 5, sizeof *labels);
+    const char **labels = calloc(n + 6, sizeof *labels);
     if (labels == NULL) {
         free(s);
         snprintf(err, errlen, "out of memory");
@@ -785,6 +891,7 @@ bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
     labels[n + 1] = "healthz";
     labels[n + 2] = "metrics";
     labels[n + 3] = "openapi.yaml";
+    labels[n + 4] = "scene";
     s->metrics = bks_metrics_new(labels);
     free(labels);
     s->cache = bks_cache_new((size_t)(cfg->cache_mb * 1048576.0));
@@ -797,6 +904,8 @@ bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
     s->l_healthz = bks_metrics_label(s->metrics, "healthz");
     s->l_metrics = bks_metrics_label(s->metrics, "metrics");
     s->l_openapi = bks_metrics_label(s->metrics, "openapi.yaml");
+    s->l_scene = bks_metrics_label(s->metrics, "scene");
+    s->max_body = (size_t)cfg->max_body_kb * 1024;
     if (make_static(s, err, errlen) != 0) {
         bks_server_stop(s);
         return NULL;

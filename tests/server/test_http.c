@@ -227,7 +227,7 @@ static void finish(CURL *c, resp *r)
     }
 }
 
-static void record(const char *target, const resp *r)
+static void record_m(const char *method, const char *target, const resp *r)
 {
     if (manifest == NULL)
         return;
@@ -243,13 +243,18 @@ static void record(const char *target, const resp *r)
     char mt[128];
     snprintf(mt, sizeof mt, "%s", r->ctype);
     mt[strcspn(mt, ";")] = '\0';
-    fprintf(manifest, "%.*s\t%ld\t%s\t%04d.body\n", (int)(pl < 300 ? pl : 300), target, r->status,
-            mt, nrecorded);
+    fprintf(manifest, "%.*s\t%ld\t%s\t%04d.body\t%s\n", (int)(pl < 300 ? pl : 300), target,
+            r->status, mt, nrecorded, method);
     fflush(manifest);
     nrecorded++;
 }
 
-/* One request on a fresh connection; GET bodies are recorded. */
+static void record(const char *target, const resp *r)
+{
+    record_m("GET", target, r);
+}
+
+/* One request on a fresh connection; GET and POST bodies are recorded. */
 static resp req(const char *method, const char *target, const char *const *hdrs,
                 const char *upload)
 {
@@ -268,8 +273,9 @@ static resp req(const char *method, const char *target, const char *const *hdrs,
     curl_easy_cleanup(c);
     curl_slist_free_all(h);
     nrequests++;
-    if (rc == CURLE_OK && strcmp(method, "GET") == 0 && r.status != 304)
-        record(target, &r);
+    if (rc == CURLE_OK && (strcmp(method, "GET") == 0 || strcmp(method, "POST") == 0) &&
+        r.status != 304)
+        record_m(method, target, &r);
     return r;
 }
 
@@ -468,6 +474,31 @@ static void group_basic(void)
     bkt_ok(has(&r, "Cache-Status", "buckled; hit"), "profile with reordered parameters -> hit");
     resp_free(&r);
 
+    /* POST /scene: a JSON body (the CLI's `buckle scene FILE.json`) */
+    static const char scene[] =
+        "{\"rod\": {\"L\": 10e-6, \"lp\": 17e-6}, \"solvent\": {\"eta\": 1.0e-3, \"T\": 293.15},"
+        " \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1e-4, 1e-2, 1],"
+        " \"observables\": [\"tension_mid\", \"lambda\", \"tension_profile\"], \"n\": 5,"
+        " \"tol\": 1e-6}";
+    const char *jh[] = {"Content-Type: application/json", NULL};
+    r = req("POST", "/scene", jh, scene);
+    bkt_ok(r.status == 200 && strncmp(r.ctype, "application/json", 16) == 0 &&
+               has(&r, "Cache-Status", "buckled; fwd=miss; stored") && has(&r, "ETag", NULL),
+           "POST /scene: 200 JSON, computed (%ld %s)", r.status, r.ctype);
+    size_t slen = r.body.len;
+    resp_free(&r);
+    r = req("POST", "/scene", jh, scene);
+    bkt_ok(r.status == 200 && r.body.len == slen && has(&r, "Cache-Status", "buckled; hit"),
+           "POST /scene with the same body: hit");
+    resp_free(&r);
+    const char *pre2[] = {"Origin: http://dash.example", "Access-Control-Request-Method: POST",
+                          "Access-Control-Request-Headers: content-type", NULL};
+    r = req("OPTIONS", "/scene", pre2, NULL);
+    bkt_ok(r.status == 204 && contains(&r, "Access-Control-Allow-Methods", "POST") &&
+               contains(&r, "Access-Control-Allow-Headers", "content-type"),
+           "OPTIONS /scene preflight allows POST");
+    resp_free(&r);
+
     /* CORS preflight */
     const char *pre[] = {"Origin: http://dash.example", "Access-Control-Request-Method: GET",
                          "Access-Control-Request-Headers: if-none-match", NULL};
@@ -596,16 +627,45 @@ static void group_errors(void)
         r = req(methods[i], "/alpha?beta=2", NULL, NULL);
         check_problem(methods[i], &r, 405, "method-not-allowed");
         bkt_ok(has(&r, "Allow", "GET, HEAD, OPTIONS"), "%s: Allow header", methods[i]);
-        record("/alpha", &r);
+        if (strcmp(methods[i], "POST") != 0)
+            record("/alpha", &r); /* as a GET's: the same problem schema */
         resp_free(&r);
     }
     r = req("POST", "/metrics", NULL, "x=1");
     check_problem("POST /metrics with body", &r, 405, "method-not-allowed");
-    record("/metrics", &r);
     resp_free(&r);
     r = req("POST", "/nope", NULL, NULL);
     check_problem("POST /nope", &r, 404, "not-found");
     resp_free(&r);
+
+    /* POST /scene errors */
+    r = req("POST", "/scene", NULL, "{\"rod\": ");
+    check_problem("POST /scene, malformed JSON", &r, 400, "malformed-body");
+    resp_free(&r);
+    r = req("POST", "/scene", NULL, "{\"rod\": {\"L\": -1, \"lp\": 1e-5}, \"bogus\": 1}");
+    check_problem("POST /scene, invalid member", &r, 400, NULL);
+    resp_free(&r);
+    r = req("POST", "/scene", NULL, NULL);
+    check_problem("POST /scene, no body", &r, 400, NULL);
+    resp_free(&r);
+    r = get("/scene");
+    check_problem("GET /scene", &r, 405, "method-not-allowed");
+    bkt_ok(has(&r, "Allow", "POST, OPTIONS"), "GET /scene: Allow: POST, OPTIONS");
+    resp_free(&r);
+    {
+        size_t big = 1100 * 1024;
+        char *junk = malloc(big + 1);
+        memset(junk, ' ', big);
+        junk[big] = '\0';
+        r = req("POST", "/scene", NULL, junk);
+        check_problem("POST /scene, 1.1 MiB body", &r, 413, "payload-too-large");
+        resp_free(&r);
+        const char *ch[] = {"Transfer-Encoding: chunked", NULL};
+        r = req("POST", "/scene", ch, junk);
+        check_problem("POST /scene, 1.1 MiB chunked body", &r, 413, "payload-too-large");
+        resp_free(&r);
+        free(junk);
+    }
 
     /* 413: a body on GET */
     r = req("GET", "/alpha?beta=2", NULL, "beta=3");
@@ -967,8 +1027,43 @@ static int run_cli(const char *endpoint, char **words, int nwords, buf *out)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (f == NULL)
+        return NULL;
+    buf b = {0, 0};
+    char chunk[4096];
+    size_t k;
+    while ((k = fread(chunk, 1, sizeof chunk, f)) > 0)
+        on_data(chunk, 1, k, &b);
+    fclose(f);
+    return b.data;
+}
+
 static void group_identity(void)
 {
+    /* POST /scene with the example files against `buckle scene FILE` */
+    const char *scenes[] = {BK_SOURCE_DIR "/docs/scene-actin.json",
+                            BK_SOURCE_DIR "/docs/scene-microtubule.json"};
+    for (size_t i = 0; i < 2; i++) {
+        char *body = slurp(scenes[i]);
+        if (body == NULL)
+            continue;
+        buf out = {0, 0};
+        char *w[] = {(char *)scenes[i]};
+        int code = run_cli("scene", w, 1, &out);
+        const char *jh[] = {"Content-Type: application/json", NULL};
+        resp r = req("POST", "/scene", jh, body);
+        bkt_ok(r.body.len == out.len && memcmp(r.body.data, out.data, out.len) == 0,
+               "`buckle scene %s` and POST /scene: identical bytes (%zu vs %zu)", scenes[i],
+               out.len, r.body.len);
+        bkt_ok(bk_api_exit_code((int)r.status) == code, "scene %zu: CLI exit %d matches HTTP %ld",
+               i, code, r.status);
+        free(out.data);
+        free(body);
+        resp_free(&r);
+    }
     /* words as the CLI gets them; the query is the same words joined by '&'
      * (percent-encoded where needed) */
     const char *lines[] = {

@@ -28,13 +28,14 @@ const get = (ptr) =>
   ptr.split("/").slice(1).reduce((o, k) => (o === undefined ? o : o[k.replace(/~1/g, "/").replace(/~0/g, "~")]), spec);
 
 // JSON pointer of the schema for (path, status, media type), or an error text.
-function schemaPointer(path, status, mt) {
+function schemaPointer(path, status, mt, method = "get") {
   const item = spec.paths[path];
   const p = item ? path : null;
   if (!p) return { err: `path ${path} is not in openapi.yaml` };
-  let ptr = `/paths/${esc(p)}/get/responses/${status}`;
+  if (!item[method]) return { err: `${method.toUpperCase()} ${path} is not documented` };
+  let ptr = `/paths/${esc(p)}/${method}/responses/${status}`;
   let r = get(ptr);
-  if (!r) return { err: `GET ${path} does not document status ${status}` };
+  if (!r) return { err: `${method.toUpperCase()} ${path} does not document status ${status}` };
   while (r.$ref) {
     ptr = r.$ref.slice(1);
     r = get(ptr);
@@ -60,10 +61,17 @@ for (const g of groups) {
   if (!existsSync(mpath)) continue;
   for (const line of readFileSync(mpath, "utf8").split("\n")) {
     if (!line) continue;
-    const [path, status, mt, file] = line.split("\t");
+    const [path, status, mt, file, m] = line.split("\t");
+    const method = (m || "GET").toLowerCase();
     const body = readFileSync(join(dir, g.name, file));
-    const where = `${g.name}/${file} GET ${path} -> ${status} ${mt}`;
-    let sp = schemaPointer(path, status, mt);
+    const where = `${g.name}/${file} ${method.toUpperCase()} ${path} -> ${status} ${mt}`;
+    let sp = schemaPointer(path, status, mt, method);
+    if (sp.err && spec.paths[path] && !spec.paths[path][method]) {
+      // a method the path does not have: must be a 405 problem
+      sp = status === "405" && mt === "application/problem+json"
+        ? { ptr: "/components/schemas/Problem" }
+        : { err: `${method.toUpperCase()} ${path} answered ${status} ${mt}, not a 405 problem` };
+    }
     if (sp.err && !spec.paths[path]) {
       // an unknown path: must be a 404 problem
       sp = status === "404" && mt === "application/problem+json"
@@ -93,7 +101,7 @@ const served = new Set(groups.flatMap((g) => {
 }));
 for (const [path, item] of Object.entries(spec.paths)) {
   if (!served.has(path)) { console.log(`note: ${path} is documented but was not exercised (not built yet?)`); continue; }
-  const ptr = schemaPointer(path, "200", path === "/metrics" ? "text/plain" : path === "/openapi.yaml" ? "application/yaml" : path === "/" ? "text/html" : "application/json");
+  const ptr = schemaPointer(path, "200", path === "/metrics" ? "text/plain" : path === "/openapi.yaml" ? "application/yaml" : path === "/" ? "text/html" : "application/json", item.get ? "get" : "post");
   if (ptr.ptr && !seen.has(ptr.ptr)) fail(`${path}: 200 body never validated`);
   else passed++;
 }

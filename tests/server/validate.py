@@ -34,13 +34,15 @@ def get(spec, ptr):
     return o
 
 
-def schema_pointer(spec, path, status, mt):
+def schema_pointer(spec, path, status, mt, method="get"):
     if path not in spec["paths"]:
         return None, f"path {path} is not in openapi.yaml"
-    ptr = f"/paths/{esc(path)}/get/responses/{status}"
+    if method not in spec["paths"][path]:
+        return None, f"{method.upper()} {path} is not documented"
+    ptr = f"/paths/{esc(path)}/{method}/responses/{status}"
     r = get(spec, ptr)
     if r is None:
-        return None, f"GET {path} does not document status {status}"
+        return None, f"{method.upper()} {path} does not document status {status}"
     while "$ref" in r:
         ptr = r["$ref"][1:]
         r = get(spec, ptr)
@@ -62,11 +64,18 @@ def validate(spec_path, rdir):
             continue
         with open(mpath, encoding="utf-8") as f:
             rows = [l.rstrip("\n").split("\t") for l in f if l.strip()]
-        for path, status, mt, fname in rows:
+        for row in rows:
+            path, status, mt, fname = row[:4]
+            method = (row[4] if len(row) > 4 else "GET").lower()
             with open(os.path.join(rdir, g, fname), "rb") as f:
                 body = f.read()
-            where = f"{g}/{fname} GET {path} -> {status} {mt}"
-            ptr, err = schema_pointer(spec, path, status, mt)
+            where = f"{g}/{fname} {method.upper()} {path} -> {status} {mt}"
+            ptr, err = schema_pointer(spec, path, status, mt, method)
+            if err and path in spec["paths"] and method not in spec["paths"][path]:
+                if status == "405" and mt == "application/problem+json":
+                    ptr, err = "/components/schemas/Problem", None
+                else:
+                    err = f"{method.upper()} {path} answered {status} {mt}, not a 405 problem"
             if err and path not in spec["paths"]:
                 if status == "404" and mt == "application/problem+json":
                     ptr, err = "/components/schemas/Problem", None
