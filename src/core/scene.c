@@ -322,7 +322,17 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
             disc_fallback = 1;
         }
     }
-    int sim_ok = sim && !inc_disc && !inc_up && !inc_lo;
+    /* the similarity solutions hold when what is left is a cutoff-free type II
+     * power law */
+    int sim_ok = sp.kind != BK_EPS0_TABLE && sp.beta > 1.0 && sp.beta < 3.0 && !inc_disc &&
+                 !inc_up && !inc_lo;
+    if (sim_ok && !sim) {
+        if ((st = prepare_sim(c, err)) != BK_OK)
+            return st;
+        /* the values come from the cutoff-free problem: so do their tail data */
+        sm = c->sim;
+        ell = lambda_beta(&sp, tau);
+    }
 
     /* ---- what needs the general solver ---- */
     int need_gen = (has(obs, BK_OBS_TENSION_MID) && !ends_far) ||

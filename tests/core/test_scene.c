@@ -1,0 +1,538 @@
+/* test_scene.c — the scene classifier (buckle/scene.h) and its JSON / query
+ * front ends (POST /scene via bk_api_handle_json, GET /tension).
+ *
+ * One scene per classification branch.  Each asserts which effects were
+ * included and which skipped, and proves every skip: the skipped effect is
+ * computed here with the general solver (finite L, discrete modes, cutoffs,
+ * in SI units as the scene would) and must change the scene's answer by
+ * less than the scene's tolerance. */
+#include <float.h>
+#include <math.h>
+
+#include <jansson.h>
+
+#include "api.h"
+#include "bk_test.h"
+#include "buckle/adiabatic.h"
+#include "buckle/scene.h"
+
+#define PI 3.14159265358979323846
+
+static const bk_scene_effect *effect(const bk_scene_time *T, const char *name)
+{
+    for (int i = 0; i < T->neff; i++)
+        if (strcmp(T->effects[i].name, name) == 0)
+            return &T->effects[i];
+    return NULL;
+}
+
+static int included(const bk_scene_time *T, const char *name)
+{
+    const bk_scene_effect *e = effect(T, name);
+    return e ? e->included : -1;
+}
+
+static bk_scene make(double L, double lp, double t, unsigned obs, double tol)
+{
+    static double tt[1];
+    bk_scene sc;
+    memset(&sc, 0, sizeof sc);
+    sc.rod.L = L;
+    sc.rod.lp = lp;
+    sc.solvent.eta = 1.0e-3;
+    sc.solvent.T = 293.15;
+    sc.initial = bk_eps0_thermal(0.0);
+    sc.initial.Lambda = 0.0;
+    tt[0] = t;
+    sc.t = tt;
+    sc.nt = 1;
+    sc.observables = obs;
+    sc.n_profile = 11;
+    sc.tol = tol;
+    return sc;
+}
+
+/* The "everything" answer: finite L, discrete modes (power and thermal),
+ * the cutoffs as given; the values the scene returns must agree within tol. */
+typedef struct {
+    double f_mid, dR, dRG, f[11];
+} full_t;
+
+static int full_answer(const bk_scene *sc, const bk_units *u, double tau, int discrete,
+                       int keep_cutoffs, full_t *out)
+{
+    bk_eps0 sp = sc->initial;
+    if (sp.kind == BK_EPS0_THERMAL && sp.Lambda == 0.0)
+        sp.Lambda = 0.5 * PI * u->lp;
+    if (!keep_cutoffs)
+        sp.qmin = sp.qmax = 0.0;
+    if (discrete)
+        sp.modes = BK_EPS0_DISCRETE;
+    bk_adiabatic *a = bk_adiabatic_alloc();
+    bk_error err;
+    enum bk_status st = bk_adiabatic_solve(a, &sp, u->L, tau, fmin(sc->tol * 1e-3, 1e-8), &err);
+    if (st == BK_OK) {
+        bk_adiabatic_result r;
+        bk_value g;
+        bk_adiabatic_get(a, &r, &err);
+        st = bk_adiabatic_delta_RG(a, &g, &err);
+        out->f_mid = u->kappa * r.phi_mid.val;
+        out->dR = r.delta_R.val;
+        out->dRG = g.val;
+        double s[11];
+        for (int i = 0; i < 11; i++)
+            s[i] = u->L * i / 10.0;
+        double phi[11];
+        if (st == BK_OK)
+            st = bk_adiabatic_profile(a, s, 11, NULL, phi, NULL, NULL, &err);
+        for (int i = 0; i < 11; i++)
+            out->f[i] = u->kappa * phi[i];
+    }
+    if (st != BK_OK)
+        printf("full answer: %d %s\n", st, err.msg);
+    bk_adiabatic_free(a);
+    return st == BK_OK;
+}
+
+/* compare the scene's values with a full answer, relative to tol */
+static void prove(const char *what, const bk_scene *sc, const bk_scene_time *T,
+                  const full_t *F)
+{
+    double tol = sc->tol;
+    if (T->computed & BK_OBS_TENSION_MID) {
+        double d = fabs(T->tension_mid.val - F->f_mid) / fabs(F->f_mid);
+        bkt_ok(d < tol, "%s: skipping changed f_mid by %.2g < tol %.0e (%.6g vs %.6g N)", what,
+               d, tol, T->tension_mid.val, F->f_mid);
+    }
+    if (T->computed & BK_OBS_DELTA_R) {
+        double d = fabs(T->delta_R.val - F->dR) / fabs(F->dR);
+        bkt_ok(d < tol, "%s: skipping changed delta_R by %.2g < tol %.0e", what, d, tol);
+    }
+    if (T->computed & BK_OBS_DELTA_RG) {
+        double d = fabs(T->delta_RG.val - F->dRG) / fabs(F->dRG);
+        bkt_ok(d < tol, "%s: skipping changed delta_RG by %.2g < tol %.0e", what, d, tol);
+    }
+    if (T->computed & BK_OBS_TENSION_PROFILE) {
+        double w = 0.0, mx = 0.0;
+        for (int i = 0; i < 11; i++)
+            mx = fmax(mx, fabs(F->f[i]));
+        for (int i = 0; i < 11; i++)
+            w = fmax(w, fabs(T->f[i] - F->f[i]) / mx);
+        bkt_ok(w < tol, "%s: skipping changed the profile by %.2g < tol %.0e", what, w, tol);
+    }
+}
+
+static bk_scene_result *run(const bk_scene *sc)
+{
+    bk_scene_result *r = NULL;
+    bk_error err;
+    enum bk_status st = bk_scene_run(sc, &r, &err);
+    bkt_ok(st == BK_OK && r && r->times[0].status == BK_OK, "scene runs: %d %s %s", st, err.msg,
+           r ? r->times[0].message : "");
+    return st == BK_OK ? r : NULL;
+}
+
+/* ---- branch 1: bulk power law ---------------------------------------------- */
+static void test_bulk(void)
+{
+    /* a long rod (1 m, lp = 0.1 mm: not weakly bending, reported so) at 100 s,
+     * with some 1e5 live modes (few enough for the test to sum them) */
+    bk_scene sc = make(1.0, 1e-4, 1e2, BK_OBS_TENSION_MID | BK_OBS_DELTA_RG, 1e-3);
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    bkt_ok(T->regime == BK_SCENE_BULK, "bulk: regime %s", bk_scene_regime_name(T->regime));
+    bkt_ok(strstr(T->method, "similarity") != NULL, "bulk: method %s", T->method);
+    bkt_ok(included(T, "free ends") == 0 && included(T, "end interaction") == 0 &&
+               included(T, "discreteness") == 0,
+           "bulk: ends, their interaction and discreteness skipped");
+    bkt_ok(strcmp(T->type, "II") == 0 && strcmp(T->modes, "continuum") == 0, "bulk: type II");
+    /* f_mid = kappa sqrt(alpha_2/tau) */
+    double want = r->units.kappa * sqrt(0.1462874573800864 / T->tau);
+    bkt_ok(fabs(T->tension_mid.val - want) <= 1e-13 * want,
+           "bulk: f_mid = kappa sqrt(alpha_2/tau) = %.6g N", want);
+    full_t F;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
+        prove("bulk (finite L + discrete modes)", &sc, T, &F);
+    bkt_ok(T->nchecks == 2 && !T->checks[0].holds, "bulk: weakly bending reported as violated");
+    bk_scene_result_free(r);
+}
+
+/* ---- branch 2: independent boundary layers --------------------------------- */
+static void test_layers(void)
+{
+    bk_scene sc = make(1.0, 1e-4, 1e4, BK_OBS_TENSION_PROFILE | BK_OBS_DELTA_R |
+                                           BK_OBS_DELTA_RG | BK_OBS_TENSION_MID,
+                       1e-3);
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    bkt_ok(T->regime == BK_SCENE_LAYERS, "layers: regime %s", bk_scene_regime_name(T->regime));
+    bkt_ok(strstr(T->method, "similarity") != NULL, "layers: method %s", T->method);
+    bkt_ok(included(T, "free ends") == 1 && included(T, "end interaction") == 0 &&
+               included(T, "discreteness") == 0,
+           "layers: ends included, interaction and discreteness skipped");
+    const bk_scene_effect *e = effect(T, "end interaction");
+    bkt_ok(e && strstr(e->criterion, "ends independent") && strstr(e->criterion, "lambda/L = "),
+           "layers: criterion names lambda/L: %s", e ? e->criterion : "-");
+    full_t F;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
+        prove("layers (finite L + discrete modes)", &sc, T, &F);
+    bk_scene_result_free(r);
+}
+
+/* ---- branch 3: overlapping layers, continuum ------------------------------ */
+static void test_overlap(void)
+{
+    /* microtubule-like: L = 20 um, lp = 5 mm, very early */
+    bk_scene sc = make(20e-6, 5e-3, 1e-12, BK_OBS_TENSION_MID | BK_OBS_TENSION_PROFILE |
+                                                BK_OBS_DELTA_R | BK_OBS_DELTA_RG,
+                       1e-2);
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    bkt_ok(T->regime == BK_SCENE_OVERLAP, "overlap: regime %s", bk_scene_regime_name(T->regime));
+    bkt_ok(strstr(T->method, "general") != NULL, "overlap: method %s", T->method);
+    bkt_ok(included(T, "end interaction") == 1 && included(T, "discreteness") == 0,
+           "overlap: interaction included, discreteness skipped (continuum)");
+    full_t F;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
+        prove("overlap (discrete modes)", &sc, T, &F);
+    /* the interaction mattered: the semi-infinite bulk differs by more than tol */
+    bkt_ok(fabs(T->tension_mid.val - T->tension_bulk.val) > sc.tol * T->tension_mid.val,
+           "overlap: f_mid %.6g differs from the bulk %.6g by more than tol", T->tension_mid.val,
+           T->tension_bulk.val);
+    bk_scene_result_free(r);
+}
+
+/* ---- branch 4: terminal relaxation, discrete modes ------------------------- */
+static void test_terminal(void)
+{
+    bk_scene sc = make(20e-6, 5e-3, 1e-6, BK_OBS_TENSION_MID | BK_OBS_DELTA_R, 1e-2);
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    bkt_ok(T->regime == BK_SCENE_TERMINAL && T->tau_over_tau_f > 1.0,
+           "terminal: regime %s at tau/tau_f = %.3g", bk_scene_regime_name(T->regime),
+           T->tau_over_tau_f);
+    bkt_ok(included(T, "discreteness") == 1 && strcmp(T->modes, "discrete") == 0,
+           "terminal: discreteness included, modes %s", T->modes);
+    /* the scene's value is the discrete finite-rod solution ... */
+    full_t Fd, Fc;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &Fd) &&
+        full_answer(&sc, &r->units, T->tau, 0, 1, &Fc)) {
+        bkt_ok(fabs(T->tension_mid.val - Fd.f_mid) <= 1e-6 * Fd.f_mid,
+               "terminal: f_mid is the discrete finite-rod value");
+        /* ... and the estimate that included it is conservative: the true
+         * effect is below 10 x the estimated size (the safety factor) */
+        double eff = fabs(Fc.f_mid - Fd.f_mid) / Fd.f_mid;
+        const bk_scene_effect *d = effect(T, "discreteness");
+        bkt_ok(d && eff <= 10.0 * d->size,
+               "terminal: discreteness changes f_mid by %.2g, within 10 x its estimate %.2g",
+               eff, d ? d->size : 0.0);
+    }
+    bk_scene_result_free(r);
+}
+
+/* ---- branch 5: type I (power law beta < 1 with q_N) ------------------------ */
+static void test_type1(void)
+{
+    bk_scene sc = make(0.01, 1e-4, 1e-3, BK_OBS_TENSION_MID | BK_OBS_LAMBDA, 1e-3);
+    sc.initial = bk_eps0_power(0.0, 1e-4);
+    sc.initial.qmax = 1e7;
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    bkt_ok(strcmp(T->type, "I") == 0, "type I: type %s", T->type);
+    bkt_ok(included(T, "upper cutoff") == 1, "type I: the cutoff is included");
+    bkt_ok(included(T, "free ends") == 0 && strstr(T->method, "bulk root") != NULL,
+           "type I: mid-rod tension from the bulk root (%s)", T->method);
+    full_t F;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
+        prove("type I (finite L + discrete modes)", &sc, T, &F);
+    bkt_ok(strcmp(r->lambda_def, "b-of-t") == 0, "type I: lambda from Eq. b-of-t (%s)",
+           r->lambda_def);
+    bk_scene_result_free(r);
+}
+
+/* ---- branch 6: cutoffs skipped and included -------------------------------- */
+static void test_cutoffs(void)
+{
+    /* type II with a far upper cutoff and a tiny lower one: both skipped */
+    bk_scene sc = make(1.0, 1e-4, 1e2, BK_OBS_TENSION_MID, 1e-3);
+    sc.initial = bk_eps0_power(2.0, 0.5 * PI * 1e-4);
+    sc.initial.qmax = 1e14;
+    sc.initial.qmin = 1e-3;
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    bkt_ok(included(T, "upper cutoff") == 0 && included(T, "lower cutoff") == 0,
+           "far cutoffs skipped: upper %s | lower %s",
+           effect(T, "upper cutoff") ? effect(T, "upper cutoff")->criterion : "-",
+           effect(T, "lower cutoff") ? effect(T, "lower cutoff")->criterion : "-");
+    bkt_ok(strstr(T->method, "similarity") != NULL, "far cutoffs: similarity (%s)", T->method);
+    full_t F;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
+        prove("cutoffs skipped (with qmin, qmax, finite L, discrete)", &sc, T, &F);
+    bk_scene_result_free(r);
+    /* a near upper cutoff is included */
+    sc.initial.qmax = 1e7;
+    sc.initial.qmin = 0.0;
+    r = run(&sc);
+    if (!r)
+        return;
+    T = &r->times[0];
+    bkt_ok(included(T, "upper cutoff") == 1, "near qmax included: %s",
+           effect(T, "upper cutoff") ? effect(T, "upper cutoff")->criterion : "-");
+    full_t F2, F0;
+    if (full_answer(&sc, &r->units, T->tau, 1, 1, &F2) &&
+        full_answer(&sc, &r->units, T->tau, 1, 0, &F0)) {
+        prove("upper cutoff included", &sc, T, &F2);
+        bkt_ok(fabs(F0.f_mid - F2.f_mid) > sc.tol * F2.f_mid,
+               "near qmax: dropping it would change f_mid by %.2g > tol",
+               fabs(F0.f_mid - F2.f_mid) / F2.f_mid);
+    }
+    bk_scene_result_free(r);
+}
+
+/* ---- branch 7: a table (discreteness not available) ------------------------ */
+static void test_table(void)
+{
+    double q[4] = {1e2, 1e4, 1e6, 1e8}, e[4];
+    for (int i = 0; i < 4; i++)
+        e[i] = 1.0 / (0.5 * PI * 1e-4 * q[i] * q[i]);
+    bk_scene sc = make(1.0, 1e-4, 1e-6, BK_OBS_TENSION_MID | BK_OBS_DELTA_R, 1e-3);
+    sc.initial = bk_eps0_table(q, e, 4);
+    bk_scene_result *r = run(&sc);
+    if (!r)
+        return;
+    const bk_scene_time *T = &r->times[0];
+    const bk_scene_effect *d = effect(T, "discreteness");
+    bkt_ok(d && !d->included && strstr(d->criterion, "pi tau^(1/4)/L"),
+           "table: discreteness not summed (%s)", d ? d->criterion : "-");
+    bkt_ok(fabs(T->beta_eff - 2.0) < 1e-6 && strcmp(T->type, "II") == 0,
+           "table: local exponent %.6f, type %s", T->beta_eff, T->type);
+    bkt_ok(strstr(T->method, "general") != NULL, "table: %s", T->method);
+    bk_scene_result_free(r);
+}
+
+/* ---- several times, and the cost -------------------------------------------- */
+static void test_many(void)
+{
+    double t[20];
+    for (int i = 0; i < 20; i++)
+        t[i] = 1e-9 * pow(10.0, 0.6 * i);
+    bk_scene sc = make(10e-6, 17e-6, 1.0, 31, 1e-6);
+    sc.t = t;
+    sc.nt = 20;
+    bk_scene_result *r = NULL;
+    bk_error err;
+    enum bk_status st = bk_scene_run(&sc, &r, &err);
+    bkt_ok(st == BK_OK && r->nt == 20, "actin, 20 times: %d %s", st, err.msg);
+    int ok = 0, overlap = 0, term = 0;
+    for (size_t i = 0; r && i < r->nt; i++) {
+        ok += r->times[i].status == BK_OK;
+        overlap += r->times[i].regime == BK_SCENE_OVERLAP;
+        term += r->times[i].regime == BK_SCENE_TERMINAL;
+    }
+    bkt_ok(ok >= 19 && overlap > 0 && term > 0, "actin: %d solved, %d overlapping, %d terminal",
+           ok, overlap, term);
+    bkt_ok(r && r->tau_f_found && fabs(r->t_f.val - 2.2449) < 1e-3,
+           "actin: t_f = %.5g s (lambda_2(tau_f) = L)", r ? r->t_f.val : 0.0);
+    bk_scene_result_free(r);
+}
+
+static void test_invalid(void)
+{
+    bk_scene sc = make(1.0, 1e-4, 1e-6, BK_OBS_TENSION_MID, 1e-3);
+    bk_scene_result *r;
+    bk_error err;
+    bk_scene s2 = sc;
+    s2.rod.L = -1.0;
+    bkt_ok(bk_scene_run(&s2, &r, &err) == BK_EINVAL && strcmp(err.param, "L") == 0 && r == NULL,
+           "negative L: BK_EINVAL");
+    s2 = sc;
+    s2.tol = 0.0;
+    bkt_ok(bk_scene_run(&s2, &r, &err) == BK_EINVAL, "tol 0: BK_EINVAL");
+    s2 = sc;
+    s2.observables = 0;
+    bkt_ok(bk_scene_run(&s2, &r, &err) == BK_EINVAL, "no observable: BK_EINVAL");
+    s2 = sc;
+    s2.initial = bk_eps0_power(3.5, 1.0);
+    bkt_ok(bk_scene_run(&s2, &r, &err) == BK_EDOM, "beta 3.5 without qmin: BK_EDOM");
+    double tn[1] = {-1.0};
+    s2 = sc;
+    s2.t = tn;
+    bkt_ok(bk_scene_run(&s2, &r, &err) == BK_EINVAL, "negative time: BK_EINVAL");
+    bk_scene_result_free(NULL);
+}
+
+/* ---- JSON front end ------------------------------------------------------ */
+static int post(const char *body, bk_response *resp)
+{
+    bk_api_handle_json("scene", body, strlen(body), resp);
+    return resp->status;
+}
+
+static const char *good =
+    "{\"rod\": {\"L\": 10e-6, \"lp\": 17e-6}, \"solvent\": {\"eta\": 1.0e-3, \"T\": 293.15},"
+    " \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1e-3, 1e-2],"
+    " \"observables\": [\"tension_mid\", \"tension_profile\", \"delta_R\"], \"n\": 5,"
+    " \"tol\": 1e-6}";
+
+static void test_json(void)
+{
+    bk_response a, b;
+    int s = post(good, &a);
+    bkt_ok(s == 200 && strcmp(a.content_type, "application/json") == 0, "POST /scene: 200 (%d)",
+           s);
+    json_t *j = json_loads(a.body, 0, NULL);
+    json_t *t0 = json_array_get(json_object_get(j, "times"), 0);
+    bkt_ok(json_is_object(json_object_get(t0, "tension_mid")) &&
+               json_is_object(json_object_get(t0, "effects")) &&
+               json_is_array(json_object_get(json_object_get(t0, "effects"), "included")) &&
+               json_is_array(json_object_get(json_object_get(t0, "tension_profile"), "f")) &&
+               json_is_object(json_object_get(j, "units")) &&
+               json_is_object(json_object_get(j, "tau_f")),
+           "scene body: units, tau_f, times[].tension_mid, profile, effects");
+    bkt_ok(json_object_get(t0, "delta_RG") == NULL && json_object_get(t0, "lambda") == NULL,
+           "only the requested observables are in the body");
+    json_decref(j);
+    post(good, &b);
+    bkt_ok(a.body_len == b.body_len && memcmp(a.body, b.body, a.body_len) == 0,
+           "the same body twice gives the same bytes");
+    bk_response_clear(&a);
+    bk_response_clear(&b);
+    struct {
+        const char *body;
+        int status;
+        const char *param;
+    } rows[] = {
+        {"{", 400, NULL},
+        {"[1,2]", 400, NULL},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5, \"color\": 1}, \"solvent\": {\"eta\": 1e-3, "
+         "\"T\": 300}, \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], "
+         "\"observables\": [\"lambda\"]}",
+         400, "rod"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
+         "[\"lambda\"], \"extra\": 1}",
+         400, "scene"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"observables\": [\"lambda\"]}",
+         400, "scene"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
+         "[\"color\"]}",
+         400, "observables"},
+        {"{\"rod\": {\"L\": \"long\", \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
+         "[\"lambda\"]}",
+         400, "rod"},
+        {"{\"rod\": {\"L\": -1, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
+         "[\"lambda\"]}",
+         400, "L"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"power\", \"beta\": 3.5, \"Lambda\": 1}, \"times\": [1], "
+         "\"observables\": [\"lambda\"]}",
+         422, "qmin"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"cubic\"}, \"times\": [1], \"observables\": "
+         "[\"lambda\"]}",
+         400, "initial.spectrum"},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        bk_response r;
+        int st = post(rows[i].body, &r);
+        json_t *p = json_loads(r.body, 0, NULL);
+        const char *param = json_string_value(json_object_get(p, "param"));
+        bkt_ok(st == rows[i].status &&
+                   strcmp(r.content_type, "application/problem+json") == 0 &&
+                   (rows[i].param == NULL || (param && strcmp(param, rows[i].param) == 0)),
+               "scene row %zu: %d (want %d), param %s (want %s): %s", i, st, rows[i].status,
+               param ? param : "null", rows[i].param ? rows[i].param : "any",
+               json_string_value(json_object_get(p, "detail")));
+        json_decref(p);
+        bk_response_clear(&r);
+    }
+    bk_response r;
+    bk_api_handle_json("tension", "{}", 2, &r);
+    bkt_ok(r.status == 404, "JSON to another endpoint: 404");
+    bk_response_clear(&r);
+}
+
+/* ---- GET /tension ---------------------------------------------------------- */
+static void get(const char *const *words, bk_response *resp)
+{
+    bk_query *q = bk_query_new();
+    for (; *words; words++)
+        bk_query_add_word(q, *words);
+    bk_api_handle("tension", q, resp);
+    bk_query_free(q);
+}
+
+static void test_tension_endpoint(void)
+{
+    bk_response r;
+    get((const char *[]){"spectrum=power", "beta=2", "L=10", "tau=1", "n=5", NULL}, &r);
+    bkt_ok(r.status == 200, "/tension power: 200");
+    json_t *j = json_loads(r.body, 0, NULL);
+    const char *keys[] = {"s",   "Phi",     "phi",   "phi_bulk", "lambda", "tau_f",
+                          "delta_R", "delta_RG", "accuracy", NULL};
+    int all = 1;
+    for (int i = 0; keys[i]; i++)
+        all &= json_object_get(j, keys[i]) != NULL;
+    bkt_ok(all && json_array_size(json_object_get(j, "phi")) == 5, "/tension keys present");
+    double pb = json_real_value(json_object_get(j, "phi_bulk"));
+    bkt_ok(fabs(pb - sqrt(0.1462874573800864)) < 1e-14, "/tension phi_bulk = sqrt(alpha_2)");
+    json_decref(j);
+    bk_response_clear(&r);
+    get((const char *[]){"spectrum=thermal", "lp=2", "L=10", "tau=1", "s=0,5", "format=csv",
+                         NULL},
+        &r);
+    bkt_ok(r.status == 200 && strncmp(r.body, "s,Phi,phi\n", 10) == 0, "/tension CSV: %.20s",
+           r.body);
+    bk_response_clear(&r);
+    get((const char *[]){"spectrum=table", "q=0.5,1,2", "eps=1,0.5,0.1", "L=3", "tau=0.5",
+                         "n=3", NULL},
+        &r);
+    bkt_ok(r.status == 200, "/tension table: %d", r.status);
+    bk_response_clear(&r);
+    get((const char *[]){"spectrum=power", "beta=0.5", "L=10", "tau=1", NULL}, &r);
+    bkt_ok(r.status == 422, "/tension type I without qmax: 422 (%d)", r.status);
+    bk_response_clear(&r);
+    get((const char *[]){"spectrum=power", "beta=2", "tau=1", NULL}, &r);
+    bkt_ok(r.status == 400, "/tension without L: 400");
+    bk_response_clear(&r);
+    get((const char *[]){"spectrum=power", "beta=2", "L=1", "tau=1", "lp=3", NULL}, &r);
+    bkt_ok(r.status == 400, "/tension lp with spectrum=power: 400");
+    bk_response_clear(&r);
+    get((const char *[]){"spectrum=power", "beta=2", "L=1", "tau=1", "s=2", NULL}, &r);
+    bkt_ok(r.status == 400, "/tension s beyond L: 400");
+    bk_response_clear(&r);
+}
+
+int main(void)
+{
+    bk_library_init();
+    json_object_seed(1);
+    test_bulk();
+    test_layers();
+    test_overlap();
+    test_terminal();
+    test_type1();
+    test_cutoffs();
+    test_table();
+    test_many();
+    test_invalid();
+    test_json();
+    test_tension_endpoint();
+    return bkt_done("test_scene");
+}
