@@ -524,7 +524,6 @@ static int printable_header(const char *s)
 
 static enum route classify(bks_server *s, const char *url, int *label)
 {
-    (void)s;
     if (strcmp(url, "/") == 0) {
         *label = s->l_dashboard;
         return R_DASHBOARD;
