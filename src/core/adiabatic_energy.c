@@ -395,6 +395,17 @@ void bkp_adia_half_eval(const bkp_adia_half *h, double x, double *psi, double *p
             *v_err = (eps4 + 2.0 * m->c_relerr + 2.0 * m->psi_b_err / m->psi_b) * fabs(m->v_b);
         return;
     }
+    if (x <= 0.0) {
+        /* the free end: Phi = 0 and phi = 0 exactly (Eq. free-bc) */
+        *psi = 0.0;
+        *psi_x = h->T * h->ST;
+        *psi_err = 4.0 * DBL_EPSILON * h->psi_m;
+        if (v) {
+            *v = 0.0;
+            *v_err = 4.0 * DBL_EPSILON * fabs(h->pp);
+        }
+        return;
+    }
     double res;
     double u = find_u(h, x, &res);
     pt_t q;
