@@ -242,8 +242,18 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     } else {
         if ((st = bkp_adia_model_build(c->m, &sp, L, tau, tol, err)) != BK_OK)
             return st;
-        if ((st = semi_solve(c->m, c->h, 1, &sm, err)) != BK_OK)
-            return st;
+        if (obs & ~(unsigned)BK_OBS_LAMBDA) {
+            if ((st = semi_solve(c->m, c->h, 1, &sm, err)) != BK_OK)
+                return st;
+        } else {
+            /* lambda alone needs the bulk only: no ends, no tail */
+            memset(&sm, 0, sizeof sm);
+            sm.psi_b = c->m->psi_b;
+            sm.v_b = c->m->v_b;
+            sm.dF_b = c->m->dF_b;
+            sm.k = sqrt(c->m->dF_b);
+            sm.lnY = -INFINITY;
+        }
         ell = c->m->ell;
     }
     double psi_b = sm.psi_b, Fp = sm.dF_b;
