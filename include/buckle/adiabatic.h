@@ -29,7 +29,9 @@
  *     F(psi) = C_0 + sum_{k>=1} C_k psi^k,
  *     C_k = 2^k/k! int eps0(q) q^2k exp(-2 q^4 tau) dq / eps_s (scaled),
  * written (as in boundary.h) as sums of positive terms: no cancellation near
- * the turning point or the bulk value.
+ * the turning point or the bulk value.  When every live mode has relaxed
+ * (F' underflows on [0, Phi_m]) the tension-free release Phi'' = zeta I(0, tau)
+ * holds to double precision and its parabola is used as it is.
  *
  * The tension phi = dPhi/dtau is differentiated analytically: with s fixed
  * and the profile parametrised from the end, the tau-derivatives of the

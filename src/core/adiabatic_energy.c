@@ -85,22 +85,25 @@ static void at(const bkp_adia_half *h, double u, int want, pt_t *p)
     p->t = t;
     p->R = R;
     p->th = th;
-    p->b = sqrt(h->W0 * sech * sech + th * th * p->W);
+    p->b = sqrt(h->Wsub * sech * sech + th * th * p->W);
     p->S = R * p->b;
 }
 
-/* R (1/S^3 - 1/S0^3) with S0^2 = W0 R^2 = S^2 + t^4 Wd1, without cancellation:
- * = th^4 Wd1 (a^2 + a b + b^2) / (a^3 b^3 (a + b)),  a = sqrt(W0), b = S/R */
+/* R (1/S^3 - 1/S0^3) with S0^2 = Wsub R^2 = S^2 + t^2 (dW + t^2 Wd1), without
+ * cancellation:  = th^2 (dW/R^2 + th^2 Wd1) (a^2 + a b + b^2) / (a^3 b^3 (a + b)),
+ * a = sqrt(Wsub), b = S/R (dW = 0 unless W0 is so small that tc would exceed
+ * 1e6 T: then the substitution uses Wsub, a change of variables only) */
 static double dinv3(const bkp_adia_half *h, const pt_t *p)
 {
-    double a = sqrt(h->W0), b = p->b, t2 = p->th * p->th;
-    return t2 * t2 * p->Wd1 * (a * a + a * b + b * b) / (a * a * a * b * b * b * (a + b));
+    double a = sqrt(h->Wsub), b = p->b, t2 = p->th * p->th;
+    double dd = h->dW / (p->R * p->R) + t2 * p->Wd1;
+    return t2 * dd * (a * a + a * b + b * b) / (a * a * a * b * b * b * (a + b));
 }
 
-/* int_t^T dt'/S0^3 = sinh(u) / (W0^(3/2) R_T R) */
+/* int_t^T dt'/S0^3 = sinh(u) / (Wsub^(3/2) R_T R) */
 static double model3(const bkp_adia_half *h, double u, double R)
 {
-    return sinh(u) / (h->W0 * sqrt(h->W0) * h->RT * R);
+    return sinh(u) / (h->Wsub * sqrt(h->Wsub) * h->RT * R);
 }
 
 static double integrand(double u, void *p)
@@ -164,14 +167,17 @@ static void set_mid(bkp_adia_half *h, double w)
     }
     h->g = h->y * bkp_adia_dd(m, pb, h->psi_m);
     bkp_adia_F(m, h->psi_m, NULL, &h->W0, NULL, NULL);
-    h->tc = sqrt(2.0 * h->g / h->W0);
     h->T = sqrt(h->psi_m);
+    /* nearly tension-free release (W0 psi_m << g): cap tc at 1e6 T */
+    h->Wsub = fmax(h->W0, 2.0 * h->g / (1e12 * h->psi_m));
+    h->dW = h->Wsub - h->W0;
+    h->tc = sqrt(2.0 * h->g / h->Wsub);
     h->sigT = asinh(h->T / h->tc);
     h->den = -expm1(-2.0 * h->sigT);
     h->RT = sqrt(h->T * h->T + h->tc * h->tc);
     double WT;
     bkp_adia_W(m, h->psi_m, 0.0, &WT, NULL, NULL);
-    h->ST = sqrt(h->W0 * h->tc * h->tc + h->psi_m * WT);
+    h->ST = sqrt(2.0 * h->g + h->psi_m * WT);
 }
 
 static double xtol_of(const bkp_adia_half *h)
@@ -217,7 +223,38 @@ enum bk_status bkp_adia_half_solve(bkp_adia_half *h, const bkp_adia_model *m, do
     h->evals = 0;
     h->plateau = 0;
     h->pp = h->pp_err = 0.0;
+    h->parabolic = 0;
     enum bk_status st;
+    /* Terminal limit: if F and G are constant over [0, psi_m] of the parabola
+     * psi_m = |F(0)| Xh^2/2 to double precision (every live mode has relaxed:
+     * F'(psi) underflows), the tension-free release Phi'' = zeta I(0, tau) is
+     * exact and the energy substitution (tc^2 = 2g/F' -> inf) is not needed. */
+    {
+        double c0 = fabs(m->C[0]), pm = 0.5 * c0 * Xh * Xh;
+        if (isfinite(pm) && pm < 0.5 * m->psi_b) {
+            double F1, G0 = bkp_adia_G(m, 0.0), Gm = bkp_adia_G(m, pm), Fm;
+            bkp_adia_F(m, pm, &Fm, &F1, NULL, NULL);
+            double rel = fmax(F1 * pm / c0, fabs(Gm - G0) / fabs(G0));
+            if (rel <= 1e-17 && fabs(Fm + c0) <= 1e-17 * c0) {
+                h->parabolic = 1;
+                h->par_err = rel + 4.0 * DBL_EPSILON;
+                h->psi_m = pm;
+                h->y = m->psi_b - pm;
+                h->T = sqrt(pm);
+                h->ST = c0 * Xh / h->T;
+                h->g = c0;
+                h->W0 = F1;
+                h->Wsub = F1;
+                h->dW = 0.0;
+                h->A0 = Xh;
+                h->A0_err = 0.0;
+                h->y_err = 4.0 * DBL_EPSILON * pm;
+                h->Gm = G0;
+                h->PA.err = h->PB.err = h->PC.err = h->PD.err = 0.0;
+                return BK_OK;
+            }
+        }
+    }
     double A_lo;
     if ((st = eval_A(h, W_LO, &A_lo, err)) != BK_OK)
         return st;
@@ -295,7 +332,7 @@ enum bk_status bkp_adia_half_solve(bkp_adia_half *h, const bkp_adia_model *m, do
     double dAdw = fabs(slope) * Xh;
     double dydw = h->y * h->psi_m / m->psi_b;
     h->A0_err = fabs(A1 - Xh) + h->PA.err;
-    h->y_err = h->A0_err / fmax(dAdw, 1e-300) * dydw + 4.0 * DBL_EPSILON * h->y;
+    h->y_err = h->A0_err / fmax(dAdw, 1e-300) * dydw + 4.0 * DBL_EPSILON * fmin(h->y, h->psi_m);
     return BK_OK;
 }
 
@@ -304,15 +341,22 @@ enum bk_status bkp_adia_half_tension(bkp_adia_half *h, bk_error *err)
     const bkp_adia_model *m = h->m;
     if (h->haveB && h->haveC)
         return BK_OK;
+    if (h->parabolic) {
+        /* v = |G(0)| (Xh x - x^2/2): p = |G(0)| Xh^2/2 */
+        h->pp = 0.5 * fabs(h->Gm) * h->Xh * h->Xh;
+        h->pp_err = h->pp * (h->par_err + m->c_relerr);
+        h->haveB = h->haveC = 1;
+        return BK_OK;
+    }
     h->Gm = bkp_adia_G(m, h->psi_m);
     enum bk_status st;
     /* the remainders are O(1); scale them by their closed-form parts at the end */
-    double sw = sqrt(h->W0), T2 = h->T * h->T;
+    double sw = sqrt(h->Wsub), T2 = h->T * h->T;
     double Bs = 2.0 / (sw * fmax(T2, 1e-300)) + 1.0 / (sw * h->psi_m);
     if ((st = build(h, &h->PB, 1, 0.02 * h->tol * Bs, err)) != BK_OK)
         return st;
     h->haveB = 1;
-    double Cs = fabs(h->Gm) / h->W0 * Bs + 1e-300;
+    double Cs = fabs(h->Gm) / h->Wsub * Bs + 1e-300;
     if ((st = build(h, &h->PC, 2, 0.02 * h->tol * Cs, err)) != BK_OK)
         return st;
     h->haveC = 1;
@@ -332,6 +376,11 @@ enum bk_status bkp_adia_half_area(bkp_adia_half *h, bk_error *err)
 {
     if (h->haveD)
         return BK_OK;
+    if (h->parabolic) {
+        h->Dtot = h->y * h->Xh + fabs(h->m->C[0]) * h->Xh * h->Xh * h->Xh / 6.0;
+        h->haveD = 1;
+        return BK_OK;
+    }
     enum bk_status st = build(h, &h->PD, 3, 0.01 * h->tol * h->psi_m * h->A0, err);
     if (st != BK_OK)
         return st;
@@ -349,7 +398,7 @@ static double find_u(const bkp_adia_half *h, double x, double *res)
     if (x >= h->A0)
         return h->sigT;
     double lo = 0.0, hi = h->sigT;
-    double s = x * sqrt(h->W0) / 2.0;
+    double s = x * sqrt(h->Wsub) / 2.0;
     if (!(s > lo && s < hi))
         s = 0.5 * (lo + hi);
     double best = s, fbest = INFINITY;
@@ -393,6 +442,17 @@ void bkp_adia_half_eval(const bkp_adia_half *h, double x, double *psi, double *p
         *psi_err = h->y + m->psi_b_err + eps4 * m->psi_b;
         if (v_err)
             *v_err = (eps4 + 2.0 * m->c_relerr + 2.0 * m->psi_b_err / m->psi_b) * fabs(m->v_b);
+        return;
+    }
+    if (h->parabolic) {
+        double c0 = fabs(m->C[0]), q = h->Xh * x - 0.5 * x * x;
+        *psi = c0 * q;
+        *psi_x = c0 * (h->Xh - x);
+        *psi_err = (h->par_err + eps4 + m->c_relerr) * c0 * q;
+        if (v) {
+            *v = fabs(h->Gm) * q;
+            *v_err = (h->par_err + eps4 + m->c_relerr) * fabs(h->Gm) * q;
+        }
         return;
     }
     if (x <= 0.0) {

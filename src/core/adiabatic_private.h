@@ -105,13 +105,17 @@ typedef struct bkp_adia_half {
     /* midpoint */
     double w;             /* root variable: y/psi_m = e^w                  */
     double y, psi_m, T;   /* y = psi_b - psi_m, T = sqrt(psi_m)            */
-    double g, W0, tc;     /* g = -F(psi_m), W0 = F'(psi_m), tc^2 = 2g/W0    */
+    double g, W0, tc;     /* g = -F(psi_m), W0 = F'(psi_m), tc^2 = 2g/Wsub  */
+    double Wsub, dW;      /* max(W0, 2g/(1e12 T^2)) and Wsub - W0 >= 0     */
     double sigT;          /* asinh(T/tc)                                    */
     double ST;            /* S(T): psi_x(0) = T S(T)                        */
     double A0;            /* x of the midpoint (= Xh unless plateau)        */
     double A0_err;        /* its error (panels + root)                      */
     double y_err;
     int plateau;          /* Xh beyond reach: bulk between x = A0 and Xh     */
+    int parabolic;        /* F and G constant on [0, psi_m] to double precision:
+                             psi = |F(0)| (Xh x - x^2/2), v = |G(0)| (Xh x - x^2/2) */
+    double par_err;       /* relative error of the parabola                 */
     /* tension */
     double Gm;            /* G(psi_m)                                       */
     double RT;            /* sqrt(T^2 + tc^2)                               */
