@@ -389,10 +389,9 @@ enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG, bk_err
         const bkp_adia_model *m = &a->m;
         const bkp_adia_half *h = &a->h;
         double L = a->res.L;
-        double area = m->psi_b * h->Xh - h->Dtot; /* int_0^Xh psi dx */
+        double area = h->area; /* int_0^Xh psi dx */
         double pre = 2.0 * sqrt(3.0) / (BK_ZETA_HAT * L * L) * 2.0 * m->sqrt_tau * m->ell;
-        double e = h->PD.err + h->y_err * h->A0 + m->psi_b_err * h->Xh +
-                   4.0 * DBL_EPSILON * (m->psi_b * h->Xh + fabs(h->Dtot));
+        double e = h->area_err + m->c_relerr * fabs(area);
         a->rg.val = pre * area;
         a->rg.err = pre * e;
         a->have_rg = 1;

@@ -377,7 +377,10 @@ enum bk_status bkp_adia_half_area(bkp_adia_half *h, bk_error *err)
     if (h->haveD)
         return BK_OK;
     if (h->parabolic) {
-        h->Dtot = h->y * h->Xh + fabs(h->m->C[0]) * h->Xh * h->Xh * h->Xh / 6.0;
+        double c0 = fabs(h->m->C[0]), X3 = h->Xh * h->Xh * h->Xh;
+        h->Dtot = h->y * h->Xh + c0 * X3 / 6.0;
+        h->area = c0 * X3 / 3.0;
+        h->area_err = (h->par_err + 4.0 * DBL_EPSILON + h->m->c_relerr) * h->area;
         h->haveD = 1;
         return BK_OK;
     }
@@ -385,7 +388,14 @@ enum bk_status bkp_adia_half_area(bkp_adia_half *h, bk_error *err)
     if (st != BK_OK)
         return st;
     h->haveD = 1;
-    h->Dtot = h->y * h->A0 + h->PD.cum[h->PD.n];
+    double It2 = h->PD.cum[h->PD.n]; /* int_0^A0 t^2 dx = int (psi_m - psi) dx */
+    h->Dtot = h->y * h->A0 + It2;
+    /* int psi dx = psi_m A0 - int t^2 dx (+ the bulk plateau): at most a factor
+     * 3 cancels (the parabola), not psi_b Xh - D when psi_m << psi_b */
+    h->area = h->psi_m * h->A0 - It2 + (h->plateau ? h->m->psi_b * (h->Xh - h->A0) : 0.0);
+    h->area_err = h->PD.err + h->y_err * h->A0 + 4.0 * DBL_EPSILON * h->psi_m * h->A0 +
+                  (h->plateau ? h->m->psi_b_err * (h->Xh - h->A0) : 0.0) +
+                  h->psi_m * h->A0_err;
     return BK_OK;
 }
 

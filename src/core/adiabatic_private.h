@@ -122,6 +122,7 @@ typedef struct bkp_adia_half {
     double den;           /* -expm1(-2 sigT)                                */
     double pp, pp_err;    /* sqrt(tau) dPhi_m/dtau = C(0)/X_m(0)              */
     double Btot, Ctot, Dtot;
+    double area, area_err; /* int_0^Xh psi dx, without cancellation           */
     /* panels */
     bkp_panels PA, PB, PC, PD;
     double cumE[BKP_CHEB_MAXPAN + 1];  /* error of x at the panel breakpoints    */
