@@ -514,8 +514,11 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
     else if (inc_disc && !disc_fallback)
         add_effect(T, "discreteness", 1, e_disc,
                    "pi tau^(1/4)/L = %.3g, %.3g live modes: discreteness ~ %.1e (x10 >= tol); "
-                   "summed over the modes q_n = n pi/L",
-                   Dt, T->live_modes, e_disc);
+                   "summed over the modes q_n = n pi/L%s",
+                   Dt, T->live_modes, e_disc,
+                   T->live_modes < 3.0 ? " (discrete staircase: a few lowest modes carry the "
+                                         "tension)"
+                                       : "");
     else if (inc_disc)
         add_effect(T, "discreteness", 1, e_disc,
                    "pi tau^(1/4)/L = %.3g: discreteness ~ %.1e; %.3g modes are too many to sum, "
