@@ -296,15 +296,19 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
                  fabs(2.0 * psi_b * psi_b - 2.0) * fabs(zeta(be - 4.0)) * pow(Dt, 5.0 - be);
     }
     e_disc /= Fp * psi_b;
+    /* the estimate is asymptotic in the mode spacing: with a few live modes
+     * (spacing >~ 0.3 tau^-1/4) the effect is O(1) whatever it says */
+    if (Dt > 0.3)
+        e_disc = fmax(e_disc, 1.0);
     if (!(be < 3.0) || !isfinite(e_disc))
-        e_disc = DBL_MAX;
+        e_disc = 1.0; /* beta >= 3: the lowest modes dominate, O(1) */
     double e_up = 0.0, e_lo = 0.0;
     if (sp.kind != BK_EPS0_TABLE && sp.qmax > 0.0)
         e_up = sp.beta > 1.0 ? pow(sp.qmax * st4, 1.0 - sp.beta) / (sp.beta - 1.0) / (Fp * psi_b)
-                             : DBL_MAX;
+                             : 1.0;
     if (sp.kind != BK_EPS0_TABLE && sp.qmin > 0.0)
         e_lo = sp.beta < 3.0 ? 2.0 * pow(sp.qmin * st4, 3.0 - sp.beta) / (3.0 - sp.beta) / Fp
-                             : DBL_MAX;
+                             : 1.0;
     const double thr = tol / SAFETY;
     int ends_far = e_far < thr;
     int bulk_rg = e_bl < thr;

@@ -348,6 +348,96 @@ static void test_many(void)
     bk_scene_result_free(r);
 }
 
+/* The classifier's end-interaction estimate against the true finite-L effect
+ * on the mid-rod tension, over L/lambda from 2 to 60 (continuum): the truth
+ * must stay below 10 x the estimate (the safety factor of the decisions). */
+static void test_estimates(void)
+{
+    double worst = 0.0;
+    int n = 0;
+    for (double L = 4e-5; L < 2e-3; L *= 1.5) {
+        bk_scene sc = make(L, 1e-4, 1e2, BK_OBS_TENSION_MID, 1e-3);
+        bk_scene_result *r = NULL;
+        bk_error err;
+        if (bk_scene_run(&sc, &r, &err) != BK_OK || r->times[0].status != BK_OK) {
+            bkt_ok(0, "estimate scan L = %g: %s", L, err.msg);
+            bk_scene_result_free(r);
+            continue;
+        }
+        const bk_scene_time *T = &r->times[0];
+        const bk_scene_effect *e = effect(T, "end interaction");
+        bk_eps0 sp = bk_eps0_thermal(1e-4);
+        bk_adiabatic *a = bk_adiabatic_alloc();
+        bk_value Pb, pb;
+        bk_adiabatic_bulk(&sp, L, T->tau, 1e-12, &Pb, &pb, NULL, &err);
+        if (bk_adiabatic_solve(a, &sp, L, T->tau, 1e-10, &err) == BK_OK) {
+            bk_adiabatic_result res;
+            bk_adiabatic_get(a, &res, &err);
+            double truth = fabs(res.phi_mid.val - pb.val) / pb.val;
+            if (truth > 1e-13) {
+                double ratio = truth / e->size;
+                worst = fmax(worst, ratio);
+                bkt_ok(ratio <= 10.0,
+                       "L/lambda = %.3g: end interaction %.2g, estimated %.2g (ratio %.2g)",
+                       1.0 / T->lambda_over_L, truth, e->size, ratio);
+                n++;
+            }
+        }
+        bk_adiabatic_free(a);
+        bk_scene_result_free(r);
+    }
+    bkt_ok(n >= 5, "end-interaction estimate checked at %d lengths (worst truth/estimate %.2g)", n,
+           worst);
+    printf("end-interaction estimate: worst truth/estimate %.3g over %d lengths (must be < 10)\n",
+           worst, n);
+}
+
+/* The discreteness estimate against the true effect (discrete minus
+ * continuum bulk tension) for 1 < beta < 3 over pi tau^(1/4)/L = 1e-3 .. 0.3. */
+static void test_disc_estimates(void)
+{
+    double betas[3] = {1.5, 2.0, 2.5}, worst = 0.0;
+    int n = 0;
+    for (int ib = 0; ib < 3; ib++) {
+        for (double L = 1e-5; L < 3e-3; L *= 3.0) {
+            bk_scene sc = make(L, 1e-4, 1e2, BK_OBS_TENSION_MID, 1e-3);
+            sc.initial = bk_eps0_power(betas[ib], 1e-3);
+            bk_scene_result *r = NULL;
+            bk_error err;
+            if (bk_scene_run(&sc, &r, &err) != BK_OK || r->times[0].status != BK_OK) {
+                bkt_ok(0, "disc scan: %s", err.msg);
+                bk_scene_result_free(r);
+                continue;
+            }
+            const bk_scene_time *T = &r->times[0];
+            const bk_scene_effect *e = effect(T, "discreteness");
+            bk_eps0 c = sc.initial, d = c;
+            d.modes = BK_EPS0_DISCRETE;
+            bk_value Pc, pc, Pd, pd;
+            if (bk_adiabatic_bulk(&c, L, T->tau, 1e-12, &Pc, &pc, NULL, &err) == BK_OK &&
+                bk_adiabatic_bulk(&d, L, T->tau, 1e-12, &Pd, &pd, NULL, &err) == BK_OK) {
+                double truth = fabs(pd.val - pc.val) / pc.val, ratio = truth / e->size;
+                /* the asymptotic estimate decides where 10 x size ~ tol <= 0.1;
+                 * where it is O(1) (a few live modes) inclusion is right anyway */
+                if (e->size <= 0.1) {
+                    worst = fmax(worst, ratio);
+                    bkt_ok(ratio <= 10.0,
+                           "beta %.1f, pi tau^1/4/L = %.2g: discreteness %.2g, estimated %.2g",
+                           betas[ib], 3.14159265 * pow(T->tau, 0.25) / L, truth, e->size);
+                    n++;
+                } else {
+                    bkt_ok(truth > 0.01 && e->included,
+                           "beta %.1f: few live modes: discreteness %.2g and included", betas[ib],
+                           truth);
+                }
+            }
+            bk_scene_result_free(r);
+        }
+    }
+    printf("discreteness estimate: worst truth/estimate %.3g over %d cases (must be < 10)\n",
+           worst, n);
+}
+
 static void test_invalid(void)
 {
     bk_scene sc = make(1.0, 1e-4, 1e-6, BK_OBS_TENSION_MID, 1e-3);
@@ -531,6 +621,8 @@ int main(void)
     test_cutoffs();
     test_table();
     test_many();
+    test_estimates();
+    test_disc_estimates();
     test_invalid();
     test_json();
     test_tension_endpoint();
