@@ -116,3 +116,15 @@ fi
 if exists modes; then
   cold "/modes?spectrum=flat&N=100&tau=1e-4"
 fi
+if exists tension; then
+  cold "/tension?spectrum=power&beta=2&L=10&tau=1&n=201"
+  cold "/tension?spectrum=thermal&lp=100&L=10&tau=1e-3&n=201"
+fi
+if [ -f docs/scene-actin.json ]; then
+  for f in docs/scene-*.json; do
+    out=$(curl -s -o /dev/null -D "$tmp/h" -w '%{http_code} %{time_total}' -X POST \
+          -H 'Content-Type: application/json' --data-binary "@$f" "http://127.0.0.1:$bport/scene")
+    comp=$(tr -d '\r' <"$tmp/h" | sed -n 's/^[Ss]erver-[Tt]iming: compute;dur=\([0-9.]*\).*/\1/p')
+    printf '%-58s %6s %12.3f %12s\n' "POST /scene < $f" "${out% *}" "$(python3 -c "print(${out#* }*1e3)")" "${comp:--}"
+  done
+fi
