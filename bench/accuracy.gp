@@ -1,17 +1,16 @@
 # docs/accuracy.png: true error vs median time, one curve per solver case.
-set terminal pngcairo size 1100,700 font "sans,11"
+# Data: bench/results/accuracy_plot.dat (blocks written by bench/accuracy.sh
+# from accuracy.csv: a title line, then "time error" rows, two blank lines).
+set terminal pngcairo size 1200,720 font "sans,11"
 set output "docs/accuracy.png"
-set datafile separator ","
 set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"
-set xlabel "median wall time per call [s]"
-set ylabel "true error (relative for alpha, absolute for chi)"
-set title "buckle: what accuracy costs (tol = 1e-2 ... 1e-14, one point per decade)"
+set xlabel "median wall time per call [s] (alpha: one beta; profiles: 201 points; confined: 400 times)"
+set ylabel "true error (relative: alpha, confined phi/phi1; absolute: chi)"
+set title "buckle: what accuracy costs (tol = 1e-2 ... 1e-14, one point per decade; errors below 1e-17 drawn at 1e-17)"
 set key outside right top
 set grid
-floor(x) = (x < 1e-17 ? 1e-17 : x)
-cases = system("tail -n +2 bench/results/accuracy.csv | cut -d, -f1,2 | uniq | tr ' ' '_' ")
-plot for [c in cases] "bench/results/accuracy.csv" \
-     using (strcol(1).",".strcol(2) eq system("echo ".c." | tr '_' ' '") ? $6 : NaN):(floor($4)) \
-     with linespoints title system("echo ".c." | tr '_' ' '")
+stats "bench/results/accuracy_plot.dat" using 1 nooutput
+plot for [i=0:STATS_blocks-1] "bench/results/accuracy_plot.dat" index i using 1:2 \
+     with linespoints pointsize 1.2 title columnheader(1)

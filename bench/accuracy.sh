@@ -8,6 +8,19 @@ cd "$(dirname "$0")/.."
 ./deploy/build.sh build >/dev/null
 mkdir -p bench/results docs
 build/bench/bench_accuracy "$@" --out bench/results
+/usr/bin/python3 - <<'PY'
+import csv
+rows = list(csv.DictReader(open('bench/results/accuracy.csv')))
+blocks = {}
+for r in rows:
+    blocks.setdefault(r['solver'] + ': ' + r['case'], []).append(r)
+with open('bench/results/accuracy_plot.dat', 'w') as f:
+    for title, rs in blocks.items():
+        f.write('"%s"\n' % title.replace('_', '-'))
+        for r in rs:
+            f.write('%s %s\n' % (r['time_s'], max(float(r['true_error']), 1e-17)))
+        f.write('\n\n')
+PY
 gnuplot bench/accuracy.gp
 /usr/bin/python3 - <<'PY'
 import re

@@ -119,7 +119,7 @@ static void time_profile(const bka_case *c, double tol)
 }
 
 static const bka_case bka_cases[] = {
-    {"alpha", "48 betas in (1,3)", {2.0, 0}, run_alpha, time_alpha},
+    {"alpha", "60 betas from 1+1e-6 to 3-1e-6", {2.0, 0}, run_alpha, time_alpha},
     {"type II", "beta=1.05", {1.05, 0}, run_profile, time_profile},
     {"type II", "beta=2", {2.0, 0}, run_profile, time_profile},
     {"type II", "beta=2.95", {2.95, 0}, run_profile, time_profile},
