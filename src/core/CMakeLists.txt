@@ -16,6 +16,11 @@ add_library(buckle
   adiabatic.c
   units.c
   scene.c
+  confined.c
+  confined_window.c
+  confined_sum.c
+  confined_continuum.c
+  confined_tail.c
 )
 add_library(buckle::buckle ALIAS buckle)
 target_include_directories(buckle
