@@ -6,6 +6,7 @@ add_library(bkapi STATIC
   api_alpha.c
   api_profile.c
   api_amplification.c
+  api_bulk.c
   api_tension.c
   api_scene.c
 )

@@ -12,7 +12,7 @@
 
 static const bkp_endpoint *const endpoints[] = {
     &bkp_ep_alpha,  &bkp_ep_alpha_curve, &bkp_ep_exponents,
-    &bkp_ep_profile, &bkp_ep_amplification, &bkp_ep_tension, NULL,
+    &bkp_ep_profile, &bkp_ep_amplification, &bkp_ep_bulk, &bkp_ep_modes, &bkp_ep_tension, NULL,
 };
 
 const char *const *bk_api_endpoints(void)

@@ -75,6 +75,7 @@ typedef struct bkp_endpoint {
 /* Endpoint tables, one per module (api_<module>.c). */
 extern const bkp_endpoint bkp_ep_alpha, bkp_ep_alpha_curve, bkp_ep_exponents;
 extern const bkp_endpoint bkp_ep_profile, bkp_ep_amplification;
+extern const bkp_endpoint bkp_ep_bulk, bkp_ep_modes;
 extern const bkp_endpoint bkp_ep_tension;
 
 #endif
