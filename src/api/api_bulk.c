@@ -133,9 +133,9 @@ static int bulk_parse(bkp_args *a, void *p)
     double *g = bkp_args_alloc(a, (size_t)n * sizeof *g);
     if (g == NULL)
         return bkp_arg_fail(a, "n", "out of memory for n = %ld points", n);
-    double llo = log(lo), lhi = log(hi);
+    double llo = log10(lo), lhi = log10(hi);
     for (long i = 0; i < n; i++)
-        g[i] = n == 1 ? lo : exp(llo + (lhi - llo) * (double)i / (double)(n - 1));
+        g[i] = n == 1 ? lo : pow(10.0, llo + (lhi - llo) * (double)i / (double)(n - 1));
     g[0] = lo;
     if (n > 1)
         g[n - 1] = hi;
