@@ -619,7 +619,7 @@ components:
     tol:
       name: tol
       in: query
-      description: Requested accuracy; relative for α_β, absolute for the profiles.
+      description: Requested accuracy (default 1e-10). Relative for α_β, the confined rod and /tension; for /profile absolute on χ (which runs from 0 to 1) and relative to ψ∞ on ψ. A request the solver cannot meet is a 422 tolerance-not-met whose detail gives the reachable figure.
       schema: {type: number, default: 1.0e-10, minimum: 1.0e-15, maximum: 0.1}
     formatJson:
       name: format
