@@ -150,6 +150,19 @@ static double ln_lower(double s, double x, double *rel)
 static double ln_upper(double s, double x, double *rel)
 {
     gsl_sf_result r;
+    if (s <= 0.0 && x < 1.0) {
+        /* GSL's gsl_sf_gamma_inc loses up to 7 digits for -1/2 < a < 0 at small
+         * x (a = -0.3, x = 0.016: 2e-7, its estimate says 8e-15; GSL 2.7):
+         * Gamma(s, x) = Gamma(s, 1) + int_x^1 t^(s-1) e^-t dt, the latter by
+         * Gauss-Legendre in ln t (t^s e^-t is smooth there), no cancellation. */
+        gpar g = {s};
+        double r1, lI = gl_log_integral(glog, &g, log(x), 0.0, 32, &r1);
+        if (gsl_sf_gamma_inc_e(s, 1.0, &r) != GSL_SUCCESS || !isfinite(lI))
+            return -INFINITY;
+        double I = exp(lI), tot = r.val + I;
+        *rel = (r.err + r1 * I) / tot + 4.0 * DBL_EPSILON;
+        return log(tot);
+    }
     if (s > 0.0) {
         gsl_sf_result lg, Q;
         if (gsl_sf_lngamma_e(s, &lg) == GSL_SUCCESS &&

@@ -76,7 +76,7 @@ static void test_refs(void)
             }
             double d = fabs(v - ref) / scale;
             worst = fmax(worst, d);
-            bkt_ok(d <= 1e-11, "case %d beta=%g qmin=%g qmax=%g %s L=%g tau=%g: %s(s=%g) %.17g "
+            bkt_ok(d <= 1e-12, "case %d beta=%g qmin=%g qmax=%g %s L=%g tau=%g: %s(s=%g) %.17g "
                                "ref %.17g rel %.2g",
                    c, beta, qmin, qmax, modes ? "discrete" : "continuum", L, tau, what, s, v, ref,
                    d);
