@@ -219,6 +219,8 @@ typedef struct plan_range {
 
 typedef struct plan {
     bkp_expo e;
+    bkp_window W4;        /* the window of the n^4 moment (phi's numerator), if has_w4 */
+    int has_w4;
     bkp_window W0, W, W2; /* the window at the upper bracket, the union with
                            * that of the r^-1 moment, and the latter */
     int nr;
@@ -830,8 +832,19 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
     /* the window of w^2's weight 1/q^2, where the low modes count more */
     e->sm = -2.0;
     bkp_window_find(e, T, &P->W2);
-    e->sm = 0.0;
     bkp_window_union(e, &P->W, &P->W2);
+    /* and that of phi's numerator, weight q^4, for power laws 1 < beta <= 5:
+     * their stored length sits in the low modes, phi's numerator in the
+     * upper ones (beyond beta = 5 the window has the closed-form tail
+     * instead; flat spectra and Gaussians have steep, concave upper tails,
+     * whose q^4 moment the tangent bound covers) */
+    P->has_w4 = c->s.kind == BK_SPECTRUM_POWER && c->s.beta > 1.0 && c->s.beta <= 5.0;
+    if (P->has_w4) {
+        e->sm = 4.0;
+        bkp_window_find(e, T, &P->W4);
+        bkp_window_union(e, &P->W, &P->W4);
+    }
+    e->sm = 0.0;
     /* the shift: the largest g at integers of the window (the added low
      * modes of the union lie below the peak found above, but check) */
     for (int i = 0; i < P->W.nr; i++)
@@ -946,12 +959,18 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
     double lxs = log(xs), xa_ = sqrt(0.5 * (e->C + e->A4) / e->A4);
     for (int k = -1; k <= 3; k++) {
         double b = 0.0;
-        /* k = -1: the dropped pieces of the r^-1 window, whose values
-         * e^(g - 2 ln(x/xs)) already carry the weight */
-        const bkp_window *Wk = k < 0 ? &P->W2 : &P->W;
-        double kk = k < 0 ? 0.0 : (double)k;
+        /* k = -1 (and 2): the dropped pieces of the r^-1 (r^2) window, whose
+         * values e^(g + 2k ln(x/xs)) already carry the weight */
+        const bkp_window *Wk = k < 0 ? &P->W2 : (k == 2 && P->has_w4 ? &P->W4 : &P->W);
+        double kk = k < 0 || (k == 2 && P->has_w4) ? 0.0 : (double)k;
         for (int i = 0; i < Wk->nds; i++) {
-            double lo = Wk->ds_lo[i], hi = Wk->ds_hi[i], lw = Wk->ds_g[i] - e->m;
+          /* only what the union still drops: the pieces of Wk's dropped
+           * range outside the kept ranges (each mode's bound stays valid) */
+          for (int jd = 0; jd < P->W.nd; jd++) {
+            double lo = fmax(Wk->ds_lo[i], P->W.da[jd]), hi = fmin(Wk->ds_hi[i], P->W.db[jd]);
+            if (lo > hi)
+                continue;
+            double lw = Wk->ds_g[i] - e->m;
             double sl = Wk->ds_slope[i], lb;
             double rho = sl < 0.0 ? exp(sl) * pow(1.0 + 1.0 / lo, 2.0 * kk) : 2.0;
             if (rho < 0.9) /* concave upper tail: geometric bound from the tangent */
@@ -959,6 +978,14 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
             else /* count times the largest term */
                 lb = lw + log(hi - lo + 1.0) + 2.0 * kk * (log(hi) - lxs);
             double bk = exp(lb);
+            if (k == 1 && P->has_w4) {
+                /* r <= r^2 (xs/lo)^2: the r^2 window's pieces bound the r^1 moment too */
+                for (int j = 0; j < P->W4.nds; j++)
+                    if (P->W4.ds_lo[j] <= lo && P->W4.ds_hi[j] >= hi)
+                        bk = fmin(bk, exp(P->W4.ds_g[j] - e->m +
+                                          log(P->W4.ds_hi[j] - P->W4.ds_lo[j] + 1.0) +
+                                          2.0 * (lxs - log(P->W4.ds_lo[j]))));
+            }
             if (!(bk <= 1e-3 * eta * U[BKP_M(k)]) && c->s.kind != BK_SPECTRUM_PEAKED) {
                 /* max_n e^a_n times the closed-form moment of the weights */
                 double amx = fmax(bkp_a(e, lo), bkp_a(e, hi)), lv, le;
@@ -970,6 +997,7 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
                 bk = fmin(bk, exp(lc));
             }
             b += bk;
+          }
         }
         if (P->W.beyond > 0.0)
             b += exp(log(P->W.beyond) - e->m + log(4.0) + 2.0 * k * (log(P->W.xcap) - lxs));

@@ -339,8 +339,12 @@ void bkp_window_find(const bkp_expo *e, double T, bkp_window *W)
                     mono_ctx m4 = {e, 4, lvl + gval(e, f) + 4.0 * log(f), 0.0, 0.0, 0};
                     m4.wt = sqrt(0.5 * (e->C + e->A4) / e->A4); /* maximum of a */
                     if (mono_fn(kl + 1.0, &m4) > 0.0) {
-                        double x4 = mono_root(&m4, kl + 1.0, l, 1);
-                        kl = fmin(l, fmax(kl, ceil(x4) - 1.0));
+                        if (mono_fn(l, &m4) > 0.0) {
+                            kl = l; /* the whole segment */
+                        } else {
+                            double x4 = mono_root(&m4, kl + 1.0, l, 1);
+                            kl = fmin(l, fmax(kl, ceil(x4) - 1.0));
+                        }
                     }
                 }
             }
