@@ -47,11 +47,14 @@ Methods (the `method` column):
      truncated when terms fall below 1e-45 of the sum.
   3  Euler-Maclaurin in mpmath (for N too large to sum, e.g. 1e20 before
      the live window is small): sum_{n=1}^{K-1} f(n) directly (K = 64), then
-     int_K^N f dx by mpmath.quad (tanh-sinh, breakpoints on a geometric grid
-     around the peak of eps(x)), + (f(K) + f(N))/2 + sum_{j=1}^{8}
-     B_2j/(2j)! (f^(2j-1)(N) - f^(2j-1)(K)), derivatives by mpmath.diff;
-     mp.dps = 40.  A different algorithm from buckle's (no Gauss-Legendre,
-     no Bell polynomials, no GSL).
+     int_K^N f dx by mpmath.quad (tanh-sinh; breakpoints at factors of 8
+     from K to the peak of eps(x), at half its width across it, doublings
+     above; the peak from the analytic g' in the scaled variable x/x_peak),
+     + (f(K) + f(N))/2 + sum_{j=1}^{8} B_2j/(2j)! (f^(2j-1)(N) - f^(2j-1)(K)),
+     derivatives by mpmath.diff (dropped at N when f has decayed there:
+     e^g(N) |g'(N)|^16 N^6 below e^-150 of the peak); Newton at mp.dps = 20,
+     then 40.  A different algorithm from buckle's (no Gauss-Legendre, no
+     Bell polynomials, no GSL).
 
   4  first order in a_n (power law, tau = 1e-300): every a_n that matters is
      below 1e-40 (asserted), so D = tau (<q^4>/<q^2> - pi^2) and
@@ -788,8 +791,8 @@ def main():
                                                    cr[0][1]['N'], float(cr[0][2])))
         path = os.path.join(HERE, 'confined_%s.tsv' % table)
         with open(path, 'w') as f:
-            f.write('# made by tests/ref/make_confined_refs.py (mpmath %s, mp.dps 40-60): confined '
-                    'rod, %s, n = 1..N; see the script\'s docstring for methods 1-3\n'
+            f.write('# made by tests/ref/make_confined_refs.py (mpmath %s, mp.dps 36-60): confined '
+                    'rod, %s, n = 1..N; see the script\'s docstring for methods 1-4\n'
                     % (mp.__version__, what))
             f.write('# l = 1, q_n = n pi, phi_1 = pi^2; D = Phi - pi^2 tau; phi_over_phi1 = '
                     'sum n^4 eps / sum n^2 eps; w2 = 2 sum (eps_n/eps0)/q_n^2\n')
