@@ -64,8 +64,7 @@ static void set_body(bk_response *r, char *body, const char *type)
     r->content_type = type;
 }
 
-/* json_dumps plus a trailing newline; NULL on allocation failure. */
-static char *dump(json_t *j)
+char *bkp_json_dump(json_t *j)
 {
     char *s = json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(17));
     if (s == NULL)
@@ -114,7 +113,7 @@ void bk_response_problem(bk_response *r, int status, const char *slug, const cha
         json_object_set_new(j, "param", string_lossy(param));
     else
         json_object_set_new(j, "param", json_null());
-    char *s = dump(j);
+    char *s = bkp_json_dump(j);
     json_decref(j);
     r->status = status;
     r->problem_type = slug;
@@ -308,7 +307,7 @@ void bk_api_execute(const bk_request *req, bk_response *out)
         json_decref(o.body);
         return;
     }
-    char *s = req->csv ? encode_csv(o.body, req->ep->csv_columns) : dump(o.body);
+    char *s = req->csv ? encode_csv(o.body, req->ep->csv_columns) : bkp_json_dump(o.body);
     json_decref(o.body);
     if (s == NULL) {
         bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");

@@ -59,6 +59,10 @@ void bkp_set_str(bkp_out *o, json_t *obj, const char *key, const char *s);
 void bkp_set_array(bkp_out *o, json_t *obj, const char *key, const double *v, size_t n);
 void bkp_set_accuracy(bkp_out *o, double tol, double error_estimate);
 
+/* The wire form of a body: json_dumps (compact, 17 significant digits) plus
+ * a trailing newline.  malloc'd; NULL on allocation failure. */
+char *bkp_json_dump(json_t *j);
+
 /* Monotonic clock, seconds. */
 double bkp_now(void);
 

@@ -328,22 +328,6 @@ static void encode(bkp_out *o, const bk_scene *sc, const bk_scene_result *r)
     json_object_set_new(b, "times", arr);
 }
 
-static char *dump_nl(json_t *j)
-{
-    char *s = json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(17));
-    if (s == NULL)
-        return NULL;
-    size_t n = strlen(s);
-    char *t = realloc(s, n + 2);
-    if (t == NULL) {
-        free(s);
-        return NULL;
-    }
-    t[n] = '\n';
-    t[n + 1] = '\0';
-    return t;
-}
-
 void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_response *out)
 {
     memset(out, 0, sizeof *out);
@@ -394,7 +378,7 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
     if (o.status != 200) {
         bk_response_problem(out, o.status, o.slug, o.title, o.param, o.detail);
     } else {
-        char *s = dump_nl(o.body);
+        char *s = bkp_json_dump(o.body);
         if (s == NULL) {
             bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
         } else {
