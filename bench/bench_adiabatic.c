@@ -9,23 +9,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "buckle/adiabatic.h"
 #include "buckle/status.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmpd(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "peer.h"
 
 typedef struct {
     const char *name;
@@ -70,11 +57,11 @@ int main(int argc, char **argv)
         bk_error err;
         enum bk_status st = BK_OK;
         for (int r = 0; r < reps; r++) {
-            double t0 = now();
+            double t0 = bkb_now();
             st = bk_adiabatic_solve(a, &bc->sp, bc->L, bc->tau, 1e-10, &err);
             if (st == BK_OK)
                 st = bk_adiabatic_profile(a, s, 201, Phi, phi, Pe, fe, &err);
-            t[r] = now() - t0;
+            t[r] = bkb_now() - t0;
         }
         if (st != BK_OK) {
             printf("%-26s failed: %d %s\n", bc->name, st, err.msg);
@@ -86,9 +73,11 @@ int main(int argc, char **argv)
         double worst = 0.0;
         for (int i = 0; i < 201; i++)
             worst = fmax(worst, fmax(Pe[i] / res.Phi_mid.val, fe[i] / res.phi_mid.val));
-        qsort(t, (size_t)reps, sizeof *t, cmpd);
-        double med = t[reps / 2];
-        printf("%-26s %10.3f %10.3f %8zu %10.2g\n", bc->name, med * 1e3, t[0] * 1e3, res.evals,
+        double tmin = t[0];
+        for (int r = 1; r < reps; r++)
+            tmin = fmin(tmin, t[r]);
+        double med = bkb_median(t, reps);
+        printf("%-26s %10.3f %10.3f %8zu %10.2g\n", bc->name, med * 1e3, tmin * 1e3, res.evals,
                worst);
         if (c == 0 && med > 5e-3)
             over = 1;

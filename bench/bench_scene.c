@@ -6,25 +6,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <jansson.h>
 
 #include "api.h"
 #include "buckle/status.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmpd(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+#include "peer.h"
 
 static double bench(const char *name, const char *body, int reps)
 {
@@ -32,16 +19,18 @@ static double bench(const char *name, const char *body, int reps)
     bk_response r;
     int status = 0;
     for (int i = 0; i < reps; i++) {
-        double t0 = now();
+        double t0 = bkb_now();
         bk_api_handle_json("scene", body, strlen(body), &r);
-        t[i] = now() - t0;
+        t[i] = bkb_now() - t0;
         status = r.status;
         bk_response_clear(&r);
     }
-    qsort(t, (size_t)reps, sizeof *t, cmpd);
-    double med = t[reps / 2];
+    double tmin = t[0];
+    for (int i = 1; i < reps; i++)
+        tmin = fmin(tmin, t[i]);
+    double med = bkb_median(t, reps);
     printf("%-44s status %d  median %8.3f ms  min %8.3f ms\n", name, status, med * 1e3,
-           t[0] * 1e3);
+           tmin * 1e3);
     free(t);
     return status == 200 ? med : 1e9;
 }
