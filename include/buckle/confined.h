@@ -60,7 +60,11 @@
  *     bounded by 2 zeta(2p)/(2 pi)^2p int |f^(2p)|;
  * the continuum is used where its error bound meets the tolerance and it is
  * cheaper than the direct sum (typically windows wider than a few hundred
- * modes), so N = 1e300 costs about what N = 100 does.  Window, shift and
+ * modes), so N = 1e300 costs about what N = 100 does.  Its panels and
+ * Euler-Maclaurin order are always designed for a relative error of 2e-14
+ * or less, whatever tol (they cost little next to the direct sum they
+ * replace, and a loose design would leave its bounds orders of magnitude
+ * above the true error); tol sets the live window.  Window, shift and
  * panels are laid out at the upper bracket; when that leaves the
  * tolerance unmet and the root lies far from it, they are laid out again
  * at the root and the root solved once more.  The root in Phi is
@@ -77,7 +81,9 @@
  * the root, rounding in the exponents (their absolute error, ~ eps |2 q^2
  * Phi|, is the conditioning of the problem), the summation rounding, the
  * quadrature estimate, the Euler-Maclaurin remainder bound and the
- * neglected modes.  No NaN or Inf is ever stored.
+ * neglected modes (bounded at the root: their largest term, the tangent's
+ * geometric series on concave upper tails, or the closed-form moment of
+ * their weights times the largest amplification).  No NaN or Inf is ever stored.
  *
  * A bk_confined is not thread-safe: use one per thread.
  */

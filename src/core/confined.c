@@ -310,13 +310,27 @@ static enum bk_status make_plan(bk_confined *c, plan *P, double eta, bk_error *e
                 q->b = r->b;
                 double brk[4];
                 int nb = bkp_critical_points(e, A, r->b, brk);
+                /* the quadrature is designed for at least BKP_ETA_QUAD: more
+                 * panels and Euler-Maclaurin orders cost little against the
+                 * direct sum they replace, and an error estimate far below
+                 * tol is then also close to the true error (a loose design
+                 * leaves estimates orders of magnitude above it) */
+                double eq = fmin(eta, BKP_ETA_QUAD);
                 double rel = INFINITY;
                 int save = c->cont.npan;
                 size_t ex = 0;
-                int ok = bkp_em_design(&c->cont, e, q, brk, nb, eta, &rel, &ex) == 0;
+                int ok = bkp_em_design(&c->cont, e, q, brk, nb, eq, &rel, &ex) == 0;
+                if (!(ok && rel <= 0.3 * eq) && !can_direct && eq < BKP_ETA_QUAD) {
+                    /* below what the continuum reaches, with no direct sum to
+                     * fall back on: the best design; the final estimate then
+                     * exceeds tol and the point is BK_ETOL with its value */
+                    c->cont.npan = save;
+                    eq = BKP_ETA_QUAD;
+                    ok = bkp_em_design(&c->cont, e, q, brk, nb, eq, &rel, &ex) == 0;
+                }
                 c->exps += ex;
                 double cost = (double)q->np * BKP_GL_N + (A - r->a);
-                if (ok && rel <= 0.3 * eta && (!can_direct || cost < 0.8 * cnt)) {
+                if (ok && rel <= 0.3 * eq && (!can_direct || cost < 0.8 * cnt)) {
                     r->em = 1;
                 } else {
                     c->cont.npan = save; /* panels not used */
@@ -972,11 +986,23 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
                 continue;
             double lw = Wk->ds_g[i] - e->m;
             double sl = Wk->ds_slope[i], lb;
+            if (sl < 0.0) {
+                /* a concave, decreasing upper tail at the bracket stays one at
+                 * the root (a smaller C lowers g' and g''), with its largest
+                 * term at lo: take that term at the root, not at the bracket
+                 * where the window was laid out */
+                double smk = k < 0 ? -2.0 : (k == 2 && P->has_w4 ? 4.0 : 0.0);
+                double gr = bkp_ellx(&c->s, Wk->ds_lo[i]) + bkp_a(e, Wk->ds_lo[i]) +
+                            smk * (log(Wk->ds_lo[i]) - lxs);
+                if (gr - e->m < lw)
+                    lw = gr - e->m;
+            }
             double rho = sl < 0.0 ? exp(sl) * pow(1.0 + 1.0 / lo, 2.0 * kk) : 2.0;
-            if (rho < 0.9) /* concave upper tail: geometric bound from the tangent */
-                lb = lw + 2.0 * kk * (log(lo) - lxs) - log1p(-rho);
-            else /* count times the largest term */
-                lb = lw + log(hi - lo + 1.0) + 2.0 * kk * (log(hi) - lxs);
+            /* count times the largest term, or -- on a concave upper tail,
+             * below the tangent there -- the geometric series, if smaller */
+            lb = lw + log(hi - lo + 1.0) + 2.0 * kk * (log(hi) - lxs);
+            if (rho < 1.0)
+                lb = fmin(lb, lw + 2.0 * kk * (log(lo) - lxs) - log1p(-rho));
             double bk = exp(lb);
             if (k == 1 && P->has_w4) {
                 /* r <= r^2 (xs/lo)^2: the r^2 window's pieces bound the r^1 moment too */
@@ -986,8 +1012,10 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
                                           log(P->W4.ds_hi[j] - P->W4.ds_lo[j] + 1.0) +
                                           2.0 * (lxs - log(P->W4.ds_lo[j]))));
             }
-            if (!(bk <= 1e-3 * eta * U[BKP_M(k)]) && c->s.kind != BK_SPECTRUM_PEAKED) {
-                /* max_n e^a_n times the closed-form moment of the weights */
+            if (!(bk <= 0.1 * EPS * U[BKP_M(k)]) && c->s.kind != BK_SPECTRUM_PEAKED) {
+                /* max_n e^a_n times the closed-form moment of the weights, at
+                 * the root (the bounds above hold at the bracket, where the
+                 * window was laid out, and can lie far above the truth) */
                 double amx = fmax(bkp_a(e, lo), bkp_a(e, hi)), lv, le;
                 if (xa_ > lo && xa_ < hi)
                     amx = fmax(amx, bkp_a(e, xa_));

@@ -38,6 +38,7 @@
 #define BKP_MAX_PANELS 160    /* Gauss-Legendre panels per tau                */
 #define BKP_GL_N 20           /* nodes per panel (check rule: BKP_GL_N / 2)   */
 #define BKP_EM_PMAX 10        /* Euler-Maclaurin corrections up to B_20       */
+#define BKP_ETA_QUAD 2e-14    /* the continuum limit is designed for at least this */
 #define BKP_DIRECT_MAX 4194304.0 /* 2^22 direct terms at most per tau         */
 #define BKP_CACHE 65536       /* cached log weights of modes 1..BKP_CACHE     */
 
