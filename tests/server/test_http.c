@@ -335,6 +335,8 @@ static const example examples[] = {
     {"tension", "spectrum=power&beta=2&L=10&tau=1&n=5", 1},
     {"tension", "spectrum=thermal&lp=100&L=10&tau=1e-3&s=0,5,10", 0},
     {"tension", "spectrum=table&q=1,2,3&eps=1,0.5,0.2&L=5&tau=0.1&n=3", 0},
+    {"tension", "spectrum=power&beta=0.5&qmax=100&L=10&tau=1e-3&n=3", 0},
+    {"tension", "spectrum=power&beta=3.5&qmin=0.3&modes=discrete&L=10&tau=1&n=3", 0},
 };
 #define NEXAMPLES (sizeof examples / sizeof examples[0])
 
@@ -498,6 +500,28 @@ static void group_basic(void)
                contains(&r, "Access-Control-Allow-Headers", "content-type"),
            "OPTIONS /scene preflight allows POST");
     resp_free(&r);
+    /* the other shapes of a scene body, for the schema check: a type I power
+     * law with a cutoff, a table with a time it cannot solve, a long rod by
+     * the similarity solutions with skipped effects */
+    static const char *const more[] = {
+        "{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300},"
+        " \"initial\": {\"spectrum\": \"power\", \"beta\": 0.5, \"Lambda\": 1e-6, \"qmax\": 1e8},"
+        " \"times\": [1e-9, 1e3], \"observables\": [\"tension_mid\", \"delta_R\"], \"tol\": 1e-4}",
+        "{\"rod\": {\"L\": 1e-5, \"kappa\": 4e-26}, \"solvent\": {\"eta\": 1e-3, \"T\": 300},"
+        " \"initial\": {\"spectrum\": \"table\", \"q\": [1e5, 1e6, 1e7, 1e8],"
+        " \"eps\": [1e-6, 1e-8, 1e-10, 1e-12]}, \"times\": [1e-6, 1e9],"
+        " \"observables\": [\"lambda\", \"delta_RG\"]}",
+        "{\"rod\": {\"L\": 1.0, \"lp\": 1e-4}, \"solvent\": {\"eta\": 1e-3, \"T\": 293.15,"
+        " \"zeta_perp\": 0.0125}, \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1e-3],"
+        " \"observables\": [\"tension_mid\", \"tension_profile\"], \"n\": 3, \"tol\": 1e-3}",
+    };
+    for (size_t i = 0; i < sizeof more / sizeof more[0]; i++) {
+        r = req("POST", "/scene", jh, more[i]);
+        bkt_ok(r.status == 200 && (i != 1 || strstr(r.body.data, "\"error\":{") != NULL),
+               "POST /scene, body shape %zu: 200%s (%ld)", i,
+               i == 1 ? " with a time in error" : "", r.status);
+        resp_free(&r);
+    }
 
     /* CORS preflight */
     const char *pre[] = {"Origin: http://dash.example", "Access-Control-Request-Method: GET",
