@@ -74,6 +74,24 @@
  * the scalar observables.  Every result comes with an error estimate; a
  * case that cannot meet tol returns BK_ETOL, never a NaN or an Inf.
  *
+ * Paper misprints (docs/PAPER-ERRATA.md; Delta eps = eps(tau) - eps(0) < 0
+ * where length is released, Eq. coarse-graining):
+ *   del-r-exact   prints delta R_par = 2 int Delta eps ds, whose integrand
+ *                 [e^(2q^2(Phi - q^2 tau)) - 1] is Delta eps itself: negative.
+ *                 Used: delta R_par = -int_0^L Delta eps ds = -int I ds
+ *                 = 2 Phi'(0)/zeta (R_par = L - r_par(L) + r_par(0)); for the
+ *                 similarity solution 2 eps_s lambda_beta psi'(0).
+ *   del-r-exact2  the same sign in its first line; its integrand
+ *                 {1 - psi^-p e^(2 alpha (psi^2 - 1))} is right only because
+ *                 it copies the (mis-signed) right-hand side of Eq.
+ *                 eq-giving-b-of-t (boundary.h).  Used: -2 int Delta eps ds.
+ *   dtrg2         R_G dR_G/dtau = phi_inf drops 1/zeta: Eq. tension-integral-eq
+ *                 gives zeta int_0^s d_tau r_par = phi.  Used: phi_inf/zeta, in
+ *                 general d(R_G^2)/dtau = (2/(zeta L)) int_0^L phi ds.
+ *   zero-tension-relaxation  e^(-q^4 (tau - tau_f)): the amplification
+ *                 factor with Phi frozen gives e^(-2 q^4 (tau - tau_f)), which
+ *                 is what this solver has (I(0, tau) = int eps0 (e^(-2 q^4 tau) - 1) dq).
+ *
  * Thread safety: a bk_adiabatic handle is used by one thread at a time;
  * distinct handles are independent.
  */
@@ -211,8 +229,9 @@ typedef struct bk_adiabatic_result {
     int ends_independent;        /* mid_deficit below 1e-280: a semi-infinite end */
     bk_value Phi_prime_0;        /* dPhi/ds at s = 0                             */
     /* delta R_par(tau) = 2 Phi'(0)/zeta = -int_0^L I(Phi(s), tau) ds: the stored
-     * length released (Eqs. del-r-exact, del-r-exact2, rparsum; exact here, since
-     * the release integrates to the end slopes by Eq. classical-mech-ode-for-Phi) */
+     * length released (Eqs. del-r-exact, del-r-exact2, rparsum, with the signs
+     * corrected as above; exact here, since the release integrates to the end
+     * slopes by Eq. classical-mech-ode-for-Phi) */
     bk_value delta_R;
     size_t evals;                /* integrand evaluations so far               */
     int panels;                  /* Chebyshev panels of s(Phi)                  */
