@@ -1012,15 +1012,15 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
                                           log(P->W4.ds_hi[j] - P->W4.ds_lo[j] + 1.0) +
                                           2.0 * (lxs - log(P->W4.ds_lo[j]))));
             }
-            if (!(bk <= 0.1 * EPS * U[BKP_M(k)]) && c->s.kind != BK_SPECTRUM_PEAKED) {
+            if (!(bk <= EPS * U[BKP_M(k)]) && c->s.kind != BK_SPECTRUM_PEAKED) {
                 /* max_n e^a_n times the closed-form moment of the weights, at
                  * the root (the bounds above hold at the bracket, where the
                  * window was laid out, and can lie far above the truth) */
-                double amx = fmax(bkp_a(e, lo), bkp_a(e, hi)), lv, le;
+                double amx = fmax(bkp_a(e, lo), bkp_a(e, hi)), lv;
                 if (xa_ > lo && xa_ < hi)
                     amx = fmax(amx, bkp_a(e, xa_));
                 double p0 = c->s.kind == BK_SPECTRUM_POWER ? -c->s.beta : 0.0;
-                bkp_log_power_sum(p0 + 2.0 * k, lo, hi, &lv, &le);
+                lv = bkp_log_power_sum_bound(p0 + 2.0 * k, lo, hi);
                 double lc = amx + lv - c->s.log_s0 - 2.0 * k * lxs - e->m;
                 bk = fmin(bk, exp(lc));
             }

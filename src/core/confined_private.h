@@ -88,6 +88,8 @@ enum bk_status bkp_log_partial_sum(const bkp_spec *s, double a, double b, double
                                    double *err);
 /* ln sum_{n=a}^{b} n^p (p any real), used for S0 and the Jensen moments. */
 void bkp_log_power_sum(double p, double a, double b, double *val, double *err);
+/* An upper bound of ln sum_{n=a}^{b} n^p in O(1) (integral bounds). */
+double bkp_log_power_sum_bound(double p, double a, double b);
 
 /* ---- one evaluation point ------------------------------------------------ */
 typedef struct bkp_expo {

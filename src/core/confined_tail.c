@@ -150,6 +150,18 @@ static double power_em(double p, double A, double B, double *err)
     return lI + log1p(r + rc);
 }
 
+double bkp_log_power_sum_bound(double p, double a, double b)
+{
+    /* the integral over [a, b + 1] bounds it for p >= 0; for p < 0 the first
+     * term plus the integral over [a, b] (n^p <= int_{n-1}^{n} x^p) */
+    if (p >= 0.0)
+        return log_power_integral(p, a, b + 1.0);
+    if (b <= a)
+        return p * log(a);
+    double l0 = p * log(a), l1 = log_power_integral(p, a, b);
+    return fmax(l0, l1) + log1p(exp(-fabs(l0 - l1)));
+}
+
 void bkp_log_power_sum(double p, double a, double b, double *val, double *err)
 {
     if (b - a < 300.0 && b < BK_CONFINED_EXACT_INDEX) {
