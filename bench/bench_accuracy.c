@@ -5,10 +5,13 @@
  * For every solver case of tests/common/accuracy_cases.h and tol = 1e-2 ...
  * 1e-14 (one per decade): the true error against the mpmath tables, the
  * solver's own error estimate, the median wall time of what a user runs
- * (alpha_beta at one beta; a 201-point profile), the function evaluations
- * and the status.  Writes DIR/accuracy.csv (default bench/results), the
+ * (alpha_beta at one beta; a 201-point profile; a 400-point confined-rod
+ * history, tau = 1e-12 ... 1e3, alloc included), the function evaluations
+ * (exponentials per tau point for the confined rod) and the status.  Writes DIR/accuracy.csv (default bench/results), the
  * Markdown tables DIR/accuracy_table.md and DIR/peer_matched.md (the SciPy
- * baseline at matched accuracy: the least time to reach 1e-6 and 1e-10).
+ * baseline at matched accuracy: the least time to reach 1e-6 and 1e-10;
+ * for the confined rod the baseline has one fixed tolerance, so its one
+ * run either reaches the target or cannot).
  * Not a test: times vary with load; quote one run's medians and ratios. */
 #include <math.h>
 #include <stdio.h>
@@ -121,6 +124,54 @@ static int peer_sweep(const char *kind, double beta, double ainf, point *out)
     return n;
 }
 
+/* The baseline's confined rod (peer_scipy.py bulk: flat spectrum, direct
+ * sums, one fixed tolerance): its true error at the table's decade taus
+ * (phi/phi_1 and Phi), and its compute time for the 400-point history we
+ * time (its own extrapolation when it stops after --max-seconds).  One
+ * point, or none when it does not attempt N ("cannot"). */
+static int peer_confined(double N, point *out)
+{
+    char args[256];
+    snprintf(args, sizeof args, "bulk %.17g --tau-min 1e-10 --tau-max 100 --n 13", N);
+    char *o = bkb_run_peer(args);
+    if (o == NULL)
+        return 0;
+    double err = 0.0;
+    int cmp = 0;
+    for (const char *p = o; p != NULL && *p != '\0'; p = strchr(p, '\n'), p = p ? p + 1 : NULL) {
+        double tau, ratio, Phi;
+        if (*p == '#' || sscanf(p, "%lf %lf %lf", &tau, &ratio, &Phi) != 3)
+            continue;
+        for (int r = 0; r < bka_cflat.nrow; r++)
+            if (BKT_AT(bka_cflat, r, 0) == N &&
+                fabs(BKT_AT(bka_cflat, r, 1) / tau - 1.0) < 1e-12) {
+                err = fmax(err, fabs(ratio - BKT_AT(bka_cflat, r, 4)) / BKT_AT(bka_cflat, r, 4));
+                err = fmax(err, fabs(Phi - BKT_AT(bka_cflat, r, 2)) / BKT_AT(bka_cflat, r, 2));
+                cmp++;
+            }
+    }
+    free(o);
+    if (cmp == 0)
+        return 0;
+    snprintf(args, sizeof args,
+             "bulk %.17g --tau-min 1e-12 --tau-max 1e3 --n 400 --max-seconds 10", N);
+    if ((o = bkb_run_peer(args)) == NULL)
+        return 0;
+    double t = NAN;
+    const char *x = strstr(o, "extrapolated wall time for all");
+    if (x != NULL && (x = strstr(x, "points ")) != NULL)
+        t = strtod(x + 7, NULL);
+    else
+        bkb_peer_value(o, "wall_time_s", &t);
+    free(o);
+    if (!isfinite(t))
+        return 0;
+    out[0].tol = NAN;
+    out[0].err = err;
+    out[0].t = t;
+    return 1;
+}
+
 int main(int argc, char **argv)
 {
     const char *outdir = BK_SOURCE_DIR "/bench/results";
@@ -142,9 +193,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_accuracy: cannot write into %s\n", outdir);
         return 1;
     }
-    fprintf(csv, "solver,case,tol,true_error,error_estimate,time_s,evals,status\n");
-    fprintf(md, "| solver | case | tol | true error | estimate | median time | evals | status |\n"
-                "|---|---|---|---|---|---|---|---|\n");
+    fprintf(csv, "solver,case,tol,true_error,error_estimate,time_s,evals,status,methods\n");
+    fprintf(md, "| solver | case | tol | true error | estimate | median time | evals | status | "
+                "methods |\n|---|---|---|---|---|---|---|---|---|\n");
     static point ours[BKA_NCASES][13];
     for (size_t c = 0; c < BKA_NCASES; c++) {
         const bka_case *k = &bka_cases[c];
@@ -154,12 +205,13 @@ int main(int argc, char **argv)
             k->run(k, tol, &r);
             double t = median_time(k, tol);
             const char *st = r.status == BK_OK ? "ok" : r.status == BK_ETOL ? "etol" : "error";
-            fprintf(csv, "%s,%s,%g,%.3e,%.3e,%.4e,%zu,%s\n", k->solver, k->name, tol, r.true_err,
-                    r.est, t, r.evals, st);
+            fprintf(csv, "%s,%s,%g,%.3e,%.3e,%.4e,%zu,%s,%s\n", k->solver, k->name, tol,
+                    r.true_err, r.est, t, r.evals, st, r.methods);
             char ts[32];
             fmt_time(ts, sizeof ts, t);
-            fprintf(md, "| %s | %s | 1e-%d | %.2g | %.2g | %s | %zu | %s |\n", k->solver, k->name,
-                    d, r.true_err, r.est, ts, r.evals, st);
+            fprintf(md, "| %s | %s | 1e-%d | %.2g | %.2g | %s | %zu | %s | %s |\n", k->solver,
+                    k->name, d, r.true_err, r.est, ts, r.evals, st,
+                    r.methods[0] ? r.methods : "-");
             printf("%-8s %-24s tol=1e-%-2d true=%-9.2g est=%-9.2g time=%-10s evals=%-6zu %s\n",
                    k->solver, k->name, d, r.true_err, r.est, ts, r.evals, st);
             fflush(stdout);
@@ -180,15 +232,24 @@ int main(int argc, char **argv)
                 "1e-10 | ratio |\n|---|---|---|---|---|---|---|\n");
     static const struct {
         const char *kind, *name;
-        double beta, ainf;
-        size_t ours; /* index in bka_cases */
-    } m[] = {{"alpha", "alpha beta=2.95", 2.95, 0, 0},
-             {"type II", "type II beta=2", 2.0, 0, 2},
-             {"type II", "type II beta=2.95", 2.95, 0, 3},
-             {"type I", "type I beta=0 alpha_inf=1", 0.0, 1.0, 4}};
+        double beta, ainf; /* confined: N */
+        const char *ours;  /* the case's name in bka_cases */
+    } m[] = {{"alpha", "alpha beta=2.95", 2.95, 0, "60 betas from 1+1e-6 to 3-1e-6"},
+             {"type II", "type II beta=2", 2.0, 0, "beta=2"},
+             {"type II", "type II beta=2.95", 2.95, 0, "beta=2.95"},
+             {"type I", "type I beta=0 alpha_inf=1", 0.0, 1.0, "beta=0 alpha_inf=1"},
+             {"confined", "confined flat N=100, 400-point history", 100.0, 0, "flat N=100"},
+             {"confined", "confined flat N=1e6, 400-point history", 1e6, 0, "flat N=1e6"},
+             {"confined", "confined flat N=1e20, 400-point history", 1e20, 0, "flat N=1e20"}};
     for (size_t i = 0; i < sizeof m / sizeof m[0]; i++) {
+        size_t oc = 0;
+        while (oc < BKA_NCASES && !(strcmp(bka_cases[oc].solver, m[i].kind) == 0 &&
+                                    strcmp(bka_cases[oc].name, m[i].ours) == 0))
+            oc++;
+        if (oc == BKA_NCASES)
+            continue;
         point o[13];
-        memcpy(o, ours[m[i].ours], sizeof o);
+        memcpy(o, ours[oc], sizeof o);
         if (strcmp(m[i].kind, "alpha") == 0) {
             /* our alpha case spans 48 betas; time and error at this beta */
             bka_case one = bka_cases[0];
@@ -205,7 +266,11 @@ int main(int argc, char **argv)
             }
         }
         point p[8];
-        int np = bkb_use_peer ? peer_sweep(m[i].kind, m[i].beta, m[i].ainf, p) : 0;
+        int np = 0;
+        if (bkb_use_peer && strcmp(m[i].kind, "confined") == 0)
+            np = peer_confined(m[i].beta, p);
+        else if (bkb_use_peer)
+            np = peer_sweep(m[i].kind, m[i].beta, m[i].ainf, p);
         char a6[32], b6[32], a10[32], b10[32], r6[32] = "-", r10[32] = "-";
         double o6 = time_to_reach(o, 13, 1e-6), p6 = time_to_reach(p, np, 1e-6);
         double o10 = time_to_reach(o, 13, 1e-10), p10 = time_to_reach(p, np, 1e-10);
