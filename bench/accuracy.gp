@@ -7,7 +7,7 @@ set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"
 set xlabel "median wall time per call [s] (alpha: one beta; profiles: 201 points; confined: 400 times)"
-set ylabel "true error (relative: alpha, confined phi/phi1; absolute: chi)"
+set ylabel "true error (relative: alpha, confined (worst of Phi, phi/phi1, w2, Q, alpha); absolute: chi)"
 set title "buckle: what accuracy costs (tol = 1e-2 ... 1e-14, one point per decade; errors below 1e-17 drawn at 1e-17)"
 set key outside right top
 set grid

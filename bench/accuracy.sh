@@ -15,11 +15,14 @@ blocks = {}
 for r in rows:
     blocks.setdefault(r['solver'] + ': ' + r['case'], []).append(r)
 with open('bench/results/accuracy_plot.dat', 'w') as f:
+    # two blank lines between blocks only: a trailing pair makes gnuplot
+    # count an empty last block
+    out = []
     for title, rs in blocks.items():
-        f.write('"%s"\n' % title.replace('_', '-'))
-        for r in rs:
-            f.write('%s %s\n' % (r['time_s'], max(float(r['true_error']), 1e-17)))
-        f.write('\n\n')
+        lines = ['"%s"' % title.replace('_', '-')]
+        lines += ['%s %s' % (r['time_s'], max(float(r['true_error']), 1e-17)) for r in rs]
+        out.append('\n'.join(lines) + '\n')
+    f.write('\n\n'.join(out))
 PY
 gnuplot bench/accuracy.gp
 /usr/bin/python3 - <<'PY'
