@@ -73,7 +73,7 @@ typedef struct bk_scene {
 typedef struct bk_scene_effect {
     const char *name;      /* "free ends", "end interaction", ...         */
     int included;
-    double size;           /* estimated relative size (with the factor 10) */
+    double size;           /* estimated relative size (raw: skipped when 10 x size < tol) */
     char criterion[200];   /* the number that decided it                   */
 } bk_scene_effect;
 

@@ -104,10 +104,18 @@ static int parse(scene_in *in, json_t *root)
     memset(&in->sc, 0, sizeof in->sc);
     if (!json_is_object(root))
         return bad(in, "", "the body must be a JSON object");
-    if (unpack(in, root, "scene", "{s:o, s:o, s:o, s:o, s:o, s?I, s?F}", "rod", &rod, "solvent",
-               &solv, "initial", &ini, "times", &times, "observables", &obs, "n", &n, "tol",
+    json_t *jn = NULL;
+    if (unpack(in, root, "scene", "{s:o, s:o, s:o, s:o, s:o, s?o, s?F}", "rod", &rod, "solvent",
+               &solv, "initial", &ini, "times", &times, "observables", &obs, "n", &jn, "tol",
                &tol))
         return -1;
+    if (jn != NULL) {
+        /* an integer; 21.0 is one too (JSON does not tell them apart) */
+        double v = json_number_value(jn);
+        if (!json_is_number(jn) || !(v == floor(v)) || !(fabs(v) <= 1e9))
+            return bad(in, "n", "n must be an integer between 2 and %d", SCENE_MAX_N);
+        n = (json_int_t)v;
+    }
     bk_scene *sc = &in->sc;
     sc->rod.kappa = sc->rod.lp = 0.0;
     if (unpack(in, rod, "rod", "{s:F, s?F, s?F}", "L", &sc->rod.L, "lp", &sc->rod.lp, "kappa",
@@ -327,6 +335,27 @@ static void encode(bkp_out *o, const bk_scene *sc, const bk_scene_result *r)
         put_time(o, arr, sc, &r->times[i]);
     json_object_set_new(b, "times", arr);
 }
+/* The library names its own parameters ("L", "lp", "tau"); a problem about
+ * a scene names the member of the body instead ("rod.L", "times"). */
+static const char *scene_param(const bk_scene *sc, const char *p)
+{
+    static const struct {
+        const char *lib, *body;
+    } map[] = {{"L", "rod.L"},           {"lp", "rod.lp"},           {"kappa", "rod.kappa"},
+               {"rod", "rod"},           {"eta", "solvent.eta"},     {"T", "solvent.T"},
+               {"zeta_perp", "solvent.zeta_perp"}, {"beta", "initial.beta"},
+               {"qmin", "initial.qmin"}, {"qmax", "initial.qmax"},   {"q", "initial.q"},
+               {"eps", "initial.eps"},   {"spectrum", "initial.spectrum"},
+               {"modes", "initial"},     {"tau", "times"},           {"s", "n"}};
+    if (p == NULL || p[0] == '\0')
+        return p;
+    if (strcmp(p, "Lambda") == 0)
+        return sc->initial.kind == BK_EPS0_THERMAL ? "initial.lp" : "initial.Lambda";
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (strcmp(p, map[i].lib) == 0)
+            return map[i].body;
+    return p; /* tol, n, times, observables: already the body's names */
+}
 
 void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_response *out)
 {
@@ -371,6 +400,9 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
     enum bk_status st = o.body ? bk_scene_run(&in.sc, &r, &err) : BK_ENOMEM;
     out->compute_seconds = bkp_now() - t0;
     if (st != BK_OK) {
+        const char *p = scene_param(&in.sc, err.param);
+        if (p != NULL && p != err.param)
+            snprintf(err.param, sizeof err.param, "%s", p);
         bkp_out_fail(&o, st, &err);
     } else {
         encode(&o, &in.sc, r);

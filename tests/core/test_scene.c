@@ -528,15 +528,23 @@ static void test_json(void)
         {"{\"rod\": {\"L\": -1, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
          "[\"lambda\"]}",
-         400, "L"},
+         400, "rod.L"},
         {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"power\", \"beta\": 3.5, \"Lambda\": 1}, \"times\": [1], "
          "\"observables\": [\"lambda\"]}",
-         422, "qmin"},
+         422, "initial.qmin"},
         {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"cubic\"}, \"times\": [1], \"observables\": "
          "[\"lambda\"]}",
          400, "initial.spectrum"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": -3}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
+         "[\"lambda\"]}",
+         400, "solvent.T"},
+        {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
+         "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
+         "[\"lambda\"], \"n\": 21.5}",
+         400, "n"},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         bk_response r;
@@ -553,6 +561,21 @@ static void test_json(void)
         bk_response_clear(&r);
     }
     bk_response r;
+    /* n = 21.0 is the integer 21: JSON does not tell them apart */
+    {
+        const char *body21 = "{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, "
+                        "\"T\": 300}, \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], "
+                        "\"observables\": [\"tension_profile\"], \"n\": 21.0}";
+        int st = post(body21, &r);
+        json_t *p = st == 200 ? json_loads(r.body, 0, NULL) : NULL;
+        json_t *sv = json_object_get(
+            json_object_get(json_array_get(json_object_get(p, "times"), 0), "tension_profile"),
+            "s");
+        bkt_ok(st == 200 && json_array_size(sv) == 21, "n = 21.0 is taken as 21 (%d, %zu points)",
+               st, json_array_size(sv));
+        json_decref(p);
+        bk_response_clear(&r);
+    }
     bk_api_handle_json("tension", "{}", 2, &r);
     bkt_ok(r.status == 404, "JSON to another endpoint: 404");
     bk_response_clear(&r);
