@@ -34,7 +34,7 @@
 
 #include "confined_private.h"
 
-static const double em_coef[BKP_EM_PMAX + 1] = {
+const double bkp_em_coef[BKP_EM_PMAX + 1] = {
     0.0,
     8.3333333333333333333e-02,
     -1.3888888888888888889e-03,
@@ -240,7 +240,7 @@ static double panel_fac_h(const bkp_expo *e, double l, double r, int p)
     double s = fmax(fabs(expm1(amin)), fabs(expm1(amx))) * Yw[J], t = 0.0;
     for (int i = 1; i <= J; i++)
         t += binom[J][i] * Yw[J - i] * Ya[i];
-    double f = fabs(em_coef[p]) * (s + exp(fmin(amx, 700.0)) * t);
+    double f = fabs(bkp_em_coef[p]) * (s + exp(fmin(amx, 700.0)) * t);
     return isfinite(f) ? f : DBL_MAX;
 }
 
@@ -250,7 +250,7 @@ static double panel_fac_w(const bkp_expo *e, double l, double r, int p)
     double Gw[JMAX + 1], Yw[JMAX + 1];
     gbounds_w(e, l, r, 2 * p, Gw);
     bell(Gw, 2 * p, Yw);
-    double f = fabs(em_coef[p]) * Yw[2 * p];
+    double f = fabs(bkp_em_coef[p]) * Yw[2 * p];
     return isfinite(f) ? f : DBL_MAX;
 }
 
@@ -397,7 +397,7 @@ int bkp_em_design(bkp_cont *C, const bkp_expo *e, bkp_em_range *r, const double 
         double bk[NDES] = {0}, b = 0.0;
         for (int i = 0; i < np; i++) {
             bell_extend(G[i], 2 * p - 2, 2 * p, Y[i]);
-            double f = fabs(em_coef[p]) * Y[i][2 * p];
+            double f = fabs(bkp_em_coef[p]) * Y[i][2 * p];
             fac[i][p] = isfinite(f) ? f : DBL_MAX;
             for (int k = 0; k < NDES; k++)
                 bk[k] += fac[i][p] * Im[i][k];
@@ -436,16 +436,6 @@ int bkp_em_design(bkp_cont *C, const bkp_expo *e, bkp_em_range *r, const double 
     return 0;
 }
 
-static inline void neu(double *s, double *c, double x)
-{
-    double t = *s + x;
-    if (fabs(*s) >= fabs(x))
-        *c += (*s - t) + x;
-    else
-        *c += (x - t) + *s;
-    *s = t;
-}
-
 /* End terms of sum_{n=a}^{b}: [f(a) + f(b)]/2 + sum_j c_j [f^(2j-1)(b) - f^(2j-1)(a)]
  * for the moments kmin..kmax (index BKP_M), and h if linear. */
 static void em_ends(const bkp_expo *e, const bkp_em_range *r, int full, double *endU,
@@ -476,7 +466,7 @@ static void em_ends(const bkp_expo *e, const bkp_em_range *r, int full, double *
             bell(d, J, Y);
             double s = 0.5 * f;
             for (int j = 1; j <= r->p; j++)
-                s += sg * em_coef[j] * f * Y[2 * j - 1];
+                s += sg * bkp_em_coef[j] * f * Y[2 * j - 1];
             endU[BKP_M(k)] += s;
         }
         if (e->linear) {
@@ -494,7 +484,7 @@ static void em_ends(const bkp_expo *e, const bkp_em_range *r, int full, double *
                 double hj = 0.0;
                 for (int i = 0; i <= o; i++)
                     hj += binom[o][i] * Yl[o - i] * E[i];
-                s += sg * em_coef[j] * w * hj;
+                s += sg * bkp_em_coef[j] * w * hj;
             }
             *endV += s;
         }
@@ -553,12 +543,12 @@ void bkp_em_sum(bkp_cont *C, const bkp_expo *e, bkp_em_range *r, int full, bkp_s
     for (int k = 0; k < BKP_NMOM; k++) {
         if (!full && k != BKP_M(0) && k != BKP_M(1))
             continue;
-        neu(&S->U[k], &S->Uc[k], tot[k]);
-        neu(&S->U[k], &S->Uc[k], endU[k]);
+        bkp_neu(&S->U[k], &S->Uc[k], tot[k]);
+        bkp_neu(&S->U[k], &S->Uc[k], endU[k]);
     }
     if (e->linear) {
-        neu(&S->V, &S->Vc, totV);
-        neu(&S->V, &S->Vc, endV);
+        bkp_neu(&S->V, &S->Vc, totV);
+        bkp_neu(&S->V, &S->Vc, endV);
     }
 }
 

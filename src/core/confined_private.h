@@ -39,6 +39,10 @@
 #define BKP_GL_N 20           /* nodes per panel (check rule: BKP_GL_N / 2)   */
 #define BKP_EM_PMAX 10        /* Euler-Maclaurin corrections up to B_20       */
 #define BKP_ETA_QUAD 2e-14    /* the continuum limit is designed for at least this */
+
+/* B_2k / (2k)!, k = 1 .. BKP_EM_PMAX (index 0 unused): Euler-Maclaurin
+ * coefficients, for the continuum limit and the closed-form power sums */
+extern const double bkp_em_coef[BKP_EM_PMAX + 1];
 #define BKP_DIRECT_MAX 4194304.0 /* 2^22 direct terms at most per tau         */
 #define BKP_CACHE 65536       /* cached log weights of modes 1..BKP_CACHE     */
 
@@ -104,6 +108,17 @@ typedef struct bkp_expo {
     double sm;    /* window and critical points of g + sm ln(x/xs) (moment weight) */
     gsl_root_fsolver *brent; /* workspace for window and critical points */
 } bkp_expo;
+
+/* Neumaier's compensated summation: *s + *c is the running sum. */
+static inline void bkp_neu(double *s, double *c, double x)
+{
+    double t = *s + x;
+    if (fabs(*s) >= fabs(x))
+        *c += (*s - t) + x;
+    else
+        *c += (x - t) + *s;
+    *s = t;
+}
 
 static inline double bkp_a(const bkp_expo *e, double x)
 {

@@ -25,16 +25,6 @@ double bkp_sums_get(const bkp_sums *S, int k)
     return S->U[k] + S->Uc[k];
 }
 
-static inline void neu(double *s, double *c, double x)
-{
-    double t = *s + x;
-    if (fabs(*s) >= fabs(x))
-        *c += (*s - t) + x;
-    else
-        *c += (x - t) + *s;
-    *s = t;
-}
-
 #define BLOCK 32
 
 void bkp_direct_sum(const bkp_expo *e, double a, double b, int full, bkp_sums *S)
@@ -71,15 +61,15 @@ void bkp_direct_sum(const bkp_expo *e, double a, double b, int full, bkp_sums *S
                 u3 += t2 * r;
             }
         }
-        neu(&S->U[BKP_M(0)], &S->Uc[BKP_M(0)], u0);
-        neu(&S->U[BKP_M(1)], &S->Uc[BKP_M(1)], u1);
+        bkp_neu(&S->U[BKP_M(0)], &S->Uc[BKP_M(0)], u0);
+        bkp_neu(&S->U[BKP_M(1)], &S->Uc[BKP_M(1)], u1);
         if (full) {
-            neu(&S->U[BKP_M(-1)], &S->Uc[BKP_M(-1)], um);
-            neu(&S->U[BKP_M(2)], &S->Uc[BKP_M(2)], u2);
-            neu(&S->U[BKP_M(3)], &S->Uc[BKP_M(3)], u3);
+            bkp_neu(&S->U[BKP_M(-1)], &S->Uc[BKP_M(-1)], um);
+            bkp_neu(&S->U[BKP_M(2)], &S->Uc[BKP_M(2)], u2);
+            bkp_neu(&S->U[BKP_M(3)], &S->Uc[BKP_M(3)], u3);
         }
         if (e->linear) {
-            neu(&S->V, &S->Vc, v);
+            bkp_neu(&S->V, &S->Vc, v);
             S->absU0 += vabs;
         }
     }

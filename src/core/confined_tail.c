@@ -35,21 +35,6 @@
 
 #include "confined_private.h"
 
-/* B_2k / (2k)!, k = 1..10 */
-static const double em_coef[11] = {
-    0.0,
-    8.3333333333333333333e-02,
-    -1.3888888888888888889e-03,
-    3.3068783068783068783e-05,
-    -8.2671957671957671958e-07,
-    2.0876756987868098979e-08,
-    -5.2841901386874931848e-10,
-    1.3382536530684678833e-11,
-    -3.3896802963225828668e-13,
-    8.5860620562778445641e-15,
-    -2.1748686985580618730e-16,
-};
-
 void bkp_logw_derivs(const bkp_spec *s, double x, int kmax, double *d)
 {
     for (int k = 1; k <= kmax; k++)
@@ -80,22 +65,12 @@ static double lse2(double x, double y)
     return x > y ? x + log1p(exp(y - x)) : y + log1p(exp(x - y));
 }
 
-static void neu_add(double *s, double *c, double x)
-{
-    double t = *s + x;
-    if (fabs(*s) >= fabs(x))
-        *c += (*s - t) + x;
-    else
-        *c += (x - t) + *s;
-    *s = t;
-}
-
 /* ln sum_{n=a}^{b} n^p directly (b - a small, b < 2^53). */
 static double power_direct(double p, double a, double b)
 {
     double lmax = p >= 0.0 ? p * log(b) : p * log(a), s = 0.0, c = 0.0;
     for (double n = a; n <= b; n += 1.0)
-        neu_add(&s, &c, exp(p * log(n) - lmax));
+        bkp_neu(&s, &c, exp(p * log(n) - lmax));
     return lmax + log(s + c);
 }
 
@@ -140,8 +115,8 @@ static double power_em(double p, double A, double B, double *err)
         }
         double tB = exp(lff + (p - (double)j) * lB - lI);
         double tA = exp(lff + (p - (double)j) * lA - lI);
-        double t = em_coef[k] * sgn * (tB - tA);
-        neu_add(&r, &rc, t);
+        double t = bkp_em_coef[k] * sgn * (tB - tA);
+        bkp_neu(&r, &rc, t);
         last = fabs(t);
         if (last < 1e-19 * (1.0 + fabs(r)))
             break;
@@ -266,7 +241,7 @@ static void gauss_sum(double n0, double w, double a, double b, double *val, doub
         double jlo = fmax(a - nc, floor(-R - off)), jhi = fmin(b - nc, ceil(R - off));
         for (double j = jlo; j <= jhi; j += 1.0) {
             double d = (off + j) / w;
-            neu_add(&s, &c, exp(-0.5 * d * d - gc));
+            bkp_neu(&s, &c, exp(-0.5 * d * d - gc));
         }
         *val = gc + log(s + c);
         *err = 4.0 * DBL_EPSILON * (1.0 + fabs(*val)) + 1e-300;
@@ -280,12 +255,12 @@ static void gauss_sum(double n0, double w, double a, double b, double *val, doub
     for (int end = 0; end < 2; end++) {
         double x = end ? hi : lo, sgn_end = end ? 1.0 : -1.0;
         double u = (x - n0) / w, lf = -0.5 * u * u - lI;
-        neu_add(&r, &rc, 0.5 * exp(lf));
+        bkp_neu(&r, &rc, 0.5 * exp(lf));
         double winv = 1.0 / w, wk = winv, Hkm1 = 1.0, Hk = u;
         for (int k = 1; k < 2 * BKP_EM_PMAX; k++) {
             if (k % 2 == 1) {
-                double t = -em_coef[(k + 1) / 2] * sgn_end * Hk * wk * exp(lf);
-                neu_add(&r, &rc, t);
+                double t = -bkp_em_coef[(k + 1) / 2] * sgn_end * Hk * wk * exp(lf);
+                bkp_neu(&r, &rc, t);
                 if (k == 2 * BKP_EM_PMAX - 1)
                     last += fabs(t);
             }
