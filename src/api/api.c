@@ -347,34 +347,37 @@ static void out_problem(bkp_out *o, int status, const char *slug, const char *ti
     va_end(ap);
 }
 
+/* How a failed status goes on the wire: HTTP status, problem type, title. */
+static const struct {
+    int http;
+    const char *slug, *title;
+} status_problem[] = {
+    [BK_EINVAL] = {400, "invalid-parameter", "Invalid parameter"},
+    [BK_EDOM] = {422, "outside-domain", "Outside the solvable domain"},
+    [BK_ENOSOL] = {422, "no-solution", "No solution exists"},
+    [BK_ETOL] = {422, "tolerance-not-met", "Tolerance cannot be met"},
+    [BK_ERANGE] = {422, "out-of-range", "Result out of range"},
+    [BK_EMAXITER] = {422, "not-converged", "Iteration did not converge"},
+    [BK_ENOMEM] = {503, "overloaded", "Out of memory"},
+};
+
+const char *bkp_status_slug(enum bk_status st)
+{
+    if (st <= BK_OK || st > BK_ENOMEM)
+        st = BK_EINVAL;
+    return status_problem[st].slug;
+}
+
 int bkp_out_fail(bkp_out *o, enum bk_status st, const bk_error *err)
 {
+    if (st == BK_OK)
+        return 0;
     const char *msg = err && err->msg[0] ? err->msg : bk_strerror(st);
     const char *param = err ? err->param : NULL;
-    switch (st) {
-    case BK_OK: return 0;
-    case BK_EINVAL:
-        out_problem(o, 400, "invalid-parameter", "Invalid parameter", param, "%s", msg);
-        break;
-    case BK_EDOM:
-        out_problem(o, 422, "outside-domain", "Outside the solvable domain", param, "%s", msg);
-        break;
-    case BK_ENOSOL:
-        out_problem(o, 422, "no-solution", "No solution exists", param, "%s", msg);
-        break;
-    case BK_ETOL:
-        out_problem(o, 422, "tolerance-not-met", "Tolerance cannot be met", param, "%s", msg);
-        break;
-    case BK_ERANGE:
-        out_problem(o, 422, "out-of-range", "Result out of range", param, "%s", msg);
-        break;
-    case BK_EMAXITER:
-        out_problem(o, 422, "not-converged", "Iteration did not converge", param, "%s", msg);
-        break;
-    case BK_ENOMEM:
-        out_problem(o, 503, "overloaded", "Out of memory", param, "%s", msg);
-        break;
-    }
+    if (st < BK_OK || st > BK_ENOMEM)
+        st = BK_EINVAL;
+    out_problem(o, status_problem[st].http, status_problem[st].slug, status_problem[st].title,
+                param, "%s", msg);
     return -1;
 }
 

@@ -50,6 +50,8 @@ typedef struct bkp_out {
 /* Map a libbuckle failure to a problem (400 for BK_EINVAL, 422 for the
  * domain, solution and tolerance classes, 503 for BK_ENOMEM). */
 int bkp_out_fail(bkp_out *o, enum bk_status st, const bk_error *err);
+/* The problem type of a failed status ("outside-domain", ...). */
+const char *bkp_status_slug(enum bk_status st);
 
 /* JSON helpers; a non-finite number turns the output into a 422 problem
  * (libbuckle promises never to produce one: this is a guard, not a path). */

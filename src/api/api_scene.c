@@ -223,19 +223,6 @@ static void put_spectrum(bkp_out *o, json_t *b, const bk_eps0 *sp, const bk_unit
     json_object_set_new(b, "spectrum", j);
 }
 
-static const char *slug_of(enum bk_status st)
-{
-    switch (st) {
-    case BK_EDOM: return "outside-domain";
-    case BK_ENOSOL: return "no-solution";
-    case BK_ETOL: return "tolerance-not-met";
-    case BK_ERANGE: return "out-of-range";
-    case BK_EMAXITER: return "not-converged";
-    case BK_ENOMEM: return "overloaded";
-    default: return "invalid-parameter";
-    }
-}
-
 static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene_time *T)
 {
     json_t *j = json_object();
@@ -243,7 +230,7 @@ static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene
     bkp_set_real(o, j, "tau", T->tau);
     if (T->status != BK_OK) {
         json_t *e = json_object();
-        bkp_set_str(o, e, "type", slug_of(T->status));
+        bkp_set_str(o, e, "type", bkp_status_slug(T->status));
         bkp_set_str(o, e, "detail", T->message);
         json_object_set_new(j, "error", e);
         json_array_append_new(arr, j);
