@@ -204,14 +204,17 @@ int main(int argc, char **argv)
             bka_result r;
             k->run(k, tol, &r);
             double t = median_time(k, tol);
+            char methods[64] = "";
+            if (k->run == run_confined)
+                bka_history_methods(k, tol, methods, sizeof methods);
             const char *st = r.status == BK_OK ? "ok" : r.status == BK_ETOL ? "etol" : "error";
             fprintf(csv, "%s,%s,%g,%.3e,%.3e,%.4e,%zu,%s,%s\n", k->solver, k->name, tol,
-                    r.true_err, r.est, t, r.evals, st, r.methods);
+                    r.true_err, r.est, t, r.evals, st, methods);
             char ts[32];
             fmt_time(ts, sizeof ts, t);
             fprintf(md, "| %s | %s | 1e-%d | %.2g | %.2g | %s | %zu | %s | %s |\n", k->solver,
                     k->name, d, r.true_err, r.est, ts, r.evals, st,
-                    r.methods[0] ? r.methods : "-");
+                    methods[0] ? methods : "-");
             printf("%-8s %-24s tol=1e-%-2d true=%-9.2g est=%-9.2g time=%-10s evals=%-6zu %s\n",
                    k->solver, k->name, d, r.true_err, r.est, ts, r.evals, st);
             fflush(stdout);

@@ -29,7 +29,6 @@ typedef struct {
     size_t evals;
     int status; /* worst status over the case's sub-cases */
     double lie; /* max over calls and numbers of true / max(tol, estimate) */
-    char methods[64]; /* confined: how the timed history's points were summed */
 } bka_result;
 
 /* one number's error and estimate into the lie figure */
@@ -157,8 +156,6 @@ static bk_confined *bka_confined_alloc(const bka_case *c)
     return bk_confined_alloc(&sp, NULL);
 }
 
-static void bka_history_methods(const bka_case *c, double tol, char *buf, size_t len);
-
 static void run_confined(const bka_case *c, double tol, bka_result *r)
 {
     memset(r, 0, sizeof *r);
@@ -204,7 +201,6 @@ static void run_confined(const bka_case *c, double tol, bka_result *r)
         r->status = -1;
     else
         r->evals = (ex1 - ex0) / rows;
-    bka_history_methods(c, tol, r->methods, sizeof r->methods);
 }
 
 /* what a user runs: a 400-point history over tau = 1e-12 ... 1e3, every
@@ -227,8 +223,10 @@ static void time_confined(const bka_case *c, double tol)
     bka_history(c, tol, out);
 }
 
-/* "direct 352, continuum 48, linear 0" over the timed history */
-static void bka_history_methods(const bka_case *c, double tol, char *buf, size_t len)
+/* "direct 352 / continuum 48 / linear 0 / etol 0" over the timed history
+ * (for the benchmark's table) */
+__attribute__((unused)) static void bka_history_methods(const bka_case *c, double tol,
+                                                         char *buf, size_t len)
 {
     static bk_confined_point out[400];
     memset(out, 0, sizeof out);
