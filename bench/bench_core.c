@@ -39,6 +39,27 @@ static double ref_chi(const bkt_table *t, int nkey, const double *key, double xi
     return NAN;
 }
 
+/* The baseline's profile run: its compute time (*pt) and its largest chi
+ * error at the three points at[] against the table (NAN if it did not run). */
+static double peer_profile(const char *args, const bkt_table *t, int nkey, const double *key,
+                           int chi_col, const double *at, double *pt)
+{
+    char *out = bkb_run_peer(args);
+    double perr = NAN;
+    *pt = NAN;
+    if (out) {
+        bkb_peer_value(out, "wall_time_s", pt);
+        perr = 0.0;
+        for (int k = 0; k < 3; k++) {
+            double c;
+            if (bkb_peer_chi_at(out, at[k], &c) == 0)
+                perr = fmax(perr, fabs(c - ref_chi(t, nkey, key, at[k], chi_col)));
+        }
+        free(out);
+    }
+    return perr;
+}
+
 static void bench_alpha(void)
 {
     bkt_table t = bkt_read_table(BK_REF_DIR, "alpha.tsv");
@@ -89,18 +110,7 @@ static void bench_profiles(void)
             err = fmax(err, fabs(c3[k] - ref_chi(&t2, 1, &b2[i], at[k], 4)));
         char args[128];
         snprintf(args, sizeof args, "profile2 %.17g --xi-max 8 --n 201 --at 0.5,1,2", b2[i]);
-        char *out = bkb_run_peer(args);
-        double pt = NAN, perr = NAN;
-        if (out) {
-            bkb_peer_value(out, "wall_time_s", &pt);
-            perr = 0.0;
-            for (int k = 0; k < 3; k++) {
-                double c;
-                if (bkb_peer_chi_at(out, at[k], &c) == 0)
-                    perr = fmax(perr, fabs(c - ref_chi(&t2, 1, &b2[i], at[k], 4)));
-            }
-            free(out);
-        }
+        double pt, perr = peer_profile(args, &t2, 1, &b2[i], 4, at, &pt);
         char name[64];
         snprintf(name, sizeof name, "type II beta=%g", b2[i]);
         printf("%-22s %12.4f %10.2g | %12.1f %10.2g | %8.0f\n", name, tm * 1e3, err, pt * 1e3,
@@ -120,18 +130,7 @@ static void bench_profiles(void)
         char args[128];
         snprintf(args, sizeof args, "profile1 %.17g %.17g --xi-max 12 --n 201 --at 0.5,1,2",
                  c1[i][0], c1[i][1]);
-        char *out = bkb_run_peer(args);
-        double pt = NAN, perr = NAN;
-        if (out) {
-            bkb_peer_value(out, "wall_time_s", &pt);
-            perr = 0.0;
-            for (int k = 0; k < 3; k++) {
-                double c;
-                if (bkb_peer_chi_at(out, at[k], &c) == 0)
-                    perr = fmax(perr, fabs(c - ref_chi(&t1, 2, c1[i], at[k], 5)));
-            }
-            free(out);
-        }
+        double pt, perr = peer_profile(args, &t1, 2, c1[i], 5, at, &pt);
         char name[64];
         snprintf(name, sizeof name, "type I b=%g a_inf=%g", c1[i][0], c1[i][1]);
         printf("%-22s %12.4f %10.2g | %12.1f %10.2g | %8.0f\n", name, tm * 1e3, err, pt * 1e3,
