@@ -4,8 +4,7 @@
 # reference tables' folder is passed as BK_REF_DIR.
 function(bk_add_test name src)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common
-                                             ${PROJECT_SOURCE_DIR}/src/core)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_link_libraries(${name} PRIVATE buckle::buckle ${ARGN} PkgConfig::GSL m)
   target_compile_definitions(${name} PRIVATE BK_REF_DIR="${BK_REF_DIR}")
   add_test(NAME ${name} COMMAND ${name})

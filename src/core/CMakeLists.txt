@@ -1,51 +1,56 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# libbuckle — one file per physical or numerical concern.
-# Built once as position-independent objects, linked into the shared library
-# (libbuckle.so.SOVERSION, the one the CLI, the daemon and the tests use) and,
-# with BK_STATIC, into libbuckle.a for consumers who link statically.
-add_library(buckle_objects OBJECT
-  status.c
-  amplification.c
-  fbeta.c
-  similarity.c
-  chebpanel.c
-  energy.c
-  boundary_type2.c
-  boundary_type1.c
-  adiabatic_model.c
-  adiabatic_power.c
-  adiabatic_table.c
-  adiabatic_discrete.c
-  adiabatic_observe.c
-  adiabatic_energy.c
-  adiabatic.c
-  units.c
-  scene.c
-  confined.c
-  confined_window.c
-  confined_sum.c
-  confined_tail.c
-  confined_continuum.c
-  sim.c
-  sim_model.c
-  sim_step.c
-  sim_init.c
-  sim_observe.c
-)
+# libbuckle — one folder per module (docs/ARCHITECTURE.md), each a CMake
+# OBJECT library.  A module sees its own folder (its private headers) and
+# numeric/ (the headers shared by all modules), nothing else of src/core;
+# everything else it uses is the public API of include/buckle/.
+# The objects are built once as position-independent code and linked into
+# the shared library (libbuckle.so.SOVERSION, the one the CLI, the daemon
+# and the tests use) and, with BK_STATIC, into libbuckle.a for consumers
+# who link statically.
 set(BK_PUBLIC_INCLUDES
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(buckle_objects
-  PUBLIC  ${BK_PUBLIC_INCLUDES}
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(buckle_objects PRIVATE PkgConfig::GSL)
-# hidden visibility: only the BK_API declarations of include/buckle/ are
-# exported (tests/install/symbols.sh checks nm -D against the headers)
-set_target_properties(buckle_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
-                                                C_VISIBILITY_PRESET hidden)
+set(BK_CORE_MODULES "")
+# bk_core_module(NAME SOURCES...): the OBJECT library buckle_NAME of the
+# sources in src/core/NAME/.
+function(bk_core_module name)
+  list(TRANSFORM ARGN PREPEND ${name}/)
+  add_library(buckle_${name} OBJECT ${ARGN})
+  target_include_directories(buckle_${name}
+    PUBLIC  ${BK_PUBLIC_INCLUDES}
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_CURRENT_SOURCE_DIR}/numeric)
+  target_link_libraries(buckle_${name} PRIVATE PkgConfig::GSL)
+  # hidden visibility: only the BK_API declarations of include/buckle/ are
+  # exported (tests/install/symbols.sh checks nm -D against the headers)
+  set_target_properties(buckle_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                  C_VISIBILITY_PRESET hidden)
+  set(BK_CORE_MODULES ${BK_CORE_MODULES} ${name} PARENT_SCOPE)
+endfunction()
 
-add_library(buckle SHARED $<TARGET_OBJECTS:buckle_objects>)
+bk_core_module(status        status.c)
+bk_core_module(amplification amplification.c)
+bk_core_module(numeric       fbeta.c chebpanel.c)
+bk_core_module(similarity    similarity.c)
+bk_core_module(boundary      energy.c boundary_type2.c boundary_type1.c)
+bk_core_module(adiabatic     adiabatic_model.c adiabatic_power.c adiabatic_table.c
+                             adiabatic_discrete.c adiabatic_observe.c adiabatic_energy.c
+                             adiabatic.c)
+bk_core_module(units         units.c)
+bk_core_module(scene         scene.c)
+bk_core_module(confined      confined.c confined_window.c confined_sum.c confined_tail.c
+                             confined_continuum.c)
+bk_core_module(sim           sim.c sim_model.c sim_step.c sim_init.c sim_observe.c)
+# FIXME(issue 12, the next commit): scene.c still reads the adiabatic
+# solver's internals through adiabatic_private.h.
+target_include_directories(buckle_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adiabatic)
+
+set(BK_CORE_OBJECTS "")
+foreach(m IN LISTS BK_CORE_MODULES)
+  list(APPEND BK_CORE_OBJECTS $<TARGET_OBJECTS:buckle_${m}>)
+endforeach()
+
+add_library(buckle SHARED ${BK_CORE_OBJECTS})
 add_library(buckle::buckle ALIAS buckle)
 target_include_directories(buckle PUBLIC ${BK_PUBLIC_INCLUDES})
 target_link_libraries(buckle PRIVATE PkgConfig::GSL m)
@@ -55,7 +60,7 @@ set_target_properties(buckle PROPERTIES
 set(BK_LIB_TARGETS buckle)
 
 if(BK_STATIC)
-  add_library(buckle_static STATIC $<TARGET_OBJECTS:buckle_objects>)
+  add_library(buckle_static STATIC ${BK_CORE_OBJECTS})
   add_library(buckle::buckle_static ALIAS buckle_static)
   target_include_directories(buckle_static PUBLIC ${BK_PUBLIC_INCLUDES})
   target_link_libraries(buckle_static PRIVATE PkgConfig::GSL m)
