@@ -17,7 +17,10 @@ cd "$(dirname "$0")/.."
 ./deploy/install-deps.sh
 ./tests/server/npm_setup.sh
 ./deploy/build.sh build -DCMAKE_C_FLAGS=-Werror
-(cd build && ctest --output-on-failure -j2)
+# the latency-bound hostile tests run after the rest, alone, so that a
+# parallel CPU-heavy test (test_sim) does not count against their deadlines
+(cd build && ctest --output-on-failure -j2 -E '^server_hostile_')
+(cd build && ctest --output-on-failure -j1 -R '^server_hostile_')
 CC=clang ./deploy/build.sh build-asan -DBK_SANITIZE=address,undefined -DBK_WITH_BENCH=OFF \
   -DCMAKE_BUILD_TYPE=Debug
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2 -E '^server_hostile_')
