@@ -110,7 +110,9 @@ enum bk_sim_ends { BK_SIM_FREE = 0, BK_SIM_HINGED = 1 };
 enum bk_sim_init { BK_SIM_INIT_MODES = 0, BK_SIM_INIT_EPS0, BK_SIM_INIT_CONTOUR };
 
 /* Called after every accepted step with the fraction of the run done
- * (realisations and time, 0..1); a nonzero return cancels the run. */
+ * (realisations and time, 0..1); a nonzero return cancels the run
+ * (BK_ECANCELED).  The calling thread's interrupt hook (status.h,
+ * bk_interrupt_set) is polled at every step too. */
 typedef int (*bk_sim_progress_fn)(void *ctx, double fraction);
 
 typedef struct bk_sim_params {
@@ -171,8 +173,10 @@ BK_API void bk_sim_free(bk_sim *s); /* NULL-safe */
  * and record the observables there; replaces the results of an earlier run.
  * Statuses: BK_EINVAL (times, realisations), BK_EMAXITER (max_steps reached:
  * the message says at which tau), BK_ETOL (the step fell below the rounding
- * level of tau, or the state stopped being finite), BK_EDOM (cancelled by
- * the progress callback), BK_ENOMEM. */
+ * level of tau, or the state stopped being finite), BK_ECANCELED (the
+ * progress callback returned nonzero, or the calling thread's interrupt hook
+ * fired: polled before every step and every realisation; no results are
+ * kept), BK_ENOMEM. */
 BK_API enum bk_status bk_sim_run(bk_sim *s, const double *tau, size_t n, size_t realisations,
                                  bk_error *err) BK_WUR;
 
@@ -193,6 +197,31 @@ BK_API enum bk_status bk_sim_scalar(const bk_sim *s, size_t it, enum bk_sim_scal
 
 /* One realisation's value (NAN outside the run's range). */
 BK_API double bk_sim_sample(const bk_sim *s, size_t realisation, size_t it, enum bk_sim_scalar k);
+
+/* Cost estimate of bk_sim_run(p, tau, n, realisations) before allocating
+ * anything, for a front end that must refuse a request its compute deadline
+ * cannot hold.  O(log M_MAX) work, no allocation. */
+typedef struct bk_sim_cost {
+    double steps;          /* estimated time steps per realisation (attempted) */
+    double point_steps;    /* steps x (M + 1) x components x realisations     */
+    double seconds;        /* estimated run time on one core (a cost per
+                              point-step measured by bench/bench_simulate) */
+    size_t realisations_fit; /* most realisations within budget_s (0: not one) */
+    size_t M_fit;          /* largest grid (M, BK_SIM_M_MIN .. the M asked) that fits
+                              budget_s with the realisations asked; 0: none */
+} bk_sim_cost;
+
+/* Estimate the cost of a run: the number of steps from the integrator's
+ * step-size law (sim_step.c: steps per decade of tau ~ tol^(-1/order),
+ * from the first step ~ 1e-3 ds^4 to the last time, one more per requested
+ * time; h_fixed: tau_end/h_fixed), times the grid and the realisations.
+ * An estimate, good to a factor of about 2; budget_s (seconds, >= 0, 0: no
+ * fits computed) gives the fits.  Statuses: BK_EINVAL (the parameters as
+ * bk_sim_alloc checks the grid, tol and effects; the times and realisations
+ * as bk_sim_run checks them).  The initial state is not checked here. */
+BK_API enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, size_t n,
+                                           size_t realisations, double budget_s,
+                                           bk_sim_cost *out, bk_error *err);
 
 typedef struct bk_sim_stats {
     size_t realisations, times;

@@ -275,6 +275,135 @@ static void test_time_order(void)
     bkt_ok(o2 > 3.5 && o2 < 4.6, "integrator order in h: %.2f (4 expected)", o2);
 }
 
+/* interrupt hook that fires on its n-th poll */
+static int polls_left;
+static int polls;
+static int fire_after(void *ctx)
+{
+    (void)ctx;
+    polls++;
+    return --polls_left < 0;
+}
+static int progress_stop(void *ctx, double f)
+{
+    (void)ctx;
+    return f > 0.3;
+}
+
+/* the thread's interrupt hook and the progress callback cancel a run with
+ * BK_ECANCELED and leave no results; a hook that never fires changes nothing */
+static void test_cancel(void)
+{
+    bk_sim_params p = hinged(8, 64, 1e-6, 1e-6);
+    double tau[2] = {1e-4, 1e-2};
+    struct { int after; size_t R; const char *what; } rows[] = {
+        {0, 1, "before the first step"}, {5, 1, "after 5 polls (mid-run)"},
+        {40, 3, "in a later realisation"},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        bk_error e;
+        bk_sim *s = bk_sim_alloc(&p, &e);
+        polls_left = rows[i].after;
+        polls = 0;
+        bk_interrupt_set(fire_after, NULL);
+        enum bk_status st = bk_sim_run(s, tau, 2, rows[i].R, &e);
+        bk_interrupt_set(NULL, NULL);
+        bkt_ok(st == BK_ECANCELED, "hook %s: BK_ECANCELED (%d, %s)", rows[i].what, st, e.msg);
+        bkt_ok(polls == rows[i].after + 1, "hook %s: stopped at the first poll that fired (%d)",
+               rows[i].what, polls);
+        bk_value v;
+        bkt_ok(bk_sim_scalar(s, 0, BK_SIM_PHI_MEAN, &v, NULL) == BK_EINVAL,
+               "hook %s: no results kept", rows[i].what);
+        bk_sim_free(s);
+    }
+    bk_error e;
+    bk_sim *s = bk_sim_alloc(&p, &e);
+    polls_left = 1 << 30;
+    polls = 0;
+    bk_interrupt_set(fire_after, NULL);
+    enum bk_status st = bk_sim_run(s, tau, 2, 3, &e);
+    bk_interrupt_set(NULL, NULL);
+    bk_sim_stats ss;
+    bk_sim_stats_get(s, &ss);
+    bkt_ok(st == BK_OK, "a hook that does not fire: BK_OK");
+    bkt_ok((size_t)polls >= ss.steps + ss.rejected + 3,
+           "the hook is polled at every step and realisation (%d polls, %zu attempts)", polls,
+           ss.steps + ss.rejected);
+    p.progress = progress_stop;
+    bk_sim_free(s);
+    s = bk_sim_alloc(&p, &e);
+    st = bk_sim_run(s, tau, 2, 3, &e);
+    bkt_ok(st == BK_ECANCELED, "progress callback: BK_ECANCELED (%s)", e.msg);
+    bk_sim_free(s);
+}
+
+/* bk_sim_cost_estimate: within a factor 2 of the steps taken, fits that fit */
+static void test_cost(void)
+{
+    struct { double N; size_t M; double tol; double h; int free_rod; } rows[] = {
+        {8, 128, 1e-5, 0, 0}, {8, 128, 1e-9, 0, 0}, {32, 512, 1e-7, 0, 0},
+        {4, 64, 1e-6, 1e-6, 0}, {8, 256, 1e-6, 0, 1},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        bk_sim_params p = hinged(rows[i].N, rows[i].M, 1e-6, rows[i].tol);
+        p.h_fixed = rows[i].h;
+        if (rows[i].free_rod) {
+            p.ends = BK_SIM_FREE;
+            p.random = 1;
+        }
+        bk_sim_cost c;
+        bk_error e;
+        size_t n = rows[i].h > 0 ? 1 : NTAU;
+        const double *tau = rows[i].h > 0 ? (const double[]){1e-4} : taus;
+        bkt_ok(bk_sim_cost_estimate(&p, tau, n, 2, 0.0, &c, &e) == BK_OK, "estimate %zu", i);
+        bk_sim *s = bk_sim_alloc(&p, &e);
+        bkt_ok(bk_sim_run(s, tau, n, 2, &e) == BK_OK, "run %zu (%s)", i, e.msg);
+        bk_sim_stats ss;
+        bk_sim_stats_get(s, &ss);
+        bk_sim_free(s);
+        double got = (double)(ss.steps + ss.rejected) / 2.0, ratio = c.steps / got;
+        printf("  cost row %zu: estimated %.0f steps, took %.0f (ratio %.2f)\n", i, c.steps, got,
+               ratio);
+        bkt_ok(ratio > 0.5 && ratio < 2.0, "row %zu: step estimate %.0f within 2x of %.0f", i,
+               c.steps, got);
+        bkt_ok(c.point_steps == c.steps * (double)(p.M + 1) * 2.0 && c.seconds > 0.0,
+               "row %zu: point-steps = steps x grid x realisations", i);
+    }
+    bk_sim_params p = hinged(8, 512, 1e-6, 1e-8);
+    bk_sim_cost c, c1, c2;
+    const double B = 30.0; /* seconds */
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, B, &c, NULL) == BK_OK, "with a budget");
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, c.realisations_fit, 0, &c1, NULL) == BK_OK &&
+               bk_sim_cost_estimate(&p, taus, NTAU, c.realisations_fit + 1, 0, &c2, NULL) == BK_OK,
+           "estimates at the fit");
+    bkt_ok(c.seconds > B && c1.seconds <= B && c2.seconds > B,
+           "realisations_fit = %zu is the most within %g s (%.3g, %.3g s)", c.realisations_fit, B,
+           c1.seconds, c2.seconds);
+    bkt_ok(c.M_fit >= BK_SIM_M_MIN && c.M_fit < p.M, "M_fit = %zu below the M asked", c.M_fit);
+    bk_sim_params q = p;
+    q.M = c.M_fit;
+    bkt_ok(bk_sim_cost_estimate(&q, taus, NTAU, 100, 0, &c1, NULL) == BK_OK && c1.seconds <= B,
+           "M_fit fits (%.3g s)", c1.seconds);
+    q.M = c.M_fit + 1;
+    bkt_ok(bk_sim_cost_estimate(&q, taus, NTAU, 100, 0, &c1, NULL) == BK_OK && c1.seconds > B,
+           "M_fit + 1 does not (%.3g s)", c1.seconds);
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, 1e9, &c, NULL) == BK_OK && c.M_fit == p.M,
+           "a large budget fits the M asked");
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, 1e-9, &c, NULL) == BK_OK &&
+               c.M_fit == 0 && c.realisations_fit == 0,
+           "a tiny budget fits nothing");
+    q = p;
+    q.M = 2;
+    double bad[2] = {1e-3, 1e-4};
+    bkt_ok(bk_sim_cost_estimate(&q, taus, NTAU, 1, 0, &c, NULL) == BK_EINVAL, "bad M: BK_EINVAL");
+    bkt_ok(bk_sim_cost_estimate(&p, bad, 2, 1, 0, &c, NULL) == BK_EINVAL, "bad times: BK_EINVAL");
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 0, 0, &c, NULL) == BK_EINVAL,
+           "0 realisations: BK_EINVAL");
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 1, -1, &c, NULL) == BK_EINVAL,
+           "negative budget: BK_EINVAL");
+    bkt_ok(bk_sim_cost_estimate(NULL, taus, NTAU, 1, 0, &c, NULL) == BK_EINVAL, "NULL: BK_EINVAL");
+}
+
 int main(void)
 {
     bk_library_init();
@@ -283,6 +412,8 @@ int main(void)
     test_statuses();
     test_reproducible();
     test_conservation();
+    test_cancel();
+    test_cost();
     printf("exactness against bk_confined (eps0 = 1e-8, tol 1e-9), max over tau in [1e-6, 1]:\n");
     double raw[2], rich;
     test_exactness(8, BKT_SANITIZED ? 64 : 512, raw, &rich);

@@ -283,7 +283,7 @@ static enum bk_status one_realisation(bk_sim *s, size_t i, gsl_rng *rng, size_t 
         return bk_error_set(err, BK_ETOL, "", "the initial state's tension is not finite");
     st->evals++;
     double tau = 0.0, tmax = s->tau[s->nt - 1];
-    st->h = fmin(s->tau[0], 1e-3 * pow(m->ds, 4.0));
+    st->h = bkp_sim_first_step(m->ds, s->tau[0]);
     size_t left = s->p.max_steps;
     for (size_t it = 0; it < s->nt; it++) {
         rc = bkp_sim_advance(st, &tau, s->tau[it], tmax, s->p.tol, &left, &s->p,
@@ -316,6 +316,10 @@ enum bk_status bk_sim_run(bk_sim *s, const double *tau, size_t n, size_t R, bk_e
     st->h_min = INFINITY;
     st->h_max = 0.0;
     for (size_t i = 0; i < R && rc == BK_OK; i++) {
+        if (bk_interrupted()) {
+            rc = bk_error_set(err, BK_ECANCELED, "", "interrupted before realisation %zu", i);
+            break;
+        }
         rc = one_realisation(s, i, rng, R, err);
         if (rc == BK_OK)
             s->nreal = i + 1;
@@ -324,6 +328,50 @@ enum bk_status bk_sim_run(bk_sim *s, const double *tau, size_t n, size_t R, bk_e
     if (rc != BK_OK)
         s->nreal = 0;
     return rc;
+}
+
+/* seconds of R realisations on grid M */
+static double cost_seconds(const bk_sim_params *p, size_t M, const double *tau, size_t n,
+                           size_t R, double *steps, double *points)
+{
+    double ds = p->L / (double)M;
+    *steps = bkp_sim_steps_estimate(p, ds, tau, n);
+    *points = *steps * (double)(M + 1) * (double)p->components * (double)R;
+    return *points * BKP_SIM_SEC_PER_POINT_STEP;
+}
+
+enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, size_t n,
+                                    size_t R, double budget_s, bk_sim_cost *out, bk_error *err)
+{
+    if (p == NULL || out == NULL)
+        return bk_error_set(err, BK_EINVAL, "", "no parameters or no output");
+    memset(out, 0, sizeof *out);
+    enum bk_status rc = check_grid(p, err);
+    if (rc == BK_OK)
+        rc = check_times(tau, n, R, err);
+    if (rc == BK_OK && !(budget_s >= 0.0 && budget_s <= 1e12))
+        rc = bk_error_set(err, BK_EINVAL, "budget_s", "budget_s must be in [0, 1e12] seconds");
+    if (rc != BK_OK)
+        return rc;
+    double st, pts;
+    out->seconds = cost_seconds(p, p->M, tau, n, R, &out->steps, &out->point_steps);
+    if (budget_s <= 0.0)
+        return BK_OK;
+    double one = cost_seconds(p, p->M, tau, n, 1, &st, &pts);
+    double fit = floor(budget_s / one);
+    out->realisations_fit = fit >= (double)REAL_MAX ? REAL_MAX : (size_t)fit;
+    size_t lo = BK_SIM_M_MIN, hi = p->M; /* the cost grows with M: bisect */
+    if (cost_seconds(p, lo, tau, n, R, &st, &pts) > budget_s)
+        return BK_OK;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (cost_seconds(p, mid, tau, n, R, &st, &pts) <= budget_s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    out->M_fit = cost_seconds(p, hi, tau, n, R, &st, &pts) <= budget_s ? hi : lo;
+    return BK_OK;
 }
 
 size_t bk_sim_edges(const bk_sim *s) { return s ? s->p.M : 0; }

@@ -63,6 +63,14 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
                                double tol, size_t *steps_left, const bk_sim_params *p,
                                double done, double share, bk_error *err);
 
+/* Step-size law of bkp_sim_advance for bk_sim_cost_estimate: the
+ * estimated step attempts of one realisation over the times tau[0..n-1]
+ * (validated), grid spacing ds; and the cost of one step attempt per grid
+ * point and component in seconds (bench/bench_simulate, rounded up). */
+double bkp_sim_first_step(double ds, double tau0); /* the first step tried */
+double bkp_sim_steps_estimate(const bk_sim_params *p, double ds, const double *tau, size_t n);
+#define BKP_SIM_SEC_PER_POINT_STEP 4e-6
+
 /* Stored length per unit length of each grid mode k = 1..M-1 (eps[0] = 0). */
 void bkp_sim_mode_eps(const bkp_sim_model *m, const bk_sim_params *p, double *eps);
 /* Initial state into r ((M+1) d values) for one realisation, from the

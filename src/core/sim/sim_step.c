@@ -205,6 +205,8 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
                                double done, double share, bk_error *err)
 {
     while (*tau < tau_end) {
+        if (bk_interrupted())
+            return bk_error_set(err, BK_ECANCELED, "", "interrupted at tau = %.6g", *tau);
         if (*steps_left == 0)
             return bk_error_set(err, BK_EMAXITER, "max_steps",
                                 "max_steps reached at tau = %.6g (before %.6g): ask fewer "
@@ -239,7 +241,33 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
         double hn = H * fmax(SHRINK_MIN, grow);
         st->h = last ? fmax(st->h, hn) : hn; /* a clipped last step does not shrink h */
         if (p->progress && p->progress(p->progress_ctx, done + share * (*tau / tau_final)))
-            return bk_error_set(err, BK_EDOM, "", "the simulation was cancelled");
+            return bk_error_set(err, BK_ECANCELED, "", "cancelled by the progress callback at "
+                                "tau = %.6g", *tau);
     }
     return BK_OK;
+}
+
+/* Calibration of the step-size law (hinged flat N = 8, M = 128, tau = 1e-6
+ * .. 1 in half decades: 135 attempts at tol 1e-5, 1311 at 1e-9): steps per
+ * decade of tau ~ STEPS_PER_DECADE tol^(-1/BKP_SIM_ORDER) once the step has
+ * grown from the first step (1e-3 ds^4, GROW_MAX per step) to the accuracy
+ * limit; one more per requested time, and rejections (~10 %). */
+#define STEPS_PER_DECADE 0.55
+#define FIRST_STEP_FACTOR 1e-3
+
+double bkp_sim_first_step(double ds, double tau0)
+{
+    return fmin(tau0, FIRST_STEP_FACTOR * pow(ds, 4.0));
+}
+
+double bkp_sim_steps_estimate(const bk_sim_params *p, double ds, const double *tau, size_t n)
+{
+    double tend = tau[n - 1];
+    if (p->h_fixed > 0.0)
+        return ceil(tend / p->h_fixed) + (double)n;
+    double h0 = bkp_sim_first_step(ds, tau[0]);
+    double decades = log10(fmax(tend / h0, 1.0));
+    double per_decade = STEPS_PER_DECADE * pow(p->tol, -1.0 / BKP_SIM_ORDER);
+    double growth = log(fmax(tau[0] * pow(p->tol, 1.0 / BKP_SIM_ORDER) / h0, 1.0)) / log(GROW_MAX);
+    return 1.1 * (decades * per_decade + growth) + (double)n + 1.0;
 }
