@@ -73,8 +73,8 @@
  *            density; power and thermal only): the discreteness of a finite
  *            free rod, which the continuum leaves out.  BK_EPS0_DISCRETE sums
  *            over the hinged modes q_n = n pi / L instead (the confined rod's,
- *            kept for comparison).  Sums over at most 2e5 modes; beyond,
- *            BK_EDOM says the continuum applies.
+ *            kept for comparison).  Sums over at most BK_ADIABATIC_MODES_MAX
+ *            modes; beyond, BK_EDOM says the continuum applies.
  *
  * Friction anisotropy: zeta = zeta_par/zeta_perp is the spectrum's member
  * zeta_hat (0: BK_ZETA_HAT = 1/2).  It is not a property of eps0 but of the
@@ -135,6 +135,10 @@ enum bk_eps0_modes {
     BK_EPS0_DISCRETE,      /* sum over the hinged modes q_n = n pi / L     */
     BK_EPS0_FREE           /* sum over the free rod's eigenmodes k_n       */
 };
+
+/* The most modes a discrete spectrum's sums take (above it the continuum
+ * applies). */
+#define BK_ADIABATIC_MODES_MAX 200000
 
 /* An initial spectrum eps0(q) (reduced units: q in 1/length, eps0 dq the
  * stored length per unit length).  A value type; the table arrays are
@@ -231,6 +235,35 @@ typedef struct bk_adiabatic bk_adiabatic;
  * workspace; free with bk_adiabatic_free (NULL-safe). */
 BK_API bk_adiabatic *bk_adiabatic_alloc(void) BK_WUR;
 BK_API void bk_adiabatic_free(bk_adiabatic *a);
+
+/* The scaled data of one end at time tau, in the variables of the method
+ * above (psi = Phi/sqrt(tau), x = s/ell, v = sqrt(tau) phi, psi_xx = F(psi)):
+ * the bulk root psi_b of F, and the end's tail psi_b - psi ~ Y e^(-k x),
+ * k^2 = F'(psi_b) (Eq. classical-mech-ode-for-Phi linearised about Phi_b),
+ * and the deficit it holds.  The scene classifier
+ * (scene.h) sizes the effects of the ends from these. */
+typedef struct bk_adiabatic_end {
+    double psi_b;              /* Phi_b / sqrt(tau)                               */
+    double v_b;                /* sqrt(tau) phi_b                                 */
+    double dF_b;               /* F'(psi_b) > 0                                   */
+    double k;                  /* sqrt(dF_b): the tail's decay rate in x          */
+    double ell;                /* the similarity length: s = ell x                */
+    bk_value lambda;           /* the boundary-layer width, as bk_adiabatic_lambda */
+    enum bk_lambda_def lambda_def;
+    /* with_end only (else lnY = -inf, D = {0, 0}): */
+    double lnY;                /* ln Y of the tail                                */
+    bk_value D;                /* int_0^inf (psi_b - psi) dx                      */
+} bk_adiabatic_end;
+
+/* Fill *out at time tau for the spectrum sp (L for discrete modes only, as
+ * bk_adiabatic_bulk).  With with_end = 0 the bulk and lambda only (no
+ * quadrature); otherwise the end's profile too.  Uses a as scratch: a
+ * solve it held is forgotten.  Statuses: BK_EINVAL, BK_EDOM, BK_ETOL,
+ * BK_ERANGE, BK_EMAXITER, BK_ENOMEM. */
+BK_API enum bk_status bk_adiabatic_end_solve(bk_adiabatic *a, const bk_eps0 *sp, double L,
+                                             double tau, double tol, int with_end,
+                                             bk_adiabatic_end *out, bk_error *err);
+
 
 /* Solve at time tau > 0 on a rod of length L > 0 (finite).  The spectrum is
  * copied (tables: the interpolant is built here, the arrays are not kept).

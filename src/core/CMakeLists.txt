@@ -41,9 +41,6 @@ bk_core_module(scene         scene.c)
 bk_core_module(confined      confined.c confined_window.c confined_sum.c confined_tail.c
                              confined_continuum.c)
 bk_core_module(sim           sim.c sim_model.c sim_step.c sim_init.c sim_observe.c)
-# FIXME(issue 12, the next commit): scene.c still reads the adiabatic
-# solver's internals through adiabatic_private.h.
-target_include_directories(buckle_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adiabatic)
 
 set(BK_CORE_OBJECTS "")
 foreach(m IN LISTS BK_CORE_MODULES)

@@ -254,6 +254,47 @@ void bk_adiabatic_free(bk_adiabatic *a)
     free(a);
 }
 
+/* the end's tail and deficit of a built model (Xh = inf) */
+static enum bk_status end_profile(bk_adiabatic *a, bk_adiabatic_end *out, bk_error *err)
+{
+    const bkp_adia_model *m = &a->m;
+    bkp_adia_half *h = &a->h;
+    enum bk_status st = bkp_adia_half_solve(h, m, DBL_MAX, m->tol, err);
+    if (st != BK_OK)
+        return st;
+    out->lnY = log(h->y) + out->k * h->A0;
+    if ((st = bkp_adia_half_area(h, err)) != BK_OK)
+        return st;
+    out->D.val = h->Dtot;
+    out->D.err = h->PD.err + 4.0 * DBL_EPSILON * h->Dtot;
+    return BK_OK;
+}
+
+enum bk_status bk_adiabatic_end_solve(bk_adiabatic *a, const bk_eps0 *sp, double L, double tau,
+                                      double tol, int with_end, bk_adiabatic_end *out,
+                                      bk_error *err)
+{
+    if (a == NULL || out == NULL)
+        return bk_error_set(err, BK_EINVAL, "", "no workspace or no output");
+    a->solved = 0;
+    a->have_rg = 0;
+    memset(out, 0, sizeof *out);
+    const bkp_adia_model *m = &a->m;
+    enum bk_status st = bkp_adia_model_build(&a->m, sp, L, tau, tol, err);
+    if (st != BK_OK)
+        return st;
+    out->psi_b = m->psi_b;
+    out->v_b = m->v_b;
+    out->dF_b = m->dF_b;
+    out->k = sqrt(m->dF_b);
+    out->ell = m->ell;
+    double rel;
+    bkp_adia_lambda(m, &out->lambda.val, &rel, &out->lambda_def);
+    out->lambda.err = rel * out->lambda.val;
+    out->lnY = -INFINITY;
+    return with_end ? end_profile(a, out, err) : BK_OK;
+}
+
 enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_eps0 *sp, double L, double tau,
                                   double tol, bk_error *err)
 {

@@ -169,10 +169,10 @@ enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err)
     bkp_mode_range(sp, m->L, &nlo, &nhi);
     if (!(nhi >= nlo))
         return bk_error_set(err, BK_EINVAL, "qmax", "no mode of the rod lies within [qmin, qmax]");
-    /* modes with 2 q~^4 <= 745: x_n/pi <= BKP_ADIA_QT_MAX / D */
-    double ncut = floor(exp(log(BKP_ADIA_QT_MAX) - lD));
+    /* modes with 2 q~^4 <= 745: x_n/pi <= BKP_QT_MAX / D */
+    double ncut = floor(exp(log(BKP_QT_MAX) - lD));
     double nmom = fmin(nhi, ncut);
-    if (nmom - nlo > BKP_ADIA_MODES_MAX)
+    if (nmom - nlo > BK_ADIABATIC_MODES_MAX)
         return bk_error_set(err, BK_EDOM, "modes",
                             "%.3g live modes: the sum over discrete modes would be too long and "
                             "the discreteness is negligible there; ask modes=continuum",

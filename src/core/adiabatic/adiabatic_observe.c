@@ -303,7 +303,7 @@ static enum bk_status rod_w2(const bkp_adia_model *m, const bkp_adia_half *h, co
     size_t count = 0;
     double n;
     double Xh = q->U + q->tail;
-    for (n = nlo; n <= nhi && count < BKP_ADIA_MODES_MAX; n += 1.0, count++) {
+    for (n = nlo; n <= nhi && count < BK_ADIABATIC_MODES_MAX; n += 1.0, count++) {
         double k = bkp_mode_x(BK_EPS0_FREE, n) / L;
         if (sp->kind == BK_EPS0_TABLE && k > m->sp_q1)
             break;
@@ -347,10 +347,10 @@ static enum bk_status rod_w2(const bkp_adia_model *m, const bkp_adia_half *h, co
     if (!isfinite(tailb) || sp->kind == BK_EPS0_TABLE)
         tailb = 0.0;
     wnodes_free(&g);
-    if (count >= BKP_ADIA_MODES_MAX)
+    if (count >= BK_ADIABATIC_MODES_MAX)
         return bk_error_set(err, BK_ETOL, "tol",
                             "w^2 needs more than %d modes at this tol; ask a larger tol",
-                            BKP_ADIA_MODES_MAX);
+                            BK_ADIABATIC_MODES_MAX);
     w2->val = sum;
     w2->err = esum + tailb;
     return BK_OK;

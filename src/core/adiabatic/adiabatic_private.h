@@ -22,16 +22,10 @@
 
 #include "buckle/adiabatic.h"
 #include "chebpanel.h"
+#include "constants.h"
 
 #define BKP_ADIA_KMAX 2000     /* moments C_0 .. C_KMAX (+2 for Cd)           */
 #define BKP_ADIA_ALPHA_MAX 150 /* largest alpha_b = psi_b^2/4 (psi_b <= 24.5)  */
-#define BKP_ADIA_MODES_MAX 200000
-/* the largest scaled wave number q tau^(1/4) whose mode has not underflowed:
- * 2 q~^4 <= 745, q~ <= (745/2)^(1/4) */
-#define BKP_ADIA_QT_MAX 4.393206012198697
-#ifndef BKP_PI
-#define BKP_PI 3.14159265358979323846
-#endif
 
 typedef struct bkp_adia_model {
     /* input */

@@ -1,12 +1,17 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* constants.h — internal: the one home of the mathematical constants that
  * libbuckle's core uses (pi and its powers to 21 digits, more than double
- * holds).  Module-private headers include this instead of their own copies. */
+ * holds) and the bounds of double precision they meet.  Module-private
+ * headers include this instead of their own copies. */
 #ifndef BUCKLE_CONSTANTS_H
 #define BUCKLE_CONSTANTS_H
 
 #define BKP_PI 3.14159265358979323846  /* pi   */
 #define BKP_PI2 9.86960440108935861883 /* pi^2 */
 #define BKP_PI4 97.4090910340024372364 /* pi^4 */
+
+/* the largest scaled wave number q~ = q tau^(1/4) whose mode amplitude
+ * e^(-2 q~^4) has not underflowed: 2 q~^4 <= 745, q~ <= (745/2)^(1/4) */
+#define BKP_QT_MAX 4.393206012198697
 
 #endif

@@ -32,10 +32,11 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_zeta.h>
 
-#include "adiabatic_private.h"
+#include "buckle/adiabatic.h"
 #include "buckle/boundary.h"
 #include "buckle/similarity.h"
 #include "buckle/units.h"
+#include "constants.h"
 
 #define SAFETY 10.0
 
@@ -95,33 +96,6 @@ void bk_scene_result_free(bk_scene_result *r)
     }
     free(r->times);
     free(r);
-}
-
-/* Semi-infinite data of a built model: tail y ~ Y e^(-k x), slope, area. */
-typedef struct {
-    double psi_b, v_b, dF_b, k, lnY, psi_x0, D, D_err;
-} semi_t;
-
-static enum bk_status semi_solve(const bkp_adia_model *m, bkp_adia_half *h, int want_area,
-                                 semi_t *out, bk_error *err)
-{
-    enum bk_status st = bkp_adia_half_solve(h, m, DBL_MAX, m->tol, err);
-    if (st != BK_OK)
-        return st;
-    out->psi_b = m->psi_b;
-    out->v_b = m->v_b;
-    out->dF_b = m->dF_b;
-    out->k = sqrt(m->dF_b);
-    out->lnY = log(h->y) + out->k * h->A0;
-    out->psi_x0 = h->T * h->ST;
-    out->D = out->D_err = 0.0;
-    if (want_area) {
-        if ((st = bkp_adia_half_area(h, err)) != BK_OK)
-            return st;
-        out->D = h->Dtot;
-        out->D_err = h->PD.err + 4.0 * DBL_EPSILON * h->Dtot;
-    }
-    return BK_OK;
 }
 
 static void add_effect(bk_scene_time *T, const char *name, int included, double size,
@@ -193,12 +167,11 @@ typedef struct {
     bk_units u;
     bk_eps0 sp;              /* SI, continuum, defaults filled in          */
     double tol;
-    bkp_adia_model *m;       /* scratch                                    */
-    bkp_adia_half *h;        /* scratch                                    */
+    bk_adiabatic *e;         /* scratch: one end of the semi-infinite rod  */
     bk_adiabatic *a;         /* the general solver                         */
     int simclass;            /* type II power law without cutoffs          */
     int sim_ready;
-    semi_t sim;              /* its tau-independent scaled data            */
+    bk_adiabatic_end sim;            /* its tau-independent scaled data            */
     bk_value alpha;          /* alpha_beta (bk_similarity_alpha)           */
     bk_value tau_f;
     int tau_f_found;
@@ -208,7 +181,7 @@ typedef struct {
 
 /* Everything one time needs between its steps. */
 typedef struct {
-    semi_t sm;
+    bk_adiabatic_end sm;
     double ell, st4, Q, Dt, lam;
     double e_far, e_bl, e_disc, e_up, e_lo, nlive;
     int sim, sim_ok, ends_far, bulk_rg, can_disc, inc_disc, inc_up, inc_lo, disc_fallback;
@@ -231,9 +204,7 @@ static enum bk_status prepare_sim(ctx_t *c, bk_error *err)
     enum bk_status st;
     /* the scaled problem psi'' = F_beta(psi) does not depend on tau, Lambda or zeta */
     bk_eps0 s1 = bk_eps0_power(c->sp.beta, 1.0);
-    if ((st = bkp_adia_model_build(c->m, &s1, 1.0, 1.0, c->tol, err)) != BK_OK)
-        return st;
-    if ((st = semi_solve(c->m, c->h, 1, &c->sim, err)) != BK_OK)
+    if ((st = bk_adiabatic_end_solve(c->e, &s1, 1.0, 1.0, c->tol, 1, &c->sim, err)) != BK_OK)
         return st;
     if ((st = bk_similarity_alpha(c->sp.beta, c->tol, &c->alpha, err)) != BK_OK)
         return st;
@@ -266,26 +237,14 @@ static enum bk_status time_bulk(ctx_t *c, bk_scene_time *T, step_t *P, bk_error 
         T->lambda.val = P->lam;
         T->lambda.err = 8.0 * DBL_EPSILON * P->lam;
     } else {
-        if ((st = bkp_adia_model_build(c->m, &c->sp, L, tau, c->tol, err)) != BK_OK)
+        /* lambda alone needs the bulk only: no ends, no tail */
+        int with_end = (c->sc->observables & ~(unsigned)BK_OBS_LAMBDA) != 0;
+        if ((st = bk_adiabatic_end_solve(c->e, &c->sp, L, tau, c->tol, with_end, &P->sm, err)) !=
+            BK_OK)
             return st;
-        if (c->sc->observables & ~(unsigned)BK_OBS_LAMBDA) {
-            if ((st = semi_solve(c->m, c->h, 1, &P->sm, err)) != BK_OK)
-                return st;
-        } else {
-            /* lambda alone needs the bulk only: no ends, no tail */
-            memset(&P->sm, 0, sizeof P->sm);
-            P->sm.psi_b = c->m->psi_b;
-            P->sm.v_b = c->m->v_b;
-            P->sm.dF_b = c->m->dF_b;
-            P->sm.k = sqrt(c->m->dF_b);
-            P->sm.lnY = -INFINITY;
-        }
-        P->ell = c->m->ell;
-        double rel;
-        enum bk_lambda_def ldef;
-        bkp_adia_lambda(c->m, &P->lam, &rel, &ldef);
-        T->lambda.val = P->lam;
-        T->lambda.err = rel * P->lam;
+        P->ell = P->sm.ell;
+        P->lam = P->sm.lambda.val;
+        T->lambda = P->sm.lambda;
     }
     double psi_b = P->sm.psi_b;
     T->lambda_over_L = P->lam / L;
@@ -300,12 +259,12 @@ static enum bk_status time_bulk(ctx_t *c, bk_scene_time *T, step_t *P, bk_error 
 static void time_estimates(const ctx_t *c, const bk_scene_time *T, step_t *P)
 {
     const bk_eps0 *sp = &c->sp;
-    const semi_t *sm = &P->sm;
+    const bk_adiabatic_end *sm = &P->sm;
     double L = c->u.L, st4 = P->st4, psi_b = sm->psi_b, Fp = sm->dF_b;
     double Xh = 0.5 * L / P->ell;
     double lfar = sm->lnY - sm->k * Xh + log(2.0 * (1.0 + sm->k * Xh) / psi_b);
     P->e_far = lfar < -700.0 ? 0.0 : exp(fmin(lfar, 700.0));
-    P->e_bl = 2.0 * P->ell * sm->D / (L * psi_b);
+    P->e_bl = 2.0 * P->ell * sm->D.val / (L * psi_b);
     P->Dt = BKP_PI * st4 / L; /* scaled mode spacing */
     double be = T->beta_eff, Dt = P->Dt, e;
     if (sp->qmin > 0.0) {
@@ -352,10 +311,10 @@ static enum bk_status time_plan(ctx_t *c, bk_scene_time *T, step_t *P, bk_error 
         if (!P->inc_lo)
             P->se.qmin = 0.0;
     }
-    P->nlive = BKP_ADIA_QT_MAX / P->Dt;
+    P->nlive = BKP_QT_MAX / P->Dt;
     P->disc_fallback = 0;
     if (P->inc_disc) {
-        if (P->nlive <= BKP_ADIA_MODES_MAX) {
+        if (P->nlive <= BK_ADIABATIC_MODES_MAX) {
             P->se.modes = BK_EPS0_FREE;
         } else {
             /* too many live modes to sum: the lowest mode as a cutoff */
@@ -512,9 +471,9 @@ static enum bk_status obs_ends(ctx_t *c, bk_scene_time *T, step_t *P, bk_error *
             T->delta_RG.err = pre * (P->sim_ok ? c->alpha.err / sqrt(c->alpha.val)
                                                : P->Pbse.err / sqrt(tau));
         } else if (sim_far) {
-            const semi_t *sm = &P->sm;
-            T->delta_RG.val = pre * (sm->psi_b - 2.0 * P->ell * sm->D / L);
-            T->delta_RG.err = pre * (2.0 * P->ell * sm->D_err / L + 4.0 * DBL_EPSILON * sm->psi_b +
+            const bk_adiabatic_end *sm = &P->sm;
+            T->delta_RG.val = pre * (sm->psi_b - 2.0 * P->ell * sm->D.val / L);
+            T->delta_RG.err = pre * (2.0 * P->ell * sm->D.err / L + 4.0 * DBL_EPSILON * sm->psi_b +
                                      c->alpha.err / sqrt(c->alpha.val));
         } else {
             if ((st = bk_adiabatic_delta_RG(c->a, &T->delta_RG, err)) != BK_OK)
@@ -861,10 +820,7 @@ static double rod_stored_length(const bk_eps0 *sp, double L)
 
 static void ctx_free(ctx_t *c)
 {
-    bkp_adia_half_free(c->h);
-    bkp_adia_model_free(c->m);
-    free(c->h);
-    free(c->m);
+    bk_adiabatic_free(c->e);
     bk_adiabatic_free(c->a);
 }
 
@@ -950,10 +906,9 @@ enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error 
     c.simclass = c.sp.kind != BK_EPS0_TABLE && c.sp.beta > 1.0 && c.sp.beta < 3.0 &&
                  c.sp.qmin == 0.0 && c.sp.qmax == 0.0;
     bk_scene_result *r = calloc(1, sizeof *r);
-    c.m = calloc(1, sizeof *c.m);
-    c.h = calloc(1, sizeof *c.h);
+    c.e = bk_adiabatic_alloc();
     c.a = bk_adiabatic_alloc();
-    if (r == NULL || c.m == NULL || c.h == NULL || c.a == NULL ||
+    if (r == NULL || c.e == NULL || c.a == NULL ||
         (r->times = calloc(sc->nt, sizeof *r->times)) == NULL) {
         free(r);
         ctx_free(&c);

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-#include <gsl/gsl_math.h>
+#include "constants.h"
 
 /* Slender cylinders only: below this aspect ratio L/d the end corrections
  * of Tirado et al. are extrapolated and the rod is no filament. */
@@ -46,27 +46,27 @@ enum bk_status bk_slender_body_friction(double L, double d, double eta, double *
     double g_perp = 0.839 + (0.185 + 0.233 * ip) * ip;
     double g_par = -0.207 + (0.980 - 0.133 * ip) * ip;
     if (zeta_perp)
-        *zeta_perp = 4.0 * M_PI * eta / (lp + g_perp);
+        *zeta_perp = 4.0 * BKP_PI * eta / (lp + g_perp);
     if (zeta_par)
-        *zeta_par = 2.0 * M_PI * eta / (lp + g_par);
+        *zeta_par = 2.0 * BKP_PI * eta / (lp + g_par);
     return BK_OK;
 }
 
 double bk_thermal_Lambda(double lp, int dims)
 {
     if (dims == 0 || dims == 3)
-        return M_PI * lp;
+        return BKP_PI * lp;
     if (dims == 2)
-        return 2.0 * M_PI * lp;
+        return 2.0 * BKP_PI * lp;
     return 0.0;
 }
 
 double bk_thermal_lp(double Lambda, int dims)
 {
     if (dims == 0 || dims == 3)
-        return Lambda / M_PI;
+        return Lambda / BKP_PI;
     if (dims == 2)
-        return Lambda / (2.0 * M_PI);
+        return Lambda / (2.0 * BKP_PI);
     return 0.0;
 }
 
@@ -122,7 +122,7 @@ static enum bk_status friction(bk_units *u, const bk_rod *rod, const bk_solvent 
         u->zeta_hat = zl / zp;
     } else {
         u->friction = BK_FRICTION_FREE_DRAINING;
-        u->zeta_perp = 4.0 * M_PI * solvent->eta;
+        u->zeta_perp = 4.0 * BKP_PI * solvent->eta;
         u->zeta_hat = 0.5;
     }
     if (solvent->zeta_hat > 0.0)
