@@ -13,6 +13,7 @@
 #include <gsl/gsl_roots.h>
 
 #include "adiabatic_private.h"
+#include "regime.h"
 #include "tolerance.h"
 
 struct bk_adiabatic {
@@ -40,12 +41,13 @@ void bkp_adia_lambda(const bkp_adia_model *m, double *lam, double *rel, enum bk_
     const bk_eps0 *sp = &m->sp;
     double lt = log(m->tau);
     double rb = m->psi_b_err / m->psi_b;
-    if (sp->kind != BK_EPS0_TABLE && sp->beta > 1.0 && sp->beta < 3.0) {
+    if (sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II) {
         *def = BK_LAMBDA_BETA;
         *lam = exp(-0.5 * log(m->zeta) + 0.5 * (sp->beta - 1.0) * log(sp->Lambda) +
                    0.125 * (3.0 - sp->beta) * lt);
         *rel = 8.0 * DBL_EPSILON * (1.0 + fabs(lt));
-    } else if (sp->kind != BK_EPS0_TABLE && sp->beta <= 1.0 && m->eps_total_finite) {
+    } else if (sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_I &&
+               m->eps_total_finite) {
         *def = BK_LAMBDA_B_OF_T;
         /* 2 (zeta eps0)^-1/2 (tau alpha_b)^1/4, alpha_b = psi_b^2/4 */
         *lam = 2.0 * exp(-0.5 * log(m->zeta * m->eps_total) + 0.25 * lt +
@@ -159,7 +161,7 @@ enum bk_status bk_adiabatic_tau_f(const bk_eps0 *sp, double L, double tol, bk_va
         return bk_error_set(err, BK_EINVAL, "L", "L must be a finite number > 0");
     if ((st = bk_eps0_check(sp, L, err)) != BK_OK)
         return st;
-    if (sp->kind != BK_EPS0_TABLE && sp->beta > 1.0 && sp->beta < 3.0) {
+    if (sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II) {
         /* Eq. lambda-beta: tau_f = (L zeta^1/2 Lambda^((1-beta)/2))^(8/(3-beta)) */
         double dl = 0.125 * (3.0 - sp->beta);
         double lt =

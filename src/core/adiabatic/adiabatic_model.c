@@ -17,6 +17,7 @@
 
 #include "adiabatic_private.h"
 #include "buckle/units.h"
+#include "regime.h"
 #include "tolerance.h"
 
 /* ---- spectra ----------------------------------------------------------- */
@@ -117,12 +118,12 @@ enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err)
     if (sp->kind == BK_EPS0_THERMAL && !(sp->dims == 0 || sp->dims == 2 || sp->dims == 3))
         return bk_error_set(err, BK_EINVAL, "dims", "dims must be 2 or 3");
     int has_lo = sp->qmin > 0.0 || discrete;
-    if (sp->beta <= 1.0 && !(sp->qmax > 0.0))
+    if (bkp_regime_of(sp->beta) == BK_REGIME_I && !(sp->qmax > 0.0))
         return bk_error_set(err, BK_EDOM, "qmax",
                             "beta = %g <= 1 is type I: the stored length int eps0 dq diverges "
                             "at large q; give an upper cutoff qmax (q_N)",
                             sp->beta);
-    if (sp->beta >= 3.0 && !has_lo)
+    if (bkp_regime_of(sp->beta) == BK_REGIME_GROUND && !has_lo)
         return bk_error_set(err, BK_EDOM, "qmin",
                             "beta = %g >= 3: the release integral diverges at q -> 0 (the rod is "
                             "essentially in its ground state); give a lower cutoff qmin, e.g. "

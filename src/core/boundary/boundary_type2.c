@@ -22,6 +22,7 @@
 #include "buckle/similarity.h"
 #include "energy.h"
 #include "fbeta.h"
+#include "regime.h"
 #include "tolerance.h"
 
 typedef struct {
@@ -89,12 +90,12 @@ static enum bk_status type2_check_args(double beta, const double *xi, size_t n, 
         return st;
     if (!isfinite(beta))
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
-    if (bk_regime_of(beta) == BK_REGIME_I)
+    if (bkp_regime_of(beta) == BK_REGIME_I)
         return bk_error_set(err, BK_EDOM, "beta",
                             "beta = %.16g is type I: the type II profile needs 1 < beta < 3; "
                             "ask for the type I profile with its alpha_inf",
                             beta);
-    if (bk_regime_of(beta) == BK_REGIME_GROUND)
+    if (bkp_regime_of(beta) == BK_REGIME_GROUND)
         return bk_error_set(err, BK_EDOM, "beta",
                             "beta = %.16g is the ground state: no boundary layer forms for "
                             "beta >= 3; ask for 1 < beta < 3",

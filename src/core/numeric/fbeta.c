@@ -10,7 +10,7 @@
  */
 #include "fbeta.h"
 
-#include "buckle/similarity.h"
+#include "regime.h"
 
 #include <float.h>
 #include <math.h>
@@ -21,7 +21,7 @@
 
 enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, int kmax, bk_error *err)
 {
-    if (bk_regime_of(beta) != BK_REGIME_II)
+    if (bkp_regime_of(beta) != BK_REGIME_II)
         return bk_error_set(err, BK_EDOM, "beta", "the F_beta series needs 1 < beta < 3");
     gsl_sf_result g0, g1;
     int s0 = gsl_sf_gamma_e(0.25 * (1.0 - beta), &g0);

@@ -37,6 +37,7 @@
 #include "buckle/similarity.h"
 #include "buckle/units.h"
 #include "constants.h"
+#include "regime.h"
 
 #define SAFETY 10.0
 
@@ -279,16 +280,16 @@ static void time_estimates(const ctx_t *c, const bk_scene_time *T, step_t *P)
      * (spacing >~ 0.3 tau^-1/4) the effect is O(1) whatever it says */
     if (Dt > 0.3)
         e = fmax(e, 1.0);
-    if (!(be < 3.0) || !isfinite(e))
+    if (bkp_regime_of(be) == BK_REGIME_GROUND || !isfinite(e))
         e = 1.0; /* beta >= 3: the lowest modes dominate, O(1) */
     P->e_disc = e;
     P->e_up = P->e_lo = 0.0;
     if (sp->kind != BK_EPS0_TABLE && sp->qmax > 0.0)
-        P->e_up = sp->beta > 1.0
+        P->e_up = bkp_regime_of(sp->beta) != BK_REGIME_I
                       ? pow(sp->qmax * st4, 1.0 - sp->beta) / (sp->beta - 1.0) / (Fp * psi_b)
                       : 1.0;
     if (sp->kind != BK_EPS0_TABLE && sp->qmin > 0.0)
-        P->e_lo = sp->beta < 3.0 ? 2.0 * pow(sp->qmin * st4, 3.0 - sp->beta) / (3.0 - sp->beta) / Fp
+        P->e_lo = bkp_regime_of(sp->beta) != BK_REGIME_GROUND ? 2.0 * pow(sp->qmin * st4, 3.0 - sp->beta) / (3.0 - sp->beta) / Fp
                                  : 1.0;
 }
 
@@ -324,7 +325,7 @@ static enum bk_status time_plan(ctx_t *c, bk_scene_time *T, step_t *P, bk_error 
     }
     /* the similarity solutions hold when what is left is a cutoff-free type II
      * power law */
-    P->sim_ok = sp->kind != BK_EPS0_TABLE && sp->beta > 1.0 && sp->beta < 3.0 && !P->inc_disc &&
+    P->sim_ok = sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II && !P->inc_disc &&
                 !P->inc_up && !P->inc_lo;
     if (P->sim_ok && !P->sim) {
         enum bk_status st = prepare_sim(c, err);
@@ -566,16 +567,16 @@ static void classify(ctx_t *c, bk_scene_time *T, const step_t *P)
                  "q_max tau^(1/4) = %.3g < 1: the modes at the cutoff have not relaxed yet (Eq. "
                  "cut-off-condition q_N >> Q ~ tau^(-1/4) fails)",
                  qhi * st4);
-    } else if (beta >= 3.0 || (qlo > 0.0 && qlo * st4 > 1.0)) {
+    } else if (bkp_regime_of(beta) == BK_REGIME_GROUND || (qlo > 0.0 && qlo * st4 > 1.0)) {
         T->type = "ground";
-        if (beta >= 3.0)
+        if (bkp_regime_of(beta) == BK_REGIME_GROUND)
             snprintf(why, nw, "beta = %.3g >= 3: the lowest modes dominate (ground state)", beta);
         else
             snprintf(why, nw,
                      "q_min tau^(1/4) = %.3g > 1: the modes down to the lower cutoff have "
                      "relaxed; the lowest modes carry the tension",
                      qlo * st4);
-    } else if (beta <= 1.0) {
+    } else if (bkp_regime_of(beta) == BK_REGIME_I) {
         double ac = alpha_c_of(c, beta);
         T->alpha_c = fmax(ac, 0.0);
         int peaked = ac >= 0.0 && T->alpha_bulk >= ac;
@@ -664,7 +665,7 @@ static void report_spectrum(const ctx_t *c, bk_scene_time *T, const step_t *P)
                    "< tol)",
                    P->Dt, T->live_modes, P->e_disc);
     if (sp->kind != BK_EPS0_TABLE && sp->qmax > 0.0) {
-        if (sp->beta <= 1.0)
+        if (bkp_regime_of(sp->beta) == BK_REGIME_I)
             add_effect(T, "upper cutoff", 1, 1.0,
                        "beta = %.3g <= 1: the stored length sits at the cutoff", sp->beta);
         else
@@ -673,7 +674,7 @@ static void report_spectrum(const ctx_t *c, bk_scene_time *T, const step_t *P)
                        sp->qmax * st4, P->e_up, P->inc_up ? ">=" : "<");
     }
     if (sp->kind != BK_EPS0_TABLE && sp->qmin > 0.0) {
-        if (sp->beta >= 3.0)
+        if (bkp_regime_of(sp->beta) == BK_REGIME_GROUND)
             add_effect(T, "lower cutoff", 1, 1.0, "beta = %.3g >= 3: the lowest modes dominate",
                        sp->beta);
         else
@@ -903,7 +904,7 @@ enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error 
     fill_spectrum(&c);
     if ((st = bk_eps0_check(&c.sp, c.u.L, err)) != BK_OK)
         return st;
-    c.simclass = c.sp.kind != BK_EPS0_TABLE && c.sp.beta > 1.0 && c.sp.beta < 3.0 &&
+    c.simclass = c.sp.kind != BK_EPS0_TABLE && bkp_regime_of(c.sp.beta) == BK_REGIME_II &&
                  c.sp.qmin == 0.0 && c.sp.qmax == 0.0;
     bk_scene_result *r = calloc(1, sizeof *r);
     c.e = bk_adiabatic_alloc();

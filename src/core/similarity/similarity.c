@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include "fbeta.h"
+#include "regime.h"
 #include "tolerance.h"
 
 enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value *F,
@@ -18,7 +19,7 @@ enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
     if (!isfinite(psi))
         return bk_error_set(err, BK_EINVAL, "psi", "psi must be a finite number");
-    if (bk_regime_of(beta) != BK_REGIME_II)
+    if (bkp_regime_of(beta) != BK_REGIME_II)
         return bk_error_set(err, BK_EDOM, "beta",
                             "F_beta converges only for 1 < beta < 3 (beta = %.16g)", beta);
     if (fabs(psi) > 12.0)
@@ -55,13 +56,13 @@ enum bk_status bk_similarity_alpha_ex(double beta, double tol, bk_value *alpha, 
         return st;
     if (!isfinite(beta))
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
-    if (bk_regime_of(beta) == BK_REGIME_I)
+    if (bkp_regime_of(beta) == BK_REGIME_I)
         return bk_error_set(err, BK_EDOM, "beta",
                             "beta = %.16g is type I: no finite similarity amplitude, the "
                             "stored length needs an upper cutoff; use the type I profile "
                             "with its alpha_inf instead",
                             beta);
-    if (bk_regime_of(beta) == BK_REGIME_GROUND)
+    if (bkp_regime_of(beta) == BK_REGIME_GROUND)
         return bk_error_set(err, BK_EDOM, "beta",
                             "beta = %.16g is the ground state: no bulk power law exists for "
                             "beta >= 3; ask for 1 < beta < 3",
@@ -104,14 +105,14 @@ const char *bk_regime_name(enum bk_regime regime)
 
 enum bk_regime bk_regime_of(double beta)
 {
-    return beta <= 1.0 ? BK_REGIME_I : beta < 3.0 ? BK_REGIME_II : BK_REGIME_GROUND;
+    return bkp_regime_of(beta);
 }
 
 enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err)
 {
     if (!isfinite(beta))
         return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
-    switch (bk_regime_of(beta)) {
+    switch (bkp_regime_of(beta)) {
     case BK_REGIME_I:
         /* type I: delta = rho< = 1/4 (Sec. ass, Eqs. b-of-t, rpar); after tau_f the
          * rod has straightened (Sec. term-rel): delta R saturates at eps0 L */
