@@ -21,15 +21,16 @@
 #include <gsl/gsl_roots.h>
 
 #include "adiabatic_private.h"
+#include "sums.h"
 
 /* beyond this n, x_n = (n + 1/2) pi to double precision */
 #define FREE_EXACT_N 12
 
 /* sum_{n=a}^{b} n^-beta for 1 <= a <= b, a and b a whole number apart or
  * b = inf (then beta > 1): the first 20 terms directly, the rest by
- * Euler-Maclaurin with four Bernoulli terms (error below 1e-16 relative
- * from n = 21 on).  a need not be an integer: sum_{n} (n + 1/2)^-beta is
- * bkp_power_sum(beta, a + 1/2, b + 1/2). */
+ * Euler-Maclaurin (sums.h; its terms fall below 1e-19 relative within
+ * BKP_EM_PMAX from n = 21 on for beta < 5).  a need not be an integer:
+ * sum_{n} (n + 1/2)^-beta is bkp_power_sum(beta, a + 1/2, b + 1/2). */
 double bkp_power_sum(double beta, double a, double b)
 {
     double s = 0.0;
@@ -38,26 +39,10 @@ double bkp_power_sum(double beta, double a, double b)
         s += pow(n, -beta);
     if (n > b)
         return s;
-    /* sum_{n0}^{b} f(n), f = x^-beta */
-    double n0 = n;
-    double I = bkp_power_integral(beta, n0, b);
-    double f0 = pow(n0, -beta);
-    double fb = isfinite(b) ? pow(b, -beta) : 0.0;
-    /* odd derivatives f^(2j-1)(x) = -beta(beta+1)...(beta+2j-2) x^(-beta-2j+1) */
-    static const double B[4] = {1.0 / 6.0, -1.0 / 30.0, 1.0 / 42.0, -1.0 / 30.0};
-    double corr = 0.0, c = 1.0, fact = 1.0;
-    for (int j = 1; j <= 4; j++) {
-        /* c = beta (beta+1) ... (beta + 2j - 2) */
-        if (j == 1)
-            c = beta;
-        else
-            c *= (beta + 2.0 * j - 3.0) * (beta + 2.0 * j - 2.0);
-        fact *= (2.0 * j - 1.0) * (2.0 * j); /* (2j)! */
-        double d0 = -c * pow(n0, -beta - 2.0 * j + 1.0);
-        double db = isfinite(b) ? -c * pow(b, -beta - 2.0 * j + 1.0) : 0.0;
-        corr += B[j - 1] / fact * (db - d0);
-    }
-    return s + I + 0.5 * (f0 + fb) + corr;
+    /* sum_{n0}^{b} f(n) = I (1 + r), f = x^-beta, I = int_n0^b f */
+    double I = bkp_power_integral(beta, n, b), last;
+    double r = bkp_em_power_rel(-beta, n, b, log(I), &last);
+    return s + I * (1.0 + r);
 }
 
 /* cos x - 1/cosh x: the free-free condition cos x cosh x = 1 without the

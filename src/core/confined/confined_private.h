@@ -29,18 +29,15 @@
 
 #include "buckle/confined.h"
 #include "constants.h"
+#include "sums.h"
 
 #define BKP_NMOM 5            /* moments r^-1 .. r^3                          */
 #define BKP_M(k) ((k) + 1)    /* index of r^k in U[]                          */
 #define BKP_MAX_RANGES 8      /* kept ranges of the window                    */
 #define BKP_MAX_PANELS 160    /* Gauss-Legendre panels per tau                */
 #define BKP_GL_N 20           /* nodes per panel (check rule: BKP_GL_N / 2)   */
-#define BKP_EM_PMAX 10        /* Euler-Maclaurin corrections up to B_20       */
 #define BKP_ETA_QUAD 2e-14    /* the continuum limit is designed for at least this */
 
-/* B_2k / (2k)!, k = 1 .. BKP_EM_PMAX (index 0 unused): Euler-Maclaurin
- * coefficients, for the continuum limit and the closed-form power sums */
-extern const double bkp_em_coef[BKP_EM_PMAX + 1];
 #define BKP_DIRECT_MAX 4194304.0 /* 2^22 direct terms at most per tau         */
 #define BKP_CACHE 65536       /* cached log weights of modes 1..BKP_CACHE     */
 
@@ -106,17 +103,6 @@ typedef struct bkp_expo {
     double sm;    /* window and critical points of g + sm ln(x/xs) (moment weight) */
     gsl_root_fsolver *brent; /* workspace for window and critical points */
 } bkp_expo;
-
-/* Neumaier's compensated summation: *s + *c is the running sum. */
-static inline void bkp_neu(double *s, double *c, double x)
-{
-    double t = *s + x;
-    if (fabs(*s) >= fabs(x))
-        *c += (*s - t) + x;
-    else
-        *c += (x - t) + *s;
-    *s = t;
-}
 
 static inline double bkp_a(const bkp_expo *e, double x)
 {

@@ -89,41 +89,10 @@ static double log_power_integral(double p, double A, double B)
 /* Euler-Maclaurin on [A, B]: ln of the sum, *err = absolute error of it. */
 static double power_em(double p, double A, double B, double *err)
 {
-    double lI = log_power_integral(p, A, B);
-    double lA = log(A), lB = log(B);
-    /* ends, relative to the integral */
-    double r = 0.5 * (exp(p * lA - lI) + exp(p * lB - lI)), rc = 0.0;
-    /* f^(j)(x) = ff_j x^(p-j); carry ln|ff_j| and its sign */
-    double lff = 0.0, sgn = 1.0, last = 0.0;
-    int j = 0;
-    for (int k = 1; k <= BKP_EM_PMAX; k++) {
-        /* advance to j = 2k - 1 */
-        int dead = 0;
-        while (j < 2 * k - 1) {
-            double f = p - (double)j;
-            if (f == 0.0) {
-                dead = 1; /* integer p >= 0: all higher derivatives vanish */
-                break;
-            }
-            lff += log(fabs(f));
-            if (f < 0.0)
-                sgn = -sgn;
-            j++;
-        }
-        if (dead) {
-            last = 0.0;
-            break;
-        }
-        double tB = exp(lff + (p - (double)j) * lB - lI);
-        double tA = exp(lff + (p - (double)j) * lA - lI);
-        double t = bkp_em_coef[k] * sgn * (tB - tA);
-        bkp_neu(&r, &rc, t);
-        last = fabs(t);
-        if (last < 1e-19 * (1.0 + fabs(r)))
-            break;
-    }
+    double lI = log_power_integral(p, A, B), last;
+    double r = bkp_em_power_rel(p, A, B, lI, &last);
     *err = last + 4.0 * DBL_EPSILON * (1.0 + fabs(lI));
-    return lI + log1p(r + rc);
+    return lI + log1p(r);
 }
 
 double bkp_log_power_sum_bound(double p, double a, double b)
