@@ -18,6 +18,11 @@ add_test(NAME function_lengths
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths.py
           ${PROJECT_SOURCE_DIR}/src --limit 100 --selftest)
 set_tests_properties(function_lengths PROPERTIES TIMEOUT 60)
+# the daemon: no function over 80 lines (issue 12)
+add_test(NAME function_lengths_server
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths.py
+          ${PROJECT_SOURCE_DIR}/src/server --limit 80)
+set_tests_properties(function_lengths_server PROPERTIES TIMEOUT 60)
 
 find_package(Threads REQUIRED)
 add_subdirectory(core)

@@ -58,6 +58,9 @@ add_executable(buckled
   sha256.c
   workers.c
   guard.c
+  clients.c
+  gate.c
+  head.c
   ${BKS_EMBEDDED})
 target_include_directories(buckled PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(buckled PRIVATE

@@ -83,6 +83,11 @@ void bks_entry_set_aux(bks_entry *e, void *aux, void (*aux_free)(void *), size_t
     e->cost += extra_bytes;
 }
 
+void bks_entry_mark_load_dependent(bks_entry *e)
+{
+    e->r.load_dependent = 1;
+}
+
 void bks_entry_ref(bks_entry *e)
 {
     atomic_fetch_add_explicit(&e->refs, 1, memory_order_relaxed);

@@ -40,6 +40,7 @@ typedef struct bks_result {
     double compute_seconds;
     char etag[BKS_ETAG_LEN];   /* strong ETag of the body                   */
     void *aux;                 /* owned by the entry, see bks_entry_set_aux */
+    int load_dependent;        /* depends on the load (a deadline): no-store */
 } bks_result;
 
 /* A new entry (one reference) with key copied and the body taken from
@@ -51,6 +52,9 @@ const bks_result *bks_entry_result(const bks_entry *e);
  * entry is freed; extra_bytes is added to the entry's cost.  Only before the
  * entry is published with bks_cache_complete. */
 void bks_entry_set_aux(bks_entry *e, void *aux, void (*aux_free)(void *), size_t extra_bytes);
+/* The result depends on the load, not only on the key (a compute
+ * deadline): sent with Cache-Control: no-store.  Only before publishing. */
+void bks_entry_mark_load_dependent(bks_entry *e);
 void bks_entry_ref(bks_entry *e);
 void bks_entry_unref(bks_entry *e); /* NULL-safe */
 

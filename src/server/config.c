@@ -42,6 +42,8 @@ static const option options[] = {
      "compute threads (default: the number of online CPUs)"},
     {"--queue", "BUCKLED_QUEUE", "N", K_LONG, OFF(queue), 0, 1, 100000,
      "computations that may wait for a worker (default 64); more get 503"},
+    {"--queue-share", "BUCKLED_QUEUE_SHARE", "N", K_LONG, OFF(queue_share), 0, 0, 100000,
+     "computations one client address may have waiting (default: half of --queue)"},
     {"--deadline", "BUCKLED_DEADLINE", "S", K_DOUBLE, OFF(deadline), 0, 0.01, 86400,
      "compute deadline per request in seconds (default 2); past it 422"},
     {"--per-client", "BUCKLED_PER_CLIENT", "N", K_LONG, OFF(per_client), 0, 1, 100000,
@@ -196,6 +198,10 @@ int bks_config_load(bks_config *cfg, int argc, char **argv)
         if (set(cfg, o, val ? val : "", o->flag) != 0)
             return -1;
     }
+    if (cfg->queue_share == 0)
+        cfg->queue_share = cfg->queue / 2 > 0 ? cfg->queue / 2 : 1;
+    if (cfg->queue_share > cfg->queue)
+        cfg->queue_share = cfg->queue;
     if (bks_config_check_bind(cfg->bind) != 0) {
         fprintf(stderr, "buckled: --bind %s is not a numeric IPv4 or IPv6 address\n", cfg->bind);
         return -1;
@@ -212,4 +218,12 @@ int bks_config_check_bind(const char *bind)
 size_t bks_config_max_uri(const bks_config *cfg)
 {
     return (size_t)cfg->conn_memory_kb * 1024 / 2;
+}
+
+size_t bks_config_max_head(const bks_config *cfg)
+{
+    /* the longest target (half the pool) and the largest header block
+     * (http.c) with room to spare; the pool's last 3/8 hold libmicrohttpd's
+     * records and the response head */
+    return (size_t)cfg->conn_memory_kb * 1024 / 8 * 5;
 }

@@ -22,6 +22,7 @@ typedef struct bks_config {
     int access_log;            /* one line per request on stderr             */
     long workers;              /* compute threads (off the I/O threads)      */
     long queue;                /* computations waiting beyond the workers    */
+    long queue_share;          /* of those, per client address (0: queue/2)  */
     double deadline;           /* compute deadline per request, seconds      */
     long per_client;           /* open connections per client address        */
     double header_timeout;     /* seconds for a whole request header         */
@@ -39,5 +40,9 @@ int bks_config_check_bind(const char *bind);
 
 /* Longest URI (path and query) accepted; longer ones get 414. */
 size_t bks_config_max_uri(const bks_config *cfg);
+
+/* Largest first request head (request line and header block) the gate
+ * accepts; larger ones get 414/431 before libmicrohttpd reads them. */
+size_t bks_config_max_head(const bks_config *cfg);
 
 #endif

@@ -20,6 +20,7 @@
 
 #include <arpa/inet.h>
 #include <errno.h>
+#include <limits.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <stdatomic.h>
@@ -38,6 +39,8 @@
 #include "api.h"
 #include "buckle/buckle.h"
 #include "cache.h"
+#include "clients.h"
+#include "gate.h"
 #include "guard.h"
 #include "metrics.h"
 #include "sha256.h"
@@ -83,6 +86,8 @@ struct bks_server {
     unsigned port;
     bks_pool *pool;       /* computations (workers.h)                      */
     bks_guard *guard;     /* slow clients (guard.h)                        */
+    bks_clients *clients; /* per-address records (clients.h)               */
+    bks_gate *gate;       /* the accept loop in front of MHD (gate.h)      */
     atomic_int stopping;  /* set at the shutdown timeout: cancel everything */
 };
 
@@ -113,15 +118,50 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* ---- connections ---------------------------------------------------------- */
+
+/* Per connection (libmicrohttpd's socket context): its slow-client record
+ * (guard.h) and its address's record (clients.h); either may be NULL. */
+typedef struct {
+    bks_guarded *guard;
+    bks_client *client;
+} conn_ctx;
+
+static conn_ctx *conn_of(struct MHD_Connection *c)
+{
+    const union MHD_ConnectionInfo *ci =
+        MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
+    return ci ? ci->socket_context : NULL;
+}
+
+static bks_guarded *guarded(struct MHD_Connection *c)
+{
+    conn_ctx *x = conn_of(c);
+    return x ? x->guard : NULL;
+}
+
+static bks_client *conn_client(struct MHD_Connection *c)
+{
+    conn_ctx *x = conn_of(c);
+    return x ? x->client : NULL;
+}
+
 /* ---- responses ---------------------------------------------------------- */
+
+/* The headers of every answer, the gate's refusals included (CORS: any
+ * origin may read the answers, a cross-site POST needs a preflight). */
+static const char *const common_headers[][2] = {
+    {"Access-Control-Allow-Origin", "*"},
+    {"Access-Control-Expose-Headers", "ETag, Server-Timing, Cache-Status, Retry-After"},
+    {"Timing-Allow-Origin", "*"},
+    {"X-Content-Type-Options", "nosniff"},
+};
+#define NCOMMON (sizeof common_headers / sizeof common_headers[0])
 
 static void add_common(struct MHD_Response *r)
 {
-    MHD_add_response_header(r, "Access-Control-Allow-Origin", "*");
-    MHD_add_response_header(r, "Access-Control-Expose-Headers",
-                            "ETag, Server-Timing, Cache-Status, Retry-After");
-    MHD_add_response_header(r, "Timing-Allow-Origin", "*");
-    MHD_add_response_header(r, "X-Content-Type-Options", "nosniff");
+    for (size_t i = 0; i < NCOMMON; i++)
+        MHD_add_response_header(r, common_headers[i][0], common_headers[i][1]);
 }
 
 static enum MHD_Result queue(struct MHD_Connection *c, req_state *rs, int status,
@@ -286,8 +326,16 @@ static enum MHD_Result serve_metrics(bks_server *s, struct MHD_Connection *c, re
 {
     bks_cache_stats cs;
     bks_cache_stats_get(s->cache, &cs);
+    bks_pool_stats ps;
+    bks_pool_stats_get(s->pool, &ps);
+    bks_gate_stats gs;
+    bks_gate_stats_get(s->gate, &gs);
+    bks_load_stats ls = {ps.waiting, ps.capacity, ps.share, ps.running, ps.threads,
+                         bks_clients_count(s->clients), gs.waiting, ps.queue_full,
+                         ps.share_full, gs.client_limit, gs.connection_limit,
+                         gs.header_timeouts, gs.refused_heads};
     size_t len = 0;
-    char *text = bks_metrics_render(s->metrics, &cs, &len);
+    char *text = bks_metrics_render(s->metrics, &cs, &ls, &len);
     if (text == NULL)
         return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
                             "Retry-After", "1");
@@ -373,8 +421,10 @@ static struct MHD_Response *entry_response(const bks_result *res, bks_entry *e, 
         MHD_add_response_header(r, "ETag", res->etag);
         MHD_add_response_header(r, "Cache-Control", CC_IMMUTABLE);
     } else {
-        MHD_add_response_header(r, "Cache-Control",
-                                res->status == 422 ? CC_DOMAIN_ERROR : CC_NONE);
+        /* a deadline 422 depends on the load, not on the request */
+        MHD_add_response_header(r, "Cache-Control", res->status == 422 && !res->load_dependent
+                                                        ? CC_DOMAIN_ERROR
+                                                        : CC_NONE);
         if (res->status == 503)
             MHD_add_response_header(r, "Retry-After", "1");
     }
@@ -501,6 +551,8 @@ static void job_run(void *arg)
         int cut = b.problem_type && strcmp(b.problem_type, "deadline-exceeded") == 0;
         int cacheable = (b.status == 200 || b.status == 422) && !cut && !j->gone;
         bks_entry *e = bks_entry_new(j->keyp, &b);
+        if (e && cut)
+            bks_entry_mark_load_dependent(e);
         if (e == NULL) {
             if (f)
                 bks_cache_complete(s->cache, f, NULL, 0);
@@ -524,8 +576,15 @@ static void job_run(void *arg)
     if (j->how == HOW_MISS && (j->e == NULL || bks_entry_result(j->e)->body_len > BKS_TRIM_BYTES ||
                                bks_entry_result(j->e)->compute_seconds > 0.05))
         malloc_trim(0);
+}
+
+/* After the pool has counted the job finished: wake the connection. */
+static void job_deliver(void *arg)
+{
+    job *j = arg;
+    struct MHD_Connection *c = j->c;
     atomic_store(&j->done, 1);
-    MHD_resume_connection(j->c);
+    MHD_resume_connection(c);
 }
 
 /* Answer from a cache hit, or suspend the connection and queue a job
@@ -539,11 +598,16 @@ static enum MHD_Result dispatch(bks_server *s, struct MHD_Connection *c, req_sta
         job_free(j);
         return ret;
     }
-    if (bks_pool_reserve(s->pool) != 0) {
+    bks_client *who = conn_client(c);
+    enum bks_reserve slot = bks_pool_reserve(s->pool, who);
+    if (slot != BKS_RESERVED) {
         job_free(j);
         return send_problem(c, rs, 503, "overloaded", "Service overloaded",
-                            "every compute worker is busy and the queue is full; retry after "
-                            "the time in Retry-After",
+                            slot == BKS_SHARE_FULL
+                                ? "this client address already has its share of the compute "
+                                  "queue waiting; retry after the time in Retry-After"
+                                : "every compute worker is busy and the queue is full; retry "
+                                  "after the time in Retry-After",
                             "Retry-After", "1");
     }
     const union MHD_ConnectionInfo *ci =
@@ -554,7 +618,7 @@ static enum MHD_Result dispatch(bks_server *s, struct MHD_Connection *c, req_sta
     j->deadline = now() + s->cfg.deadline;
     rs->job = j;
     MHD_suspend_connection(c);
-    bks_pool_push(s->pool, job_run, j);
+    bks_pool_push(s->pool, job_run, job_deliver, j, who);
     return MHD_YES;
 }
 
@@ -745,13 +809,6 @@ static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs, const 
     return queue(c, rs, 204, r, 0, 1);
 }
 
-/* The connection's slow-client record (guard.h), NULL if none. */
-static bks_guarded *guarded(struct MHD_Connection *c)
-{
-    const union MHD_ConnectionInfo *ci =
-        MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
-    return ci ? ci->socket_context : NULL;
-}
 
 /* ---- strict framing, limits, media type ---------------------------------- */
 
@@ -887,116 +944,51 @@ static int refuse_early(bks_server *s, struct MHD_Connection *c, req_state *rs,
     return 0;
 }
 
-static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *url,
-                               const char *method, const char *version, const char *upload_data,
-                               size_t *upload_data_size, void **req_cls)
+/* The request line's checks once the request is complete: overload (503),
+ * target length (414), route (404), method (OPTIONS preflight 204, else
+ * 405 with Allow) and bodies (413).  Returns 1 and *r when answered. */
+static int refuse_request(bks_server *s, struct MHD_Connection *c, req_state *rs, enum route rt,
+                          const char *url, const char *method, int body, enum MHD_Result *r)
 {
-    (void)version;
-    bks_server *s = cls;
-    req_state *rs = *req_cls;
-    if (rs == NULL)
-        return MHD_NO; /* no memory for the state: close */
-    if (rs->answered) {
-        *upload_data_size = 0; /* discard a body sent anyway */
-        return MHD_YES;
-    }
-    if (rs->job)
-        return atomic_load(&rs->job->done) ? answer_job(c, rs) : MHD_YES;
-    snprintf(rs->method, sizeof rs->method, "%s", printable(method) ? method : "?");
-    enum route rt = classify(s, url, &rs->label);
-    int post_scene = rt == R_SCENE && strcmp(method, "POST") == 0;
-    int body = 0;
-    if (!rs->called) {
-        /* the request line and the header block, before any body is read */
-        bks_guard_phase(guarded(c), post_scene ? BKS_BODY : BKS_BUSY);
-        enum MHD_Result r;
-        if (refuse_early(s, c, rs, version, post_scene, &r))
-            return r;
-    }
-    if (post_scene) {
-        /* POST /scene: collect the body (at most max_body bytes; a larger
-         * announced one is refused at once, a larger chunked one is read
-         * to its end and then refused), answer on the last call */
-        if (!rs->called) {
-            rs->called = 1;
-            const char *cl = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Length");
-            if (cl && strtoull(cl, NULL, 10) > s->max_body) {
-                char detail[160];
-                snprintf(detail, sizeof detail, "the request body has %.20s bytes; at most %zu "
-                                                "are accepted", cl, s->max_body);
-                return send_problem(c, rs, 413, "payload-too-large", "Content too large",
-                                    detail, NULL, NULL);
-            }
-            return MHD_YES;
-        }
-        if (*upload_data_size != 0) {
-            size_t n = *upload_data_size;
-            *upload_data_size = 0;
-            bks_guard_body(guarded(c), n);
-            if (rs->body_too_large || rs->body_len + n > s->max_body) {
-                rs->body_too_large = 1;
-                return MHD_YES;
-            }
-            char *t = realloc(rs->body, rs->body_len + n + 1);
-            if (t == NULL)
-                return MHD_NO;
-            memcpy(t + rs->body_len, upload_data, n);
-            rs->body = t;
-            rs->body_len += n;
-            rs->body[rs->body_len] = '\0';
-            return MHD_YES;
-        }
-    } else {
-        /* Answer on the second call, when the request is complete: a
-         * response queued on the first call makes libmicrohttpd close the
-         * connection (it will not read past an unread body).  A request
-         * that announces a body is answered at once, so that body is never
-         * read. */
-        body = has_body(c) || *upload_data_size != 0;
-        if (!rs->called && !body) {
-            rs->called = 1;
-            return MHD_YES;
-        }
-    }
-    if (post_scene)
-        bks_guard_phase(guarded(c), BKS_BUSY); /* the body is in */
-    if (bks_metrics_connections(s->metrics) > s->soft_connections)
-        return send_problem(c, rs, 503, "overloaded", "Service overloaded",
-                            "too many open connections; retry after the time in Retry-After",
-                            "Retry-After", "1");
-    if (rs->uri_len > s->max_uri) {
-        char detail[160];
+    char detail[160];
+    /* every open connection counts, those still in the gate included */
+    if (bks_metrics_connections(s->metrics) + bks_gate_waiting(s->gate) > s->soft_connections) {
+        *r = send_problem(c, rs, 503, "overloaded", "Service overloaded",
+                          "too many open connections; retry after the time in Retry-After",
+                          "Retry-After", "1");
+    } else if (rs->uri_len > s->max_uri) {
         snprintf(detail, sizeof detail,
                  "the request target has %zu bytes; at most %zu are accepted", rs->uri_len,
                  s->max_uri);
-        return send_problem(c, rs, 414, "uri-too-long", "URI too long", detail, NULL, NULL);
-    }
-    if (rt == R_UNKNOWN)
-        return not_found(c, rs, url);
-    const char *allow = rt == R_SCENE ? ALLOW_POST : ALLOW;
-    if (strcmp(method, "OPTIONS") == 0)
-        return preflight(c, rs, allow);
-    if (rt == R_SCENE ? !post_scene
-                      : strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0) {
-        char detail[160];
+        *r = send_problem(c, rs, 414, "uri-too-long", "URI too long", detail, NULL, NULL);
+    } else if (rt == R_UNKNOWN) {
+        *r = not_found(c, rs, url);
+    } else if (strcmp(method, "OPTIONS") == 0) {
+        *r = preflight(c, rs, rt == R_SCENE ? ALLOW_POST : ALLOW);
+    } else if (rt == R_SCENE ? strcmp(method, "POST") != 0
+                             : strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0) {
         snprintf(detail, sizeof detail, "%s answers %s only",
                  rt == R_API || printable(url) ? url : "this resource",
                  rt == R_SCENE ? "POST (a JSON body) and OPTIONS" : "GET, HEAD and OPTIONS");
-        return send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail,
-                            "Allow", allow);
-    }
-    if (body) {
-        *upload_data_size = 0;
-        return send_problem(c, rs, 413, "payload-too-large", "Content too large",
-                            "GET and HEAD take no request body", NULL, NULL);
-    }
-    if (rs->body_too_large) {
-        char detail[160];
+        *r = send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail,
+                          "Allow", rt == R_SCENE ? ALLOW_POST : ALLOW);
+    } else if (body) {
+        *r = send_problem(c, rs, 413, "payload-too-large", "Content too large",
+                          "GET and HEAD take no request body", NULL, NULL);
+    } else if (rs->body_too_large) {
         snprintf(detail, sizeof detail, "the request body is larger than %zu bytes",
                  s->max_body);
-        return send_problem(c, rs, 413, "payload-too-large", "Content too large", detail, NULL,
-                            NULL);
+        *r = send_problem(c, rs, 413, "payload-too-large", "Content too large", detail, NULL,
+                          NULL);
+    } else {
+        return 0;
     }
+    return 1;
+}
+
+static enum MHD_Result serve_route(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                                   enum route rt, const char *url)
+{
     switch (rt) {
     case R_API: return serve_api(s, c, rs, url + 1);
     case R_SCENE: return serve_scene(s, c, rs);
@@ -1013,6 +1005,97 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
     case R_UNKNOWN: break;
     }
     return not_found(c, rs, url);
+}
+
+enum step { STEP_ANSWER, STEP_WAIT, STEP_FAIL };
+
+/* POST /scene: collect the body (at most max_body bytes; a larger
+ * announced one is refused at once, a larger chunked one is read to its
+ * end and then refused).  STEP_ANSWER on the last call. */
+static enum step collect_body(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                              const char *data, size_t *size, enum MHD_Result *r)
+{
+    if (!rs->called) {
+        rs->called = 1;
+        const char *cl = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Length");
+        if (cl && strtoull(cl, NULL, 10) > s->max_body) {
+            char detail[160];
+            snprintf(detail, sizeof detail,
+                     "the request body has %.20s bytes; at most %zu are accepted", cl,
+                     s->max_body);
+            *r = send_problem(c, rs, 413, "payload-too-large", "Content too large", detail,
+                              NULL, NULL);
+            return STEP_FAIL;
+        }
+        return STEP_WAIT;
+    }
+    if (*size == 0) {
+        bks_guard_phase(guarded(c), BKS_BUSY); /* the body is in */
+        return STEP_ANSWER;
+    }
+    size_t n = *size;
+    *size = 0;
+    bks_guard_body(guarded(c), n);
+    if (rs->body_too_large || rs->body_len + n > s->max_body) {
+        rs->body_too_large = 1;
+        return STEP_WAIT;
+    }
+    char *t = realloc(rs->body, rs->body_len + n + 1);
+    if (t == NULL) {
+        *r = MHD_NO;
+        return STEP_FAIL;
+    }
+    memcpy(t + rs->body_len, data, n);
+    rs->body = t;
+    rs->body_len += n;
+    rs->body[rs->body_len] = '\0';
+    return STEP_WAIT;
+}
+
+static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *url,
+                               const char *method, const char *version, const char *upload_data,
+                               size_t *upload_data_size, void **req_cls)
+{
+    bks_server *s = cls;
+    req_state *rs = *req_cls;
+    if (rs == NULL)
+        return MHD_NO; /* no memory for the state: close */
+    if (rs->answered) {
+        *upload_data_size = 0; /* discard a body sent anyway */
+        return MHD_YES;
+    }
+    if (rs->job)
+        return atomic_load(&rs->job->done) ? answer_job(c, rs) : MHD_YES;
+    snprintf(rs->method, sizeof rs->method, "%s", printable(method) ? method : "?");
+    enum route rt = classify(s, url, &rs->label);
+    int post_scene = rt == R_SCENE && strcmp(method, "POST") == 0;
+    enum MHD_Result r = MHD_YES;
+    if (!rs->called) {
+        /* the request line and the header block, before any body is read */
+        bks_guard_phase(guarded(c), post_scene ? BKS_BODY : BKS_BUSY);
+        if (refuse_early(s, c, rs, version, post_scene, &r))
+            return r;
+    }
+    int body = 0;
+    if (post_scene) {
+        enum step st = collect_body(s, c, rs, upload_data, upload_data_size, &r);
+        if (st != STEP_ANSWER)
+            return st == STEP_WAIT ? MHD_YES : r;
+    } else {
+        /* Answer on the second call, when the request is complete: a
+         * response queued on the first call makes libmicrohttpd close the
+         * connection (it will not read past an unread body).  A request
+         * that announces a body is answered at once, so that body is never
+         * read. */
+        body = has_body(c) || *upload_data_size != 0;
+        if (!rs->called && !body) {
+            rs->called = 1;
+            return MHD_YES;
+        }
+    }
+    if (refuse_request(s, c, rs, rt, url, method, body, &r))
+        return r;
+    return serve_route(s, c, rs, rt, url);
 }
 
 /* ---- request state, log, metrics ------------------------------------------ */
@@ -1145,11 +1228,22 @@ static void conn_notify(void *cls, struct MHD_Connection *c, void **socket_ctx,
     bks_server *s = cls;
     bks_metrics_connection(s->metrics, code == MHD_CONNECTION_NOTIFY_STARTED ? 1 : -1);
     if (code == MHD_CONNECTION_NOTIFY_STARTED) {
-        const union MHD_ConnectionInfo *ci =
+        conn_ctx *x = calloc(1, sizeof *x);
+        *socket_ctx = x;
+        if (x == NULL)
+            return;
+        const union MHD_ConnectionInfo *fd =
             MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
-        *socket_ctx = ci ? bks_guard_open(s->guard, (int)ci->connect_fd) : NULL;
-    } else {
-        bks_guard_close(s->guard, *socket_ctx);
+        const union MHD_ConnectionInfo *sa =
+            MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+        x->guard = fd ? bks_guard_open(s->guard, (int)fd->connect_fd) : NULL;
+        /* the gate has checked the limit; here the address is only counted */
+        x->client = sa ? bks_clients_acquire(s->clients, sa->client_addr, LONG_MAX) : NULL;
+    } else if (*socket_ctx) {
+        conn_ctx *x = *socket_ctx;
+        bks_guard_close(s->guard, x->guard);
+        bks_clients_release(s->clients, x->client);
+        free(x);
         *socket_ctx = NULL;
     }
 }
@@ -1201,6 +1295,151 @@ static int make_static(bks_server *s, char *err, size_t errlen)
     return 0;
 }
 
+/* ---- the gate's side (gate.h) ------------------------------------------- */
+
+static void gate_handoff(void *ctx, int fd, const struct sockaddr *sa, socklen_t len)
+{
+    bks_server *s = ctx;
+    MHD_add_connection(s->d, fd, sa, len); /* closes fd when it fails */
+}
+
+static long gate_open(void *ctx)
+{
+    return bks_metrics_connections(((bks_server *)ctx)->metrics);
+}
+
+/* A refusal as the bytes of a whole response: the same problem document,
+ * Cache-Control and common headers as a refusal libmicrohttpd delivers. */
+static size_t gate_format(void *ctx, const bks_head_refusal *why, char *buf, size_t cap)
+{
+    (void)ctx;
+    bk_response b;
+    memset(&b, 0, sizeof b);
+    bk_response_problem(&b, why->status, why->slug, why->title, NULL, why->detail);
+    if (b.body == NULL)
+        return 0;
+    int n = snprintf(buf, cap,
+                     "HTTP/1.1 %d %s\r\nContent-Type: %s\r\nContent-Length: %zu\r\n"
+                     "Cache-Control: %s\r\nConnection: close\r\n",
+                     why->status, MHD_get_reason_phrase_for((unsigned)why->status),
+                     b.content_type, b.body_len, CC_NONE);
+    for (size_t i = 0; i < NCOMMON && n > 0 && (size_t)n < cap; i++)
+        n += snprintf(buf + n, cap - (size_t)n, "%s: %s\r\n", common_headers[i][0],
+                      common_headers[i][1]);
+    if (n > 0 && (size_t)n < cap)
+        n += snprintf(buf + n, cap - (size_t)n, "\r\n%s", b.body);
+    bk_response_clear(&b);
+    return n > 0 && (size_t)n < cap ? (size_t)n : 0;
+}
+
+/* ---- lifecycle ------------------------------------------------------------- */
+
+/* The metric labels: the API endpoints, then the daemon's own resources. */
+static int make_metrics(bks_server *s)
+{
+    const char *const own[] = {"dashboard", "healthz", "metrics", "openapi.yaml", "scene"};
+    const char *const *eps = bk_api_endpoints();
+    size_t n = 0, k = sizeof own / sizeof own[0];
+    while (eps[n])
+        n++;
+    const char **labels = calloc(n + k + 1, sizeof *labels);
+    if (labels == NULL)
+        return -1;
+    memcpy(labels, eps, n * sizeof *labels);
+    memcpy(labels + n, own, k * sizeof *labels);
+    s->metrics = bks_metrics_new(labels);
+    free(labels);
+    if (s->metrics == NULL)
+        return -1;
+    s->l_dashboard = bks_metrics_label(s->metrics, "dashboard");
+    s->l_healthz = bks_metrics_label(s->metrics, "healthz");
+    s->l_metrics = bks_metrics_label(s->metrics, "metrics");
+    s->l_openapi = bks_metrics_label(s->metrics, "openapi.yaml");
+    s->l_scene = bks_metrics_label(s->metrics, "scene");
+    return 0;
+}
+
+/* The listening socket (bound, listening, non-blocking), or -1.  Its
+ * receive buffer holds a whole first head for the gate to peek at. */
+static int listen_on(const bks_config *cfg, size_t max_head, char *err, size_t errlen)
+{
+    struct sockaddr_storage ss;
+    memset(&ss, 0, sizeof ss);
+    struct sockaddr_in *v4 = (struct sockaddr_in *)&ss;
+    struct sockaddr_in6 *v6 = (struct sockaddr_in6 *)&ss;
+    socklen_t len = sizeof *v4;
+    if (inet_pton(AF_INET, cfg->bind, &v4->sin_addr) == 1) {
+        v4->sin_family = AF_INET;
+        v4->sin_port = htons((uint16_t)cfg->port);
+    } else if (inet_pton(AF_INET6, cfg->bind, &v6->sin6_addr) == 1) {
+        v6->sin6_family = AF_INET6;
+        v6->sin6_port = htons((uint16_t)cfg->port);
+        len = sizeof *v6;
+    } else {
+        snprintf(err, errlen, "--bind %s is not a numeric IPv4 or IPv6 address", cfg->bind);
+        return -1;
+    }
+    int fd = socket(ss.ss_family, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    int one = 1, rcv = (int)(2 * max_head);
+    if (fd >= 0) {
+        setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+        setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcv, sizeof rcv);
+        if (ss.ss_family == AF_INET6)
+            setsockopt(fd, IPPROTO_IPV6, IPV6_V6ONLY, &one, sizeof one);
+    }
+    if (fd < 0 || bind(fd, (struct sockaddr *)&ss, len) != 0 || listen(fd, 1024) != 0) {
+        snprintf(err, errlen, "cannot listen on %s port %ld: %s", cfg->bind, cfg->port,
+                 strerror(errno));
+        if (fd >= 0)
+            close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+static int start_mhd(bks_server *s)
+{
+    const bks_config *cfg = &s->cfg;
+    unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO | MHD_USE_ITC |
+                     MHD_USE_ERROR_LOG | MHD_ALLOW_SUSPEND_RESUME | MHD_USE_NO_LISTEN_SOCKET;
+    s->d = MHD_start_daemon(
+        flags, 0, NULL, NULL, handler, s,
+        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads,
+        MHD_OPTION_CONNECTION_LIMIT, (unsigned)cfg->max_connections,
+        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout,
+        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)cfg->conn_memory_kb * 1024,
+        MHD_OPTION_STRICT_FOR_CLIENT, (int)0, /* Host and framing: checked here, answered as problems */
+        MHD_OPTION_URI_LOG_CALLBACK, uri_log, s,
+        MHD_OPTION_NOTIFY_COMPLETED, completed, s,
+        MHD_OPTION_NOTIFY_CONNECTION, conn_notify, s,
+        MHD_OPTION_END);
+    return s->d ? 0 : -1;
+}
+
+/* The gate on the listening socket: limits, header deadline, strict head. */
+static int start_gate(bks_server *s, char *err, size_t errlen)
+{
+    size_t max_head = bks_config_max_head(&s->cfg);
+    int fd = listen_on(&s->cfg, max_head, err, errlen);
+    if (fd < 0)
+        return -1;
+    struct sockaddr_storage ss;
+    socklen_t len = sizeof ss;
+    if (getsockname(fd, (struct sockaddr *)&ss, &len) == 0)
+        s->port = ntohs(ss.ss_family == AF_INET6 ? ((struct sockaddr_in6 *)&ss)->sin6_port
+                                                 : ((struct sockaddr_in *)&ss)->sin_port);
+    bks_gate_cfg gc = {s->cfg.header_timeout, s->cfg.per_client, s->cfg.max_connections,
+                       max_head};
+    bks_gate_ops ops = {gate_handoff, gate_format, gate_open, s};
+    s->gate = bks_gate_new(fd, &gc, &ops, s->clients);
+    if (s->gate == NULL) {
+        close(fd);
+        snprintf(err, errlen, "cannot start the accept thread");
+        return -1;
+    }
+    return 0;
+}
+
 bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
 {
     bks_server *s = calloc(1, sizeof *s);
@@ -1214,93 +1453,38 @@ bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
         s->cfg.threads = s->cfg.max_connections;
     cfg = &s->cfg;
     s->max_uri = bks_config_max_uri(cfg);
+    s->max_body = (size_t)cfg->max_body_kb * 1024;
     s->soft_connections = cfg->max_connections - (cfg->max_connections + 7) / 8;
     if (s->soft_connections < 1)
         s->soft_connections = 1;
-    /* metric labels: the API endpoints, then the daemon's own resources */
-    const char *const *eps = bk_api_endpoints();
-    size_t n = 0;
-    while (eps[n])
-        n++;
-    const char **labels = calloc(n + 6, sizeof *labels);
-    if (labels == NULL) {
-        free(s);
-        snprintf(err, errlen, "out of memory");
-        return NULL;
-    }
-    for (size_t i = 0; i < n; i++)
-        labels[i] = eps[i];
-    labels[n] = "dashboard";
-    labels[n + 1] = "healthz";
-    labels[n + 2] = "metrics";
-    labels[n + 3] = "openapi.yaml";
-    labels[n + 4] = "scene";
-    s->metrics = bks_metrics_new(labels);
-    free(labels);
     s->cache = bks_cache_new((size_t)(cfg->cache_mb * 1048576.0));
-    if (s->metrics == NULL || s->cache == NULL) {
+    s->clients = bks_clients_new();
+    if (make_metrics(s) != 0 || s->cache == NULL || s->clients == NULL) {
         snprintf(err, errlen, "out of memory");
         bks_server_stop(s);
         return NULL;
     }
-    s->l_dashboard = bks_metrics_label(s->metrics, "dashboard");
-    s->l_healthz = bks_metrics_label(s->metrics, "healthz");
-    s->l_metrics = bks_metrics_label(s->metrics, "metrics");
-    s->l_openapi = bks_metrics_label(s->metrics, "openapi.yaml");
-    s->l_scene = bks_metrics_label(s->metrics, "scene");
-    s->max_body = (size_t)cfg->max_body_kb * 1024;
     if (make_static(s, err, errlen) != 0) {
         bks_server_stop(s);
         return NULL;
     }
-    s->pool = bks_pool_new((int)cfg->workers, (size_t)cfg->queue);
+    s->pool = bks_pool_new((int)cfg->workers, (size_t)cfg->queue, (size_t)cfg->queue_share);
     s->guard = bks_guard_new(cfg->header_timeout, cfg->min_rate);
     if (s->pool == NULL || s->guard == NULL) {
         snprintf(err, errlen, "cannot start %ld compute workers", cfg->workers);
         bks_server_stop(s);
         return NULL;
     }
-
-    struct sockaddr_storage ss;
-    memset(&ss, 0, sizeof ss);
-    unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO | MHD_USE_ITC |
-                     MHD_USE_ERROR_LOG | MHD_ALLOW_SUSPEND_RESUME;
-    struct sockaddr_in *v4 = (struct sockaddr_in *)&ss;
-    struct sockaddr_in6 *v6 = (struct sockaddr_in6 *)&ss;
-    if (inet_pton(AF_INET, cfg->bind, &v4->sin_addr) == 1) {
-        v4->sin_family = AF_INET;
-        v4->sin_port = htons((uint16_t)cfg->port);
-    } else if (inet_pton(AF_INET6, cfg->bind, &v6->sin6_addr) == 1) {
-        v6->sin6_family = AF_INET6;
-        v6->sin6_port = htons((uint16_t)cfg->port);
-        flags |= MHD_USE_IPv6;
-    } else {
-        snprintf(err, errlen, "--bind %s is not a numeric IPv4 or IPv6 address", cfg->bind);
+    if (start_mhd(s) != 0) {
+        snprintf(err, errlen, "cannot start libmicrohttpd: %s",
+                 errno ? strerror(errno) : "it refused the options");
         bks_server_stop(s);
         return NULL;
     }
-    s->d = MHD_start_daemon(
-        flags, (uint16_t)cfg->port, NULL, NULL, handler, s,
-        MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
-        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads,
-        MHD_OPTION_CONNECTION_LIMIT, (unsigned)cfg->max_connections,
-        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout,
-        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)cfg->conn_memory_kb * 1024,
-        MHD_OPTION_LISTEN_BACKLOG_SIZE, (unsigned)1024,
-        MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)cfg->per_client,
-        MHD_OPTION_STRICT_FOR_CLIENT, (int)0, /* Host and framing: checked here, answered as problems */
-        MHD_OPTION_URI_LOG_CALLBACK, uri_log, s,
-        MHD_OPTION_NOTIFY_COMPLETED, completed, s,
-        MHD_OPTION_NOTIFY_CONNECTION, conn_notify, s,
-        MHD_OPTION_END);
-    if (s->d == NULL) {
-        snprintf(err, errlen, "cannot listen on %s port %ld: %s", cfg->bind, cfg->port,
-                 errno ? strerror(errno) : "libmicrohttpd refused the options");
+    if (start_gate(s, err, errlen) != 0) {
         bks_server_stop(s);
         return NULL;
     }
-    const union MHD_DaemonInfo *di = MHD_get_daemon_info(s->d, MHD_DAEMON_INFO_BIND_PORT);
-    s->port = di ? di->port : (unsigned)cfg->port;
     return s;
 }
 
@@ -1311,9 +1495,7 @@ unsigned bks_server_port(const bks_server *s)
 
 void bks_server_quiesce(bks_server *s)
 {
-    MHD_socket fd = MHD_quiesce_daemon(s->d);
-    if (fd != MHD_INVALID_SOCKET)
-        close(fd);
+    bks_gate_stop(s->gate); /* stops accepting, closes the listening socket */
 }
 
 int bks_server_drain(bks_server *s, double timeout)
@@ -1339,10 +1521,12 @@ void bks_server_stop(bks_server *s)
         return;
     /* cancel what still computes; the workers resume their connections */
     atomic_store(&s->stopping, 1);
+    bks_gate_free(s->gate);
     bks_pool_free(s->pool);
     if (s->d)
         MHD_stop_daemon(s->d);
     bks_guard_free(s->guard);
+    bks_clients_free(s->clients);
     static_free(&s->dashboard);
     static_free(&s->favicon);
     static_free(&s->healthz);

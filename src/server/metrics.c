@@ -162,7 +162,117 @@ static void put(sbuf *b, const char *fmt, ...)
 
 #define LOAD(x) ((unsigned long long)atomic_load_explicit(&(x), memory_order_relaxed))
 
-char *bks_metrics_render(const bks_metrics *m, const bks_cache_stats *cs, size_t *len)
+static void render_requests(sbuf *b, const bks_metrics *m)
+{
+    put(b, "# HELP buckled_requests_total HTTP requests answered, by endpoint and status.\n"
+           "# TYPE buckled_requests_total counter\n");
+    for (int i = 0; i < m->nlabels; i++)
+        for (size_t c = 0; c < NCODES; c++) {
+            unsigned long long v = LOAD(m->per[i].requests[c]);
+            if (v == 0 && codes[c] != 200)
+                continue;
+            if (codes[c])
+                put(b, "buckled_requests_total{endpoint=\"%s\",code=\"%d\"} %llu\n",
+                    m->labels[i], codes[c], v);
+            else
+                put(b, "buckled_requests_total{endpoint=\"%s\",code=\"other\"} %llu\n",
+                    m->labels[i], v);
+        }
+    put(b, "# HELP buckled_request_duration_seconds Time from request line to response "
+           "queued.\n# TYPE buckled_request_duration_seconds histogram\n");
+    for (int i = 0; i < m->nlabels; i++) {
+        unsigned long long cum = 0;
+        for (size_t k = 0; k <= NBOUNDS; k++) {
+            cum += LOAD(m->per[i].bucket[k]);
+            if (k < NBOUNDS)
+                put(b, "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"%g\"} %llu\n",
+                    m->labels[i], bounds[k], cum);
+            else
+                put(b, "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"+Inf\"} "
+                       "%llu\n",
+                    m->labels[i], cum);
+        }
+        put(b, "buckled_request_duration_seconds_sum{endpoint=\"%s\"} %.9f\n",
+            m->labels[i], 1e-9 * (double)LOAD(m->per[i].sum_ns));
+        put(b, "buckled_request_duration_seconds_count{endpoint=\"%s\"} %llu\n", m->labels[i],
+            cum);
+    }
+    put(b, "# HELP buckled_requests_in_flight Requests being answered now.\n"
+           "# TYPE buckled_requests_in_flight gauge\nbuckled_requests_in_flight %ld\n",
+        bks_metrics_in_flight(m));
+    put(b, "# HELP buckled_connections_open Open client connections.\n"
+           "# TYPE buckled_connections_open gauge\nbuckled_connections_open %ld\n",
+        bks_metrics_connections(m));
+}
+
+/* One series with its HELP and TYPE lines. */
+static void series(sbuf *b, const char *name, const char *type, const char *help,
+                   unsigned long long v)
+{
+    put(b, "# HELP %s %s\n# TYPE %s %s\n%s %llu\n", name, help, name, type, name, v);
+}
+
+static void render_cache(sbuf *b, const bks_metrics *m, const bks_cache_stats *cs)
+{
+    series(b, "buckled_solver_calls_total", "counter",
+           "Computations run by libbuckle (cache misses).", LOAD(m->solver_calls));
+    put(b, "# HELP buckled_solver_seconds_total Time spent computing.\n"
+           "# TYPE buckled_solver_seconds_total counter\nbuckled_solver_seconds_total %.9f\n",
+        1e-9 * (double)LOAD(m->solver_ns));
+    series(b, "buckled_cache_hits_total", "counter",
+           "Requests answered from the result cache.", cs->hits);
+    series(b, "buckled_cache_misses_total", "counter", "Requests that computed their result.",
+           cs->misses);
+    series(b, "buckled_cache_collapsed_total", "counter",
+           "Requests that waited for an identical request's computation (single flight).",
+           cs->collapsed);
+    series(b, "buckled_cache_evictions_total", "counter",
+           "Entries evicted to hold the byte cap.", cs->evictions);
+    series(b, "buckled_cache_inserts_total", "counter", "Entries stored.", cs->inserts);
+    series(b, "buckled_cache_too_large_total", "counter",
+           "Results larger than the whole cache, not stored.", cs->too_large);
+    series(b, "buckled_cache_entries", "gauge", "Entries stored.", cs->entries);
+    series(b, "buckled_cache_bytes", "gauge",
+           "Bytes held by the cache (bodies, keys, bookkeeping).", cs->bytes);
+    series(b, "buckled_cache_capacity_bytes", "gauge", "The cache's byte cap (--cache-mb).",
+           cs->capacity);
+}
+
+static void render_load(sbuf *b, const bks_load_stats *ls)
+{
+    series(b, "buckled_queue_depth", "gauge",
+           "Computations waiting for a compute worker.", ls->queue_waiting);
+    series(b, "buckled_queue_capacity", "gauge", "Computations that may wait (--queue).",
+           ls->queue_capacity);
+    series(b, "buckled_queue_share", "gauge",
+           "Computations one client address may have waiting (--queue-share).", ls->queue_share);
+    series(b, "buckled_workers_busy", "gauge", "Compute workers running a computation.",
+           ls->workers_busy);
+    series(b, "buckled_workers", "gauge", "Compute workers (--workers).", ls->workers);
+    series(b, "buckled_clients_open", "gauge",
+           "Client addresses with an open connection.", ls->clients);
+    put(b, "# HELP buckled_rejections_total Requests and connections refused for load, by "
+           "reason: queue_full and client_share (503), client_connections and connections "
+           "(closed at accept, --per-client and --max-connections).\n"
+           "# TYPE buckled_rejections_total counter\n"
+           "buckled_rejections_total{reason=\"queue_full\"} %lu\n"
+           "buckled_rejections_total{reason=\"client_share\"} %lu\n"
+           "buckled_rejections_total{reason=\"client_connections\"} %lu\n"
+           "buckled_rejections_total{reason=\"connections\"} %lu\n",
+        ls->queue_full, ls->share_full, ls->client_limit, ls->connection_limit);
+    series(b, "buckled_gate_waiting", "gauge",
+           "Connections whose first request head is not complete yet.",
+           (unsigned long long)(ls->gate_waiting > 0 ? ls->gate_waiting : 0));
+    series(b, "buckled_gate_refused_total", "counter",
+           "First request heads refused before libmicrohttpd (malformed or too large).",
+           ls->refused_heads);
+    series(b, "buckled_gate_header_timeouts_total", "counter",
+           "Connections closed without a complete first head within --header-timeout.",
+           ls->header_timeouts);
+}
+
+char *bks_metrics_render(const bks_metrics *m, const bks_cache_stats *cs,
+                         const bks_load_stats *ls, size_t *len)
 {
     sbuf b = {malloc(16384), 0, 16384, 0};
     if (b.s == NULL)
@@ -170,80 +280,9 @@ char *bks_metrics_render(const bks_metrics *m, const bks_cache_stats *cs, size_t
     put(&b, "# HELP buckled_build_info Version of buckled.\n# TYPE buckled_build_info gauge\n"
             "buckled_build_info{version=\"%s\"} 1\n",
         BK_VERSION);
-    put(&b, "# HELP buckled_requests_total HTTP requests answered, by endpoint and status.\n"
-            "# TYPE buckled_requests_total counter\n");
-    for (int i = 0; i < m->nlabels; i++)
-        for (size_t c = 0; c < NCODES; c++) {
-            unsigned long long v = LOAD(m->per[i].requests[c]);
-            if (v == 0 && codes[c] != 200)
-                continue;
-            if (codes[c])
-                put(&b, "buckled_requests_total{endpoint=\"%s\",code=\"%d\"} %llu\n",
-                    m->labels[i], codes[c], v);
-            else
-                put(&b, "buckled_requests_total{endpoint=\"%s\",code=\"other\"} %llu\n",
-                    m->labels[i], v);
-        }
-    put(&b, "# HELP buckled_request_duration_seconds Time from request line to response "
-            "queued.\n# TYPE buckled_request_duration_seconds histogram\n");
-    for (int i = 0; i < m->nlabels; i++) {
-        unsigned long long cum = 0;
-        for (size_t k = 0; k <= NBOUNDS; k++) {
-            cum += LOAD(m->per[i].bucket[k]);
-            if (k < NBOUNDS)
-                put(&b, "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"%g\"} %llu\n",
-                    m->labels[i], bounds[k], cum);
-            else
-                put(&b, "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"+Inf\"} "
-                        "%llu\n",
-                    m->labels[i], cum);
-        }
-        put(&b, "buckled_request_duration_seconds_sum{endpoint=\"%s\"} %.9f\n",
-            m->labels[i], 1e-9 * (double)LOAD(m->per[i].sum_ns));
-        put(&b, "buckled_request_duration_seconds_count{endpoint=\"%s\"} %llu\n", m->labels[i],
-            cum);
-    }
-    put(&b, "# HELP buckled_requests_in_flight Requests being answered now.\n"
-            "# TYPE buckled_requests_in_flight gauge\nbuckled_requests_in_flight %ld\n",
-        bks_metrics_in_flight(m));
-    put(&b, "# HELP buckled_connections_open Open client connections.\n"
-            "# TYPE buckled_connections_open gauge\nbuckled_connections_open %ld\n",
-        bks_metrics_connections(m));
-    put(&b, "# HELP buckled_solver_calls_total Computations run by libbuckle (cache misses).\n"
-            "# TYPE buckled_solver_calls_total counter\nbuckled_solver_calls_total %llu\n",
-        LOAD(m->solver_calls));
-    put(&b, "# HELP buckled_solver_seconds_total Time spent computing.\n"
-            "# TYPE buckled_solver_seconds_total counter\nbuckled_solver_seconds_total %.9f\n",
-        1e-9 * (double)LOAD(m->solver_ns));
-    put(&b, "# HELP buckled_cache_hits_total Requests answered from the result cache.\n"
-            "# TYPE buckled_cache_hits_total counter\nbuckled_cache_hits_total %llu\n",
-        (unsigned long long)cs->hits);
-    put(&b, "# HELP buckled_cache_misses_total Requests that computed their result.\n"
-            "# TYPE buckled_cache_misses_total counter\nbuckled_cache_misses_total %llu\n",
-        (unsigned long long)cs->misses);
-    put(&b, "# HELP buckled_cache_collapsed_total Requests that waited for an identical "
-            "request's computation (single flight).\n"
-            "# TYPE buckled_cache_collapsed_total counter\nbuckled_cache_collapsed_total %llu\n",
-        (unsigned long long)cs->collapsed);
-    put(&b, "# HELP buckled_cache_evictions_total Entries evicted to hold the byte cap.\n"
-            "# TYPE buckled_cache_evictions_total counter\nbuckled_cache_evictions_total %llu\n",
-        (unsigned long long)cs->evictions);
-    put(&b, "# HELP buckled_cache_inserts_total Entries stored.\n"
-            "# TYPE buckled_cache_inserts_total counter\nbuckled_cache_inserts_total %llu\n",
-        (unsigned long long)cs->inserts);
-    put(&b, "# HELP buckled_cache_too_large_total Results larger than the whole cache, not "
-            "stored.\n# TYPE buckled_cache_too_large_total counter\n"
-            "buckled_cache_too_large_total %llu\n",
-        (unsigned long long)cs->too_large);
-    put(&b, "# HELP buckled_cache_entries Entries stored.\n# TYPE buckled_cache_entries gauge\n"
-            "buckled_cache_entries %zu\n",
-        cs->entries);
-    put(&b, "# HELP buckled_cache_bytes Bytes held by the cache (bodies, keys, bookkeeping).\n"
-            "# TYPE buckled_cache_bytes gauge\nbuckled_cache_bytes %zu\n",
-        cs->bytes);
-    put(&b, "# HELP buckled_cache_capacity_bytes The cache's byte cap (--cache-mb).\n"
-            "# TYPE buckled_cache_capacity_bytes gauge\nbuckled_cache_capacity_bytes %zu\n",
-        cs->capacity);
+    render_requests(&b, m);
+    render_cache(&b, m, cs);
+    render_load(&b, ls);
     if (b.failed) {
         free(b.s);
         return NULL;

@@ -1,29 +1,52 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* workers.c — the compute pool (workers.h): a ring of job slots sized at
- * creation, a mutex and a condition variable; workers run at nice +10. */
+/* workers.c — the compute pool (workers.h): an array of waiting jobs in
+ * arrival order (capacity slots, so a pick and its removal cost at most
+ * capacity steps), a mutex and a condition variable; workers run at
+ * nice +10. */
 #define _GNU_SOURCE /* gettid */
 #include "workers.h"
 
 #include <pthread.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #define BKS_WORKER_NICE 10
 
 typedef struct {
-    bks_job_fn fn;
+    bks_job_fn fn, deliver;
     void *job;
+    bks_client *who;
 } slot;
 
 struct bks_pool {
     pthread_mutex_t mu;
     pthread_cond_t work;
-    slot *ring;
-    size_t cap, head, count, reserved, running;
+    slot *wait; /* waiting jobs, oldest first */
+    size_t cap, share, count, reserved, running;
+    bks_client anon; /* jobs of connections without a client record */
+    unsigned long queue_full, share_full;
     int stop, nthreads;
     pthread_t *th;
 };
+
+/* The next job: the oldest of the address with the fewest jobs running. */
+static slot take(bks_pool *p)
+{
+    size_t best = 0;
+    for (size_t i = 1; i < p->count && p->wait[best].who->running > 0; i++)
+        if (p->wait[i].who->running < p->wait[best].who->running)
+            best = i;
+    slot s = p->wait[best];
+    memmove(&p->wait[best], &p->wait[best + 1], (p->count - best - 1) * sizeof *p->wait);
+    p->count--;
+    p->reserved--;
+    s.who->waiting--;
+    s.who->running++;
+    p->running++;
+    return s;
+}
 
 static void *worker(void *arg)
 {
@@ -38,32 +61,33 @@ static void *worker(void *arg)
             pthread_cond_wait(&p->work, &p->mu);
         if (p->count == 0)
             break; /* stopping and nothing left */
-        slot s = p->ring[p->head];
-        p->head = (p->head + 1) % p->cap;
-        p->count--;
-        p->reserved--;
-        p->running++;
+        slot s = take(p);
         pthread_mutex_unlock(&p->mu);
         s.fn(s.job);
         pthread_mutex_lock(&p->mu);
+        s.who->running--;
         p->running--;
+        pthread_mutex_unlock(&p->mu);
+        s.deliver(s.job); /* may close the connection and free who */
+        pthread_mutex_lock(&p->mu);
     }
     pthread_mutex_unlock(&p->mu);
     return NULL;
 }
 
-bks_pool *bks_pool_new(int nthreads, size_t capacity)
+bks_pool *bks_pool_new(int nthreads, size_t capacity, size_t share)
 {
-    if (nthreads < 1 || capacity < 1)
+    if (nthreads < 1 || capacity < 1 || share < 1)
         return NULL;
     bks_pool *p = calloc(1, sizeof *p);
     if (p == NULL)
         return NULL;
-    p->ring = calloc(capacity, sizeof *p->ring);
+    p->wait = calloc(capacity, sizeof *p->wait);
     p->th = calloc((size_t)nthreads, sizeof *p->th);
     p->cap = capacity;
-    if (p->ring == NULL || p->th == NULL || pthread_mutex_init(&p->mu, NULL) != 0) {
-        free(p->ring);
+    p->share = share;
+    if (p->wait == NULL || p->th == NULL || pthread_mutex_init(&p->mu, NULL) != 0) {
+        free(p->wait);
         free(p->th);
         free(p);
         return NULL;
@@ -81,30 +105,44 @@ bks_pool *bks_pool_new(int nthreads, size_t capacity)
     return p;
 }
 
-int bks_pool_reserve(bks_pool *p)
+enum bks_reserve bks_pool_reserve(bks_pool *p, bks_client *who)
 {
+    if (who == NULL)
+        who = &p->anon;
     pthread_mutex_lock(&p->mu);
-    int ok = !p->stop && p->reserved < p->cap;
-    if (ok)
+    enum bks_reserve r = BKS_RESERVED;
+    if (p->stop || p->reserved >= p->cap) {
+        r = BKS_QUEUE_FULL;
+        p->queue_full++;
+    } else if (who->waiting >= p->share) {
+        r = BKS_SHARE_FULL;
+        p->share_full++;
+    } else {
         p->reserved++;
+        who->waiting++; /* counted from the reservation on */
+    }
     pthread_mutex_unlock(&p->mu);
-    return ok ? 0 : -1;
+    return r;
 }
 
-void bks_pool_push(bks_pool *p, bks_job_fn fn, void *job)
+void bks_pool_push(bks_pool *p, bks_job_fn fn, bks_job_fn deliver, void *job, bks_client *who)
 {
     pthread_mutex_lock(&p->mu);
-    p->ring[(p->head + p->count) % p->cap] = (slot){fn, job};
-    p->count++;
+    p->wait[p->count++] = (slot){fn, deliver, job, who ? who : &p->anon};
     pthread_cond_signal(&p->work);
     pthread_mutex_unlock(&p->mu);
 }
 
-void bks_pool_load(bks_pool *p, size_t *queued, size_t *running)
+void bks_pool_stats_get(bks_pool *p, bks_pool_stats *st)
 {
     pthread_mutex_lock(&p->mu);
-    *queued = p->count;
-    *running = p->running;
+    st->waiting = p->count;
+    st->running = p->running;
+    st->threads = (size_t)p->nthreads;
+    st->capacity = p->cap;
+    st->share = p->share;
+    st->queue_full = p->queue_full;
+    st->share_full = p->share_full;
     pthread_mutex_unlock(&p->mu);
 }
 
@@ -120,7 +158,7 @@ void bks_pool_free(bks_pool *p)
         pthread_join(p->th[i], NULL);
     pthread_cond_destroy(&p->work);
     pthread_mutex_destroy(&p->mu);
-    free(p->ring);
+    free(p->wait);
     free(p->th);
     free(p);
 }

@@ -6,10 +6,14 @@
 # ctest (fuzz_<target>, label fuzz) that runs the corpus, then fuzzes for
 # BK_FUZZ_SECONDS seconds with a 10 s per-input timeout.
 set(BK_FUZZ_SECONDS 20 CACHE STRING "seconds of fuzzing per target in ctest")
-foreach(t query number scene csv solvers)
+foreach(t query number scene csv solvers head)
   add_executable(fuzz_${t} fuzz_${t}.c)
   target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_${t} PRIVATE bkapi buckle::buckle)
+  if(t STREQUAL "head") # the daemon's pure request-head reader
+    target_sources(fuzz_head PRIVATE ${PROJECT_SOURCE_DIR}/src/server/head.c)
+    target_include_directories(fuzz_head PRIVATE ${PROJECT_SOURCE_DIR}/src/server)
+  endif()
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/work_${t})

@@ -16,6 +16,9 @@ GROUP
   dos         900 idle or trickling connections from 127.0.0.2 while a
               client on 127.0.0.1 gets 200s within 100 ms; slow clients cut
               by the header deadline.
+  share       one address (127.0.0.2) flooding the compute queue gets its
+              own 503s while another (127.0.0.1) is served; the queue and
+              worker gauges and the rejection counters of /metrics.
   saturate    every worker busy with maximal-cost requests (and the queue
               full) while /healthz and cached answers keep p99 <= 50 ms;
               a client that disconnects cancels its computation; SIGTERM
@@ -255,6 +258,45 @@ def matrix_rows():
         ("header block 60 KiB", request("GET", "/healthz", ["X-Big: " + "a" * 60000]), 431, "header-fields-too-large", None),
         ("101 header fields", request("GET", "/healthz", [f"X-{i}: 1" for i in range(101)]), 431, "header-fields-too-large", None),
         ("GET with a body", request("GET", "/alpha?beta=2", [], b"beta=3"), 413, "payload-too-large", None),
+        # the gate (src/server/gate.c, head.c): what libmicrohttpd would
+        # answer with its own HTML page, or accept leniently
+        ("Content-Length -1", request("GET", "/healthz", ["Content-Length: -1"]), 400, "bad-request", None),
+        ("Content-Length abc", request("POST", "/scene", [JSON, "Content-Length: abc"], b""), 400, "bad-request", None),
+        ("Content-Length 1e3", request("POST", "/scene", [JSON, "Content-Length: 1e3"], b""), 400, "bad-request", None),
+        ("Content-Length +5", request("POST", "/scene", [JSON, "Content-Length: +5"], b"{}"), 400, "bad-request", None),
+        ("Content-Length '2, 2'", request("POST", "/scene", [JSON, "Content-Length: 2, 2"], b"{}"), 400, "bad-request", None),
+        ("Content-Length empty", request("POST", "/scene", [JSON, "Content-Length: "], b""), 400, "bad-request", None),
+        ("Content-Length 2^64", request("POST", "/scene", [JSON, "Content-Length: 18446744073709551616"], b""), 413, "payload-too-large", None),
+        ("Content-Length 10^30", request("GET", "/healthz", ["Content-Length: " + "9" * 30]), 413, "payload-too-large", None),
+        ("bare LF everywhere", b"GET /healthz HTTP/1.1\nHost: x\n\n", 400, "bad-request", None),
+        ("bare LF after the request line", b"GET /healthz HTTP/1.1\nHost: x\r\n\r\n", 400, "bad-request", None),
+        ("bare LF in a header", b"GET /healthz HTTP/1.1\r\nHost: x\nX: y\r\n\r\n", 400, "bad-request", None),
+        ("bare LF ending the head", b"GET /healthz HTTP/1.1\r\nHost: x\r\n\n", 400, "bad-request", None),
+        ("bare CR in a header", b"GET /healthz HTTP/1.1\r\nHost: x\rX: y\r\n\r\n", 400, "bad-request", None),
+        ("obs-fold (space)", request("GET", "/healthz", ["X-A: 1", " folded"]), 400, "bad-request", None),
+        ("obs-fold (tab)", request("GET", "/healthz", ["X-A: 1", "\tfolded"]), 400, "bad-request", None),
+        ("obs-fold of Host", b"GET /healthz HTTP/1.1\r\nHost:\r\n 127.0.0.1\r\n\r\n", 400, "bad-request", None),
+        ("header without colon", request("GET", "/healthz", ["NoColonHere"]), 400, "bad-request", None),
+        ("space before colon", request("GET", "/healthz", ["X-A : 1"]), 400, "bad-request", None),
+        ("empty header name", request("GET", "/healthz", [": 1"]), 400, "bad-request", None),
+        ("NUL in a header value", request("GET", "/healthz", ["X-A: 1\x002"]), 400, "bad-request", None),
+        ("DEL in a header value", request("GET", "/healthz", ["X-A: 1\x7f"]), 400, "bad-request", None),
+        ("NUL in the target", b"GET /healthz\x00 HTTP/1.1\r\nHost: x\r\n\r\n", 400, "bad-request", None),
+        ("two spaces in the request line", b"GET  /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 400, "bad-request", None),
+        ("method with @", b"G@T /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 400, "bad-request", None),
+        ("HTTP/0.9 request line", b"GET /healthz\r\n\r\n", 400, "bad-request", None),
+        ("lower-case http/1.1", b"GET /healthz http/1.1\r\nHost: x\r\n\r\n", 400, "bad-request", None),
+        ("HTTP/2.0", b"GET /healthz HTTP/2.0\r\nHost: x\r\n\r\n", 505, "http-version-not-supported", None),
+        ("HTTP/1.2", b"GET /healthz HTTP/1.2\r\nHost: x\r\n\r\n", 505, "http-version-not-supported", None),
+        ("HTTP/3.0", b"GET /healthz HTTP/3.0\r\nHost: x\r\n\r\n", 505, "http-version-not-supported", None),
+        ("empty lines before the request", b"\r\n\r\n" + request("GET", "/healthz"), 200, None, None),
+        ("Transfer-Encoding gzip", request("POST", "/scene", [JSON, "Transfer-Encoding: gzip"], b"{}"), 501, "not-implemented", None),
+        ("Transfer-Encoding gzip, chunked", request("POST", "/scene", [JSON, "Transfer-Encoding: gzip, chunked"], b"0\r\n\r\n"), 501, "not-implemented", None),
+        ("Transfer-Encoding identity", request("GET", "/healthz", ["Transfer-Encoding: identity"]), 501, "not-implemented", None),
+        ("request line 200 KiB", request("GET", "/alpha?beta=" + "2" * 204800), 414, "uri-too-long", None),
+        ("request line 1 MiB", request("GET", "/alpha?beta=" + "2" * 1048576), 414, "uri-too-long", None),
+        ("header block 200 KiB", request("GET", "/healthz", ["X-Big: " + "a" * 204800]), 431, "header-fields-too-large", None),
+        ("2000 small headers (100 KiB)", request("GET", "/healthz", [f"X-{i}: " + "a" * 40 for i in range(2000)]), 431, "header-fields-too-large", None),
         ("GET chunked body", request("GET", "/healthz", ["Transfer-Encoding: chunked"], b"3\r\nabc\r\n0\r\n\r\n"), 413, "payload-too-large", None),
     ]
     # POST /scene: media type, query, bodies
@@ -322,6 +364,10 @@ def group_matrix(exe):
                 ok(j.get("type") == "/problems/" + slug and j.get("status") == want,
                    f"{name}: type /problems/{slug} (got {j.get('type')})")
                 ok(j.get("param") == param, f"{name}: param {param} (got {j.get('param')})")
+                ok(h.get("access-control-allow-origin") == "*",
+                   f"{name}: CORS header on the problem (got {h.get('access-control-allow-origin')})")
+                ok(h.get("cache-control") == "no-store" or (want == 422 and slug != "deadline-exceeded"),
+                   f"{name}: Cache-Control no-store (got {h.get('cache-control')})")
             hs, _, hb, hdt = get(d.port, "/healthz")
             ok(hs == 200 and hdt < 1.0 * SLACK, f"{name}: /healthz right after: {hs} in {hdt:.3f} s")
         print(f"matrix: {len(rows)} requests, slowest answer {worst:.2f} s")
@@ -478,6 +524,65 @@ def group_saturate(exe):
     ok(dt < (3 + 1.5) * SLACK, f"saturate: exit {dt:.2f} s after SIGTERM (deadline 3 s)")
 
 
+def metrics(port):
+    """/metrics as {series: value}."""
+    _, _, b, _ = get(port, "/metrics")
+    out = {}
+    for ln in b.decode().splitlines():
+        if ln and not ln.startswith("#"):
+            k, _, v = ln.rpartition(" ")
+            out[k] = float(v)
+    return out
+
+
+def group_share(exe):
+    """127.0.0.2 floods the compute queue with maximal-cost requests; it
+    gets its own 503s (its share of the queue is full) while 127.0.0.1's
+    cold requests are queued, picked first by the next free worker and
+    answered 200; the gauges show the load."""
+    d = Daemon(exe, "--workers", "2", "--queue", "8", "--queue-share", "2", "--deadline", "1.5",
+               "--per-client", "256")
+    flood, mine = [], []
+    try:
+        def heavy(i):
+            flood.append(get(d.port, HEAVY + str(96000 + i), src="127.0.0.2", timeout=20))
+
+        th = [threading.Thread(target=heavy, args=(i,)) for i in range(12)]
+        for t in th:
+            t.start()
+        time.sleep(0.4)
+        m = metrics(d.port)
+        ok(m.get("buckled_workers_busy") == 2 and m.get("buckled_queue_depth") == 2,
+           f"share: gauges while flooded: workers_busy {m.get('buckled_workers_busy')} (2), "
+           f"queue_depth {m.get('buckled_queue_depth')} (2)")
+
+        def cheap(beta):
+            mine.append(get(d.port, f"/alpha?beta={beta}&tol=1e-9", timeout=20))
+
+        tm = [threading.Thread(target=cheap, args=(b,)) for b in ("2.125", "2.375")]
+        for t in tm:
+            t.start()
+        for t in th + tm:
+            t.join()
+        sts = sorted(r[0] for r in flood)
+        ok(sts.count(503) == 8, f"share: 127.0.0.2's 12 requests: 2 running, 2 waiting, 8 x 503 ({sts})")
+        ok(all(b"share of the compute queue" in r[2] and r[1].get("retry-after") == "1"
+               for r in flood if r[0] == 503), "share: each 503 names the client's share, Retry-After")
+        ok([r[0] for r in mine] == [200, 200], f"share: 127.0.0.1 served 200 ({[r[0] for r in mine]})")
+        worst = max(r[3] for r in mine)
+        ok(worst <= (1.5 + 1.0) * SLACK, f"share: 127.0.0.1 answered within one deadline + 1 s "
+                                          f"({worst:.2f} s)")
+        print(f"share: 127.0.0.2 {sts}; 127.0.0.1 answered in {worst:.2f} s")
+        m = metrics(d.port)
+        share = m.get('buckled_rejections_total{reason="client_share"}')
+        full = m.get('buckled_rejections_total{reason="queue_full"}')
+        ok(share == 8 and full == 0, f"share: rejections client_share {share} (8), queue_full {full} (0)")
+        ok(m.get("buckled_workers_busy") == 0 and m.get("buckled_queue_depth") == 0,
+           "share: gauges back to 0 when idle")
+    finally:
+        ok(d.stop() == 0, "share: SIGTERM -> exit 0")
+
+
 def cpu_seconds(pid):
     with open(f"/proc/{pid}/stat") as f:
         v = f.read().rsplit(")", 1)[1].split()
@@ -489,7 +594,7 @@ def main():
         raise SystemExit("usage: test_hostile.py GROUP BUCKLED")
     group, exe = sys.argv[1], sys.argv[2]
     {"matrix": group_matrix, "thresholds": group_thresholds, "dos": group_dos,
-     "saturate": group_saturate}[group](exe)
+     "saturate": group_saturate, "share": group_share}[group](exe)
     done(group)
 
 

@@ -594,7 +594,15 @@ static void group_basic(void)
                             "buckled_cache_misses_total",
                             "buckled_cache_evictions_total",
                             "buckled_cache_bytes",
-                            "# TYPE buckled_request_duration_seconds histogram"};
+                            "# TYPE buckled_request_duration_seconds histogram",
+                            "# TYPE buckled_queue_depth gauge",
+                            "# TYPE buckled_workers_busy gauge",
+                            "# TYPE buckled_rejections_total counter",
+                            "buckled_rejections_total{reason=\"client_share\"} ",
+                            "buckled_rejections_total{reason=\"queue_full\"} ",
+                            "buckled_rejections_total{reason=\"client_connections\"} ",
+                            "buckled_rejections_total{reason=\"connections\"} ",
+                            "buckled_gate_refused_total"};
     for (size_t i = 0; i < sizeof series / sizeof series[0]; i++)
         bkt_ok(r.body.data && strstr(r.body.data, series[i]) != NULL, "/metrics has %s",
                series[i]);
@@ -608,6 +616,15 @@ static void group_basic(void)
             sleep_ms(10);
     }
     bkt_ok(inflight == 1, "/metrics: in flight settles to 1 (%g)", inflight);
+    /* the load gauges at rest (their values under load: test_hostile.py share) */
+    bkt_ok(metric("buckled_queue_depth") == 0 && metric("buckled_workers_busy") == 0,
+           "/metrics: queue depth and busy workers 0 at rest");
+    bkt_ok(metric("buckled_workers") >= 1 && metric("buckled_queue_capacity") == 64 &&
+               metric("buckled_queue_share") == 32,
+           "/metrics: workers %g, queue capacity %g (64), share %g (32)", metric("buckled_workers"),
+           metric("buckled_queue_capacity"), metric("buckled_queue_share"));
+    bkt_ok(metric("buckled_clients_open") == 1, "/metrics: one client address open (%g)",
+           metric("buckled_clients_open"));
 }
 
 static void group_errors(void)

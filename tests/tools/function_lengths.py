@@ -27,8 +27,6 @@ LIMIT = 100
 KNOWN = {
     # (path relative to SRC_DIR, function name): issue that splits it
     ('core/adiabatic/adiabatic_energy.c', 'bkp_adia_half_solve'): 12,   # file of #10
-    ('server/http.c', 'handler'): 12,                         # file of #11
-    ('server/http.c', 'bks_server_start'): 12,                # file of #11
     ('api/api_scene.c', 'parse'): 12,                         # file of #10
 }
 

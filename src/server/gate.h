@@ -1,0 +1,66 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gate.h — buckled's accept loop in front of libmicrohttpd (issue 11,
+ * items 3-5; issue 13, item 5).  libmicrohttpd 0.9.75 has no option to
+ * replace its own error pages (plain HTML without CORS headers, sent for
+ * a malformed Content-Length, a head larger than its memory pool, a bad
+ * HTTP version, a header line without a colon) and accepts bare LF and
+ * obs-fold.  So the daemon listens itself: one thread accepts, enforces
+ * the connection limits, and peeks (MSG_PEEK) at each new connection
+ * until its first request head is complete; a well-formed head is handed
+ * to libmicrohttpd (MHD_add_connection) with its bytes still unread, a
+ * malformed one is answered here with a problem+json (the same headers as
+ * every answer) and the connection is closed.
+ *
+ * Covered: the first request of every connection, and every connection's
+ * header deadline until that head is complete.  Not covered: later
+ * requests on a kept-alive connection and bodies (chunk framing) are read
+ * by libmicrohttpd alone — see docs/RELIABILITY.md.
+ *
+ * Thread safety: one thread of its own; the callbacks are called from it. */
+#ifndef BUCKLE_SERVER_GATE_H
+#define BUCKLE_SERVER_GATE_H
+
+#include <stddef.h>
+#include <sys/socket.h>
+
+#include "clients.h"
+#include "head.h"
+
+typedef struct bks_gate bks_gate;
+
+typedef struct bks_gate_cfg {
+    double header_timeout; /* seconds from accept to a complete first head */
+    long per_client;       /* open connections per client address          */
+    long max_connections;  /* open connections in all                      */
+    size_t max_head;       /* largest first head, bytes                    */
+} bks_gate_cfg;
+
+typedef struct bks_gate_ops {
+    /* Take a screened connection (its head unread); closes fd on failure. */
+    void (*handoff)(void *ctx, int fd, const struct sockaddr *sa, socklen_t len);
+    /* The whole HTTP response for a refusal into buf; its length (0: none). */
+    size_t (*format)(void *ctx, const bks_head_refusal *why, char *buf, size_t cap);
+    /* Connections the server holds now (beyond those waiting in the gate). */
+    long (*open)(void *ctx);
+    void *ctx;
+} bks_gate_ops;
+
+typedef struct bks_gate_stats {
+    unsigned long refused_heads;   /* answered here with a problem     */
+    unsigned long client_limit;    /* closed: the address had per_client */
+    unsigned long connection_limit;/* closed: max_connections open     */
+    unsigned long header_timeouts; /* closed: no complete head in time */
+    long waiting;                  /* connections in the gate now       */
+} bks_gate_stats;
+
+/* Start accepting on listen_fd (bound and listening; the gate owns it). */
+bks_gate *bks_gate_new(int listen_fd, const bks_gate_cfg *cfg, const bks_gate_ops *ops,
+                       bks_clients *clients) __attribute__((warn_unused_result));
+/* Stop accepting: close the listening socket and every connection still in
+ * the gate, join the thread (the statistics stay readable).  NULL-safe. */
+void bks_gate_stop(bks_gate *g);
+void bks_gate_free(bks_gate *g); /* stops first; NULL-safe */
+void bks_gate_stats_get(bks_gate *g, bks_gate_stats *st);
+long bks_gate_waiting(bks_gate *g); /* connections in the gate now */
+
+#endif
