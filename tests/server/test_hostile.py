@@ -495,6 +495,11 @@ def group_saturate(exe):
            f"saturate: 12 heavy requests: {n422} deadline 422, {n503} 503 (queue full): {sts}")
         ok(all(r[0] != 503 or r[1].get("retry-after") == "1" for r in results),
            "saturate: every 503 has Retry-After")
+        # load-dependent answers are stored by nobody (nginx would keep a
+        # public 422 for max-age)
+        ok(all(r[1].get("cache-control") == "no-store" for r in results),
+           f"saturate: every deadline 422 and 503 is no-store "
+           f"({sorted(set(r[1].get('cache-control') for r in results))})")
         ok(all(r[3] <= 3 * 3 + 1 for r in results), "saturate: heavy answers within 10 s")
         # a client that goes away cancels its computation
         s = socket.socket()
