@@ -234,6 +234,70 @@ typedef struct bk_sim_stats {
 } bk_sim_stats;
 BK_API void bk_sim_stats_get(const bk_sim *s, bk_sim_stats *out);
 
+
+/* ---- The theory side by side (sim_theory.c) -------------------------------
+ * The asymptotic theory's prediction for the rod, spectrum and times of a
+ * run, scalar by scalar, and the simulation's difference from it in units
+ * of the statistical error.  Which solver is the theory:
+ *
+ *   free ends, BK_SIM_INIT_EPS0    the general adiabatic solver (adiabatic.h,
+ *        /tension) for eps0(q) restricted to the modes the grid holds: the
+ *        simulation's modes q_k = k pi/L, k = 1 .. M-1, each of weight pi/L,
+ *        are the midpoint sum of int eps0 dq over
+ *        [max(qmin, pi/(2L)), min(qmax, (M - 1/2) pi/L)]: those cutoffs.
+ *        phi_mean, phi_mid, Phi_mid and width from the profile Phi(s),
+ *        phi(s) on the simulation's edge midpoints (at most BK_SIM_THEORY_GRID
+ *        points; with the simulation's own averages and width integral),
+ *        delta_R and delta_RG (bk_adiabatic_delta_RG), stored = the
+ *        spectrum's stored length - delta_R/L;
+ *   hinged ends, BK_SIM_INIT_MODES the confined-rod solver (confined.h, /bulk)
+ *        for the same N modes, from its units (l = 1) to L:
+ *        phi = phi'(tau/L^4)/L^2, Phi = Phi'(tau/L^4) L^2; phi_mean = phi_mid
+ *        = phi, Phi_mid = Phi, width = 0, delta_R = 0, stored = eps0;
+ *   hinged ends, BK_SIM_INIT_EPS0  the bulk root of the hinged modes' constraint
+ *        (bk_adiabatic_bulk with BK_EPS0_DISCRETE, the same cutoffs), as above.
+ *
+ * No prediction (available = 0, `why` says so): free ends with the confined
+ * rod's mode spectra, an explicit contour, w2 (the theory's w^2 sums the free
+ * rod's bending modes, Eq. golubo1; the simulated contour is built from the
+ * modes of the 2L-periodic extension, and w^2 is dominated by the lowest
+ * modes, where the two differ), and delta_RG for hinged ends.
+ *
+ * Difference: z = (sim - theory) / sqrt(sem^2 + err_theory^2 + (DBL_EPSILON
+ * max(|sim|, |theory|))^2) (0 when both are 0), rel = (sim - theory)/|theory|
+ * (0 for theory = 0).  The theory is leading order in the stored length:
+ * `dropped` (the spectrum's stored length per length, eps0) is the relative
+ * size of what it leaves out, so |rel| <~ dropped is agreement even where
+ * |z| is large (one realisation has sem = 0).
+ *
+ * p: the parameters the simulation was allocated with (tables valid), tau:
+ * the times of its run (tau[it] is checked against nothing else), tol: the
+ * theory's tolerance.  Statuses: BK_EINVAL (no run, it out of range, p not
+ * s's grid), BK_ENOMEM, BK_ECANCELED (the interrupt hook).  A theory that
+ * cannot be solved there is not a failure: solver "none" and the reason in
+ * why. */
+#define BK_SIM_THEORY_GRID 8192
+
+typedef struct bk_sim_versus {
+    int available;          /* 1: a prediction exists                       */
+    bk_value sim;           /* ensemble mean, standard error of the mean    */
+    bk_value theory;        /* value, absolute error estimate               */
+    double z, rel;          /* see above                                    */
+    const char *why;        /* available = 0: the reason                    */
+} bk_sim_versus;
+
+typedef struct bk_sim_theory {
+    double tau;
+    const char *solver;     /* "adiabatic", "confined", "discrete bulk", "none" */
+    double dropped;         /* relative size of the terms the theory drops  */
+    bk_sim_versus scalar[BK_SIM_NSCALAR];
+    char why[BK_ERROR_MSG_LEN]; /* solver "none": why                       */
+} bk_sim_theory;
+
+BK_API enum bk_status bk_sim_theory_get(const bk_sim *s, const bk_sim_params *p,
+                                        const double *tau, size_t it, double tol,
+                                        bk_sim_theory *out, bk_error *err) BK_WUR;
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,273 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* sim_theory.c — buckle/sim.h, "the theory side by side": the asymptotic
+ * theory's prediction for a simulated rod (the adiabatic solver, the
+ * confined-rod solver or the discrete bulk root, through their public
+ * functions only) and the simulation's difference from it in standard
+ * errors.  Which solver answers which case, and why some scalars have no
+ * prediction: sim.h. */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "buckle/adiabatic.h"
+#include "buckle/confined.h"
+#include "buckle/sim.h"
+#include "constants.h"
+
+#define MID_LO 0.375 /* the middle quarter of the rod, as BK_SIM_PHI_MID */
+#define MID_HI 0.625
+
+static const char WHY_W2[] =
+    "the theory's w2 sums the free rod's bending modes (Eq. golubo1); the simulated contour "
+    "is built from other modes, and w2 is dominated by the lowest ones, where they differ";
+static const char WHY_RG_HINGED[] =
+    "the confined-rod theory has no longitudinal profile, so no delta_RG between walls";
+static const char WHY_NONE[] = "no theory for this initial state (see the solver's why)";
+
+/* a prediction for scalar k */
+static void predict(bk_sim_theory *o, enum bk_sim_scalar k, double val, double err)
+{
+    o->scalar[k].available = 1;
+    o->scalar[k].theory.val = val;
+    o->scalar[k].theory.err = fabs(err);
+    o->scalar[k].why = NULL;
+}
+
+static void no_prediction(bk_sim_theory *o, enum bk_sim_scalar k, const char *why)
+{
+    o->scalar[k].available = 0;
+    o->scalar[k].theory.val = o->scalar[k].theory.err = 0.0;
+    o->scalar[k].why = why;
+}
+
+/* the expected stored length per length of the grid's initial modes:
+ * the sum the simulation draws from (sim_init.c), k = 1 .. M-1 */
+static double grid_stored(const bk_sim_params *p)
+{
+    double dq = BKP_PI / p->L, tot = 0.0;
+    for (size_t k = 1; k < p->M; k++)
+        tot += bk_eps0_eval(&p->spectrum, dq * (double)k) * dq;
+    return tot;
+}
+
+/* the spectrum restricted to the modes the grid holds (sim.h) */
+static bk_eps0 grid_spectrum(const bk_sim_params *p, enum bk_eps0_modes modes)
+{
+    bk_eps0 sp = p->spectrum;
+    double lo = 0.5 * BKP_PI / p->L, hi = ((double)p->M - 0.5) * BKP_PI / p->L;
+    sp.qmin = fmax(sp.qmin, lo);
+    sp.qmax = sp.qmax > 0.0 ? fmin(sp.qmax, hi) : hi;
+    sp.modes = modes;
+    sp.zeta_hat = p->zeta;
+    return sp;
+}
+
+typedef struct {
+    size_t n;
+    double *s, *Phi, *phi, *Pe, *pe;
+} profile;
+
+static void profile_free(profile *g)
+{
+    free(g->s);
+    free(g->Phi);
+    free(g->phi);
+    free(g->Pe);
+    free(g->pe);
+}
+
+/* the simulation's averages and width (sim_observe.c) of the adiabatic
+ * profile on n midpoints */
+static void adiabatic_scalars(bk_sim_theory *o, const profile *g, double L)
+{
+    double pm = 0, pe = 0, mid = 0, mide = 0, Pm = 0, Pme = 0;
+    size_t nmid = 0;
+    for (size_t i = 0; i < g->n; i++) {
+        pm += g->phi[i];
+        pe += g->pe[i];
+        double x = ((double)i + 0.5) / (double)g->n;
+        if (x >= MID_LO && x <= MID_HI) {
+            mid += g->phi[i];
+            mide += g->pe[i];
+            Pm += g->Phi[i];
+            Pme += g->Pe[i];
+            nmid++;
+        }
+    }
+    double n = (double)g->n, k = nmid ? (double)nmid : 1.0;
+    predict(o, BK_SIM_PHI_MEAN, pm / n, pe / n);
+    predict(o, BK_SIM_PHI_MID, mid / k, mide / k);
+    Pm /= k;
+    Pme /= k;
+    double w = 0.0, we = 0.0, ds = L / n;
+    for (size_t i = 0; Pm != 0.0 && i < g->n; i++) {
+        w += (1.0 - g->Phi[i] / Pm) * ds;
+        we += (g->Pe[i] + fabs(g->Phi[i]) * Pme / fabs(Pm)) / fabs(Pm) * ds;
+    }
+    predict(o, BK_SIM_PHI_INT_MID, Pm, Pme);
+    predict(o, BK_SIM_WIDTH, 0.5 * w, 0.5 * we);
+}
+
+static enum bk_status profile_alloc(profile *g, const bk_sim *s, const bk_sim_params *p)
+{
+    size_t M = p->M;
+    g->n = M <= BK_SIM_THEORY_GRID ? M : BK_SIM_THEORY_GRID;
+    g->s = malloc(g->n * sizeof(double));
+    g->Phi = malloc(g->n * sizeof(double));
+    g->phi = malloc(g->n * sizeof(double));
+    g->Pe = malloc(g->n * sizeof(double));
+    g->pe = malloc(g->n * sizeof(double));
+    if (!g->s || !g->Phi || !g->phi || !g->Pe || !g->pe)
+        return BK_ENOMEM;
+    for (size_t i = 0; i < g->n; i++)
+        g->s[i] = g->n == M ? bk_sim_edge_s(s, i) : ((double)i + 0.5) * p->L / (double)g->n;
+    return BK_OK;
+}
+
+/* free ends: the general adiabatic solver; BK_OK also when it has no
+ * solution (solver "none", why) */
+static enum bk_status free_rod(const bk_sim *s, const bk_sim_params *p, double tau, double tol,
+                               bk_sim_theory *o, bk_error *err)
+{
+    bk_eps0 sp = grid_spectrum(p, BK_EPS0_CONTINUUM);
+    bk_adiabatic *a = bk_adiabatic_alloc();
+    profile g = {0};
+    enum bk_status st = a ? profile_alloc(&g, s, p) : BK_ENOMEM;
+    bk_error e;
+    bk_error_clear(&e);
+    if (st == BK_OK)
+        st = bk_adiabatic_solve(a, &sp, p->L, tau, tol, &e);
+    if (st == BK_OK)
+        st = bk_adiabatic_profile(a, g.s, g.n, g.Phi, g.phi, g.Pe, g.pe, &e);
+    bk_adiabatic_result r;
+    bk_value rg = {0.0, 0.0};
+    if (st == BK_OK)
+        st = bk_adiabatic_get(a, &r, &e);
+    if (st == BK_OK)
+        st = bk_adiabatic_delta_RG(a, &rg, &e);
+    if (st == BK_OK) {
+        o->solver = "adiabatic";
+        adiabatic_scalars(o, &g, p->L);
+        predict(o, BK_SIM_DELTA_R, r.delta_R.val, r.delta_R.err);
+        predict(o, BK_SIM_DELTA_RG, rg.val, rg.err);
+        predict(o, BK_SIM_STORED, o->dropped - r.delta_R.val / p->L, r.delta_R.err / p->L);
+    } else if (st != BK_ENOMEM && st != BK_ECANCELED) {
+        snprintf(o->why, sizeof o->why, "the adiabatic solver: %.280s", e.msg);
+        st = BK_OK;
+    }
+    profile_free(&g);
+    bk_adiabatic_free(a);
+    if (st == BK_ENOMEM)
+        return bk_error_set(err, st, "", "out of memory for the theory");
+    if (st == BK_ECANCELED)
+        return bk_error_set(err, st, "", "interrupted in the theory at tau = %g", tau);
+    return BK_OK;
+}
+
+/* hinged ends: a uniform tension phi, Phi; no release, stored length kept */
+static void uniform(bk_sim_theory *o, bk_value Phi, bk_value phi, double stored)
+{
+    predict(o, BK_SIM_PHI_MEAN, phi.val, phi.err);
+    predict(o, BK_SIM_PHI_MID, phi.val, phi.err);
+    predict(o, BK_SIM_PHI_INT_MID, Phi.val, Phi.err);
+    predict(o, BK_SIM_WIDTH, 0.0, 0.0);
+    predict(o, BK_SIM_DELTA_R, 0.0, 0.0);
+    predict(o, BK_SIM_STORED, stored, 0.0);
+}
+
+static enum bk_status hinged_rod(const bk_sim_params *p, double tau, double tol,
+                                 bk_sim_theory *o, bk_error *err)
+{
+    bk_error e;
+    bk_error_clear(&e);
+    enum bk_status st;
+    bk_value Phi = {0, 0}, phi = {0, 0};
+    double L2 = p->L * p->L;
+    if (p->init == BK_SIM_INIT_MODES) {
+        bk_confined *c = bk_confined_alloc(&p->modes, &e);
+        bk_confined_point pt;
+        st = c ? bk_confined_solve(c, tau / (L2 * L2), tol, &pt, &e) : e.status;
+        bk_confined_free(c);
+        if (st == BK_OK) {
+            o->solver = "confined";
+            Phi = (bk_value){pt.Phi.val * L2, pt.Phi.err * L2};
+            phi = (bk_value){pt.phi.val / L2, pt.phi.err / L2};
+        }
+    } else {
+        bk_eps0 sp = grid_spectrum(p, BK_EPS0_DISCRETE);
+        double alpha;
+        st = bk_adiabatic_bulk(&sp, p->L, tau, tol, &Phi, &phi, &alpha, &e);
+        o->solver = "discrete bulk";
+        if (st == BK_EDOM || st == BK_EINVAL) { /* tables, or too many modes: the continuum */
+            sp.modes = BK_EPS0_CONTINUUM;
+            st = bk_adiabatic_bulk(&sp, p->L, tau, tol, &Phi, &phi, &alpha, &e);
+            o->solver = "bulk";
+        }
+    }
+    if (st == BK_OK) {
+        uniform(o, Phi, phi, o->dropped);
+    } else if (st == BK_ENOMEM || st == BK_ECANCELED) {
+        return bk_error_set(err, st, "", "%s in the theory at tau = %g",
+                            st == BK_ENOMEM ? "out of memory" : "interrupted", tau);
+    } else {
+        o->solver = "none";
+        snprintf(o->why, sizeof o->why, "the %s solver: %.280s",
+                 p->init == BK_SIM_INIT_MODES ? "confined-rod" : "bulk", e.msg);
+    }
+    no_prediction(o, BK_SIM_DELTA_RG, WHY_RG_HINGED);
+    return BK_OK;
+}
+
+/* z and rel of every predicted scalar */
+static void differences(const bk_sim *s, size_t it, bk_sim_theory *o)
+{
+    for (int k = 0; k < BK_SIM_NSCALAR; k++) {
+        bk_sim_versus *v = &o->scalar[k];
+        (void)bk_sim_scalar(s, it, (enum bk_sim_scalar)k, &v->sim, NULL);
+        v->z = v->rel = 0.0;
+        if (!v->available)
+            continue;
+        double d = v->sim.val - v->theory.val;
+        double big = fmax(fabs(v->sim.val), fabs(v->theory.val)) * DBL_EPSILON;
+        double den = sqrt(v->sim.err * v->sim.err + v->theory.err * v->theory.err + big * big);
+        v->z = den > 0.0 ? d / den : 0.0;
+        v->rel = v->theory.val != 0.0 ? d / fabs(v->theory.val) : 0.0;
+    }
+}
+
+enum bk_status bk_sim_theory_get(const bk_sim *s, const bk_sim_params *p, const double *tau,
+                                 size_t it, double tol, bk_sim_theory *out, bk_error *err)
+{
+    bk_value probe;
+    if (s == NULL || p == NULL || tau == NULL || out == NULL ||
+        bk_sim_scalar(s, it, BK_SIM_PHI_MEAN, &probe, NULL) != BK_OK)
+        return bk_error_set(err, BK_EINVAL, "", "no such run or time index");
+    if (bk_sim_edges(s) != p->M)
+        return bk_error_set(err, BK_EINVAL, "M", "the parameters are not the simulation's");
+    memset(out, 0, sizeof *out);
+    out->tau = tau[it];
+    out->solver = "none";
+    for (int k = 0; k < BK_SIM_NSCALAR; k++)
+        no_prediction(out, (enum bk_sim_scalar)k, WHY_NONE);
+    enum bk_status st = BK_OK;
+    int hinged = p->ends == BK_SIM_HINGED;
+    if (p->init == BK_SIM_INIT_CONTOUR) {
+        snprintf(out->why, sizeof out->why,
+                 "an explicit contour has no spectrum for the theory to take");
+    } else if (!hinged && p->init == BK_SIM_INIT_MODES) {
+        snprintf(out->why, sizeof out->why,
+                 "the confined rod's mode spectra are the theory's for hinged ends; for a free "
+                 "rod give the initial spectrum as eps0(q)");
+    } else {
+        out->dropped = p->init == BK_SIM_INIT_MODES ? p->eps0 : grid_stored(p);
+        st = hinged ? hinged_rod(p, out->tau, tol, out, err)
+                    : free_rod(s, p, out->tau, tol, out, err);
+    }
+    no_prediction(out, BK_SIM_W2, WHY_W2);
+    if (hinged)
+        no_prediction(out, BK_SIM_DELTA_RG, WHY_RG_HINGED);
+    differences(s, it, out);
+    return st;
+}
