@@ -601,6 +601,78 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
+  /simulate:
+    post:
+      tags: [free rod]
+      operationId: postSimulate
+      summary: Simulate the rod's equations of motion, with the theory's prediction side by side
+      description: |
+        A direct simulation (libbuckle `buckle/sim.h`, docs/SIMULATION.md) of
+        the equations the theory starts from — Eq. perp-eq-motion with the
+        tension as the Lagrange multiplier of the local constraint — in
+        reduced units (κ = ζ⊥ = 1, τ = κt/ζ⊥): a rod with free or hinged
+        ends on a uniform grid of `M` intervals, an initial state (the
+        confined rod's N-mode spectra, any spectrum ε⁰(q) the adiabatic
+        solver takes as Gaussian random modes, or an explicit contour),
+        the times, the observables, an ensemble of `realisations` seeded by
+        `seed` (bit-for-bit reproducible), and optional `effects`.
+
+        Every scalar at every time carries the ensemble mean with its
+        standard error and the theory's prediction for the same rod,
+        spectrum and time — the adiabatic solver (as `/tension`) for a
+        free rod with ε⁰(q), the confined-rod solver (as `/bulk`) for hinged
+        ends with mode spectra, the bulk root over the hinged modes for
+        hinged ends with ε⁰(q) — with `z`, the difference in standard
+        errors, and `rel`, the relative difference; `theory.dropped` is the
+        relative size of what the leading-order theory leaves out (the
+        stored length per length).  Where there is no prediction (`w2`; an
+        explicit contour; a free rod with mode spectra), `theory` is null
+        and `why` says why.
+
+        Before it starts, the request's cost is estimated; a request whose
+        estimate exceeds the compute deadline (`--deadline`) gets a 422
+        `/problems/cost-exceeds-deadline` that says how many realisations,
+        or how fine a grid, would fit.  A simulation that runs past the
+        deadline, or whose client disconnects, is stopped (422
+        `/problems/deadline-exceeded`).  The effects `thermal_noise` and
+        `longitudinal_bending` are not simulated: asking for them is a 422.
+
+        `buckle simulate FILE.json` prints the same body (with a progress
+        bar on stderr when stderr is a terminal; no deadline).  The result
+        is a pure function of the request body and is cached by its SHA-256.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/SimulateRequest'}
+            examples:
+              hinged:
+                summary: A hinged rod, eight flat modes, against the confined-rod solver; docs/simulate-hinged.json
+                value: {"rod": {"L": 1, "M": 128, "ends": "hinged"}, "initial": {"modes": "flat", "N": 8, "eps0": 1e-08}, "times": [0.0001, 0.01], "observables": ["phi_mean", "Phi_mid"], "tol": 1e-07}
+              free:
+                summary: A free rod with a β = 2 spectrum, 16 realisations, against the adiabatic solver; docs/simulate-free.json
+                value: {"rod": {"L": 100, "M": 200}, "initial": {"spectrum": "power", "beta": 2, "Lambda": 2000, "qmin": 0.05}, "times": [1, 10], "observables": ["phi_mid", "width", "delta_R", "delta_RG", "w2"], "realisations": 16, "seed": 7, "tol": 0.0001}
+      responses:
+        '200':
+          $ref: '#/components/responses/Simulate'
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '400':
+          $ref: '#/components/responses/SceneBadRequest'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/BodyTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/SimulateUnprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /healthz:
     get:
       tags: [service]
@@ -1026,6 +1098,27 @@ components:
       description: Valid, but outside the solvable domain, or stopped at the compute deadline (`/problems/deadline-exceeded`, `--deadline`, 2 s by default; `param` names what to ask less of); `detail` says why and what to ask instead.
       headers: *problemHeaders
       content: *problemContent
+    Simulate:
+      description: The simulated observables with their standard errors, and the theory's side by side.
+      headers: *resultHeaders
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Simulate'}
+          examples:
+            hinged:
+              summary: The hinged rod of the request example
+              description: 'The body of `buckle simulate docs/simulate-hinged.json`: one realisation with deterministic amplitudes, so `error` is 0 and `z` null; `rel` is the grid''s O(ds²) error against the confined-rod solver.'
+              value: {"rod": {"L": 1.0, "M": 128, "ds": 0.0078125, "ends": "hinged", "components": 1, "zeta": 0.5}, "realisations": 1, "seed": 1, "tol": 1e-07, "effects": {"simulated": [], "left_out": [{"effect": "thermal_noise", "why": "thermal noise during relaxation is not simulated by this version (docs/SIMULATION.md)"}, {"effect": "longitudinal_bending", "why": "the longitudinal bending terms are O(eps Q^2) against the bulk tension (Eq. tension-integral-eq) and are not simulated"}]}, "cost": {"estimated_seconds": 0.17242670223681106, "estimated_steps": 334.16027565273464}, "stats": {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007930626213922961}, "accuracy": {"tol": 1e-07, "error_estimate": 1e-06}, "times": [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1e-08}, "phi_mean": {"value": 97.09405266200588, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174671208082964e-06}, "Phi_mid": {"value": 0.015510508432739767, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.0002491261970196015}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1e-08}, "phi_mean": {"value": 9.869113287283596, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.0192162655761916e-05}, "Phi_mid": {"value": 0.20404217096071897, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.9094833341558668e-06}}]}
+    SimulateUnprocessable:
+      description: 'Valid, but not simulable as asked: the estimated cost exceeds the compute deadline (`/problems/cost-exceeds-deadline`: `detail` says how many realisations or grid points would fit, `param` names which), the run was stopped at the deadline or its client left (`/problems/deadline-exceeded`), an effect that is not simulated, a state that is not weakly bending (`/problems/outside-domain`), or the step limit (`/problems/not-converged`).'
+      headers: *problemHeaders
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+          examples:
+            cost:
+              summary: Too many realisations for the deadline
+              value: {"type": "/problems/cost-exceeds-deadline", "title": "Estimated cost exceeds the compute deadline", "status": 422, "detail": "the simulation is estimated at 631 s (78.9 steps per realisation, 500 realisation(s), M = 4000) against a compute deadline of 2 s: ask realisations <= 1 (with rod.M = 4000), or run it with the CLI (buckle simulate FILE.json), which has no deadline", "param": "realisations"}
     Overloaded:
       description: Too many open connections, every compute worker busy with a full queue (`--workers`, `--queue`), or out of memory; retry after `Retry-After` seconds.
       headers:
@@ -1581,6 +1674,186 @@ components:
         stored_length: {type: number, minimum: 0, description: 'Stored length ∫ ε⁰ dq over the rod''s modes (q ≥ π/L; 0 if it diverges): the weakly bending parameter.'}
         observables: {type: array, items: {$ref: '#/components/schemas/Observable'}}
         times: {type: array, items: {$ref: '#/components/schemas/SceneTime'}}
+    SimulateRequest:
+      type: object
+      description: A rod, an initial state, times and observables, in reduced units (κ = ζ⊥ = 1).
+      required: [rod, initial, times, observables]
+      additionalProperties: false
+      properties:
+        rod:
+          type: object
+          required: [L]
+          additionalProperties: false
+          properties:
+            L: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: 'Contour length.'}
+            M: {type: integer, minimum: 8, maximum: 1048576, default: 256, description: 'Grid intervals (ds = L/M).'}
+            ends: {type: string, enum: [free, hinged], default: free, description: 'Free ends (Eq. free-bc) or hinged between immobile walls (Sec. lin: the confined rod).'}
+            zeta: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: 'ζ∥/ζ⊥.'}
+        initial:
+          oneOf:
+            - type: object
+              description: 'The confined rod''s spectra (as `/bulk`) over the sine modes q_n = nπ/L, n = 1 .. N (N < M), normalised to the stored length eps0 per length.'
+              required: [modes, N, eps0]
+              additionalProperties: false
+              properties:
+                modes: {type: string, enum: [flat, power, peaked]}
+                N: {type: integer, minimum: 1}
+                eps0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.1}
+                beta: {type: number, description: 'power: ε⁰_n ∝ n^−β.'}
+                n0: {type: number, description: 'peaked: centre.'}
+                w: {type: number, exclusiveMinimum: 0, description: 'peaked: width.'}
+                random: {type: boolean, default: false, description: 'Gaussian amplitudes with these means instead of deterministic ones.'}
+            - type: object
+              description: 'ε⁰ = Λ^{1−β} q^−β as Gaussian random modes q_k = kπ/L (k < M).'
+              required: [spectrum, beta, Lambda]
+              additionalProperties: false
+              properties:
+                spectrum: {const: power}
+                beta: {type: number}
+                Lambda: {type: number, exclusiveMinimum: 0}
+                qmin: {type: number, minimum: 0}
+                qmax: {type: number, minimum: 0}
+            - type: object
+              description: 'Thermal: β = 2, Λ = π lp (dims 3) or 2π lp (dims 2).'
+              required: [spectrum, lp]
+              additionalProperties: false
+              properties:
+                spectrum: {const: thermal}
+                lp: {type: number, exclusiveMinimum: 0}
+                dims: {type: integer, enum: [2, 3], default: 3}
+                qmin: {type: number, minimum: 0}
+                qmax: {type: number, minimum: 0}
+            - type: object
+              description: 'Points q (increasing) and ε⁰, log-log interpolated, zero outside.'
+              required: [spectrum, q, eps]
+              additionalProperties: false
+              properties:
+                spectrum: {const: table}
+                q: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}}
+                eps: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}}
+            - type: object
+              description: 'An explicit contour: (M + 1) × components numbers, node by node.'
+              required: [contour]
+              additionalProperties: false
+              properties:
+                contour: {type: array, minItems: 9, items: {type: number}}
+        times: {type: array, description: 'Reduced times τ, increasing.', minItems: 1, maxItems: 1000, items: {type: number, exclusiveMinimum: 0}}
+        observables:
+          type: array
+          minItems: 1
+          maxItems: 64
+          items: {type: string, enum: [phi_mean, phi_mid, Phi_mid, width, delta_R, delta_RG, w2, stored, phi_profile, Phi_profile, eps_profile]}
+        realisations: {type: integer, minimum: 1, maximum: 1000000, default: 1}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1}
+        effects:
+          type: array
+          maxItems: 16
+          description: 'Off unless asked for: anisotropy (the term −(1−ζ̂)∫r⊥''∂τr⊥ of Eq. tension-integral-eq), two_components (a second transverse component); thermal_noise and longitudinal_bending are not simulated (422).'
+          items: {type: string, enum: [anisotropy, two_components, thermal_noise, longitudinal_bending]}
+        tol: {type: number, minimum: 1.0e-12, maximum: 0.1, default: 1.0e-6, description: 'Local relative error per step of the adaptive integrator.'}
+        max_steps: {type: integer, minimum: 1, description: 'Step limit per realisation (default 1e6).'}
+        theory: {type: boolean, default: true, description: 'Compute the theory''s prediction side by side.'}
+        theory_tol: {type: number, minimum: 1.0e-15, maximum: 0.1, default: 1.0e-8}
+    SimScalar:
+      type: object
+      description: 'An ensemble mean with its standard error (`error`), the theory''s prediction (null where there is none: `why`), z = (value − theory)/√(error² + theory.error²) (null with one realisation: no statistical error), rel = (value − theory)/|theory|.'
+      required: [value, error, theory, z, rel]
+      additionalProperties: false
+      properties:
+        value: {type: number}
+        error: {type: number, minimum: 0}
+        theory: {oneOf: [{$ref: '#/components/schemas/Value'}, {type: 'null'}]}
+        z: {type: [number, 'null']}
+        rel: {type: [number, 'null']}
+        why: {type: string}
+    SimProfile:
+      type: object
+      description: 'Ensemble mean and standard error at the edge midpoints `s`.'
+      required: [mean, sem]
+      additionalProperties: false
+      properties:
+        mean: {$ref: '#/components/schemas/NumberArray'}
+        sem: {$ref: '#/components/schemas/NumberArray'}
+    SimTime:
+      type: object
+      required: [tau]
+      additionalProperties: false
+      properties:
+        tau: {type: number}
+        theory:
+          type: object
+          required: [solver, dropped]
+          additionalProperties: false
+          properties:
+            solver: {type: string, enum: [adiabatic, confined, discrete bulk, bulk, none]}
+            dropped: {type: number, minimum: 0, description: 'Relative size of the terms the leading-order theory drops (the stored length per length).'}
+            why: {type: string, description: 'Why solver is none.'}
+        phi_mean: {$ref: '#/components/schemas/SimScalar'}
+        phi_mid: {$ref: '#/components/schemas/SimScalar'}
+        Phi_mid: {$ref: '#/components/schemas/SimScalar'}
+        width: {$ref: '#/components/schemas/SimScalar'}
+        delta_R: {$ref: '#/components/schemas/SimScalar'}
+        delta_RG: {$ref: '#/components/schemas/SimScalar'}
+        w2: {$ref: '#/components/schemas/SimScalar'}
+        stored: {$ref: '#/components/schemas/SimScalar'}
+        phi_profile: {$ref: '#/components/schemas/SimProfile'}
+        Phi_profile: {$ref: '#/components/schemas/SimProfile'}
+        eps_profile: {$ref: '#/components/schemas/SimProfile'}
+    Simulate:
+      type: object
+      required: [rod, realisations, seed, tol, effects, cost, stats, accuracy, times]
+      additionalProperties: false
+      properties:
+        rod:
+          type: object
+          required: [L, M, ds, ends, components, zeta]
+          additionalProperties: false
+          properties:
+            L: {type: number}
+            M: {type: integer}
+            ds: {type: number}
+            ends: {type: string, enum: [free, hinged]}
+            components: {type: integer, enum: [1, 2]}
+            zeta: {type: number}
+        realisations: {type: integer}
+        seed: {type: integer}
+        tol: {type: number}
+        effects:
+          type: object
+          required: [simulated, left_out]
+          additionalProperties: false
+          properties:
+            simulated: {type: array, items: {type: string, enum: [anisotropy, two_components]}}
+            left_out:
+              type: array
+              items:
+                type: object
+                required: [effect, why]
+                additionalProperties: false
+                properties:
+                  effect: {type: string}
+                  why: {type: string}
+        cost:
+          type: object
+          description: 'The estimate the request was held against the deadline with.'
+          required: [estimated_seconds, estimated_steps]
+          additionalProperties: false
+          properties:
+            estimated_seconds: {type: number}
+            estimated_steps: {type: number, description: 'Per realisation.'}
+        stats:
+          type: object
+          required: [steps, rejected, evals, h_min, h_max]
+          additionalProperties: false
+          properties:
+            steps: {type: integer}
+            rejected: {type: integer}
+            evals: {type: integer, description: 'Tension solves.'}
+            h_min: {type: number}
+            h_max: {type: number}
+        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        s: {$ref: '#/components/schemas/NumberArray'}
+        times: {type: array, items: {$ref: '#/components/schemas/SimTime'}}
     Health:
       type: object
       required: [status, version]

@@ -372,7 +372,8 @@ const char *bkp_cost_param(const char *endpoint)
     static const struct {
         const char *ep, *param;
     } cost[] = {{"alpha/curve", "n"}, {"profile", "xi"}, {"bulk", "tau"},
-                {"modes", "tol"},     {"tension", "n"}, {"scene", "times"}};
+                {"modes", "tol"},     {"tension", "n"}, {"scene", "times"},
+                {"simulate", "realisations"}};
     for (size_t i = 0; i < sizeof cost / sizeof cost[0]; i++)
         if (strcmp(endpoint, cost[i].ep) == 0)
             return cost[i].param;

@@ -81,6 +81,20 @@ void bk_api_handle(const char *endpoint, const bk_query *q, bk_response *out);
  * 503 out of memory; the body is a pure function of the request body. */
 void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_response *out);
 
+/* Options of a JSON request that runs long (POST /simulate): budget_s is
+ * the compute deadline a request's estimated cost is held against before
+ * it starts (0: none, as in the CLI); progress (may be NULL) is called with
+ * the fraction done, 0 .. 1, from the computing thread. */
+typedef struct bk_api_options {
+    double budget_s;
+    void (*progress)(void *ctx, double fraction);
+    void *progress_ctx;
+} bk_api_options;
+
+/* bk_api_handle_json with options (opt may be NULL: no budget, no progress). */
+void bk_api_handle_json_ex(const char *endpoint, const char *body, size_t len,
+                           const bk_api_options *opt, bk_response *out);
+
 /* Endpoint names, NULL-terminated (for help texts and the daemon's router). */
 const char *const *bk_api_endpoints(void);
 

@@ -427,9 +427,14 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
     memset(out, 0, sizeof *out);
     if (endpoint && endpoint[0] == '/')
         endpoint++;
+    if (endpoint && strcmp(endpoint, "simulate") == 0) {
+        bk_api_handle_json_ex(endpoint, body, len, NULL, out); /* api_simulate.c */
+        return;
+    }
     if (endpoint == NULL || strcmp(endpoint, "scene") != 0) {
         char d[200];
-        snprintf(d, sizeof d, "no JSON endpoint /%.80s; POST /scene takes a JSON body",
+        snprintf(d, sizeof d, "no JSON endpoint /%.80s; POST /scene and POST /simulate take "
+                              "a JSON body",
                  endpoint ? endpoint : "");
         bk_response_problem(out, 404, "not-found", "Not found", NULL, d);
         return;

@@ -11,11 +11,14 @@
  * problem object goes to stdout and a one-line message to stderr.
  *
  *   buckle scene FILE.json      (FILE "-": standard input)
+ *   buckle simulate FILE.json
  *
- * prints the body of POST /scene with that file as its JSON body. */
+ * print the body of POST /scene (POST /simulate) with that file as its JSON
+ * body; simulate shows a progress bar on stderr when stderr is a terminal. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <jansson.h>
 
@@ -27,6 +30,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: buckle ENDPOINT [key=value ...]\n"
             "       buckle scene FILE.json   (POST /scene; FILE - reads stdin)\n"
+            "       buckle simulate FILE.json (POST /simulate)\n"
             "       buckle --help | --version\n"
             "Prints the JSON body of GET /ENDPOINT?key=value&... of the buckled daemon.\n"
             "Endpoints:");
@@ -38,6 +42,7 @@ static void usage(FILE *f)
                "  buckle profile type=I beta=0 alpha_inf=1 xi_max=5 n=11 format=csv\n"
                "  buckle tension spectrum=thermal lp=1 L=10 tau=1 n=5\n"
                "  buckle scene docs/scene-actin.json\n"
+               "  buckle simulate docs/simulate-hinged.json\n"
                "Parameters and bodies: openapi.yaml.  Exit status: 0 ok, 2 bad request,\n"
                "3 valid but not solvable (see the problem's detail), 4 out of memory.\n");
 }
@@ -104,13 +109,36 @@ static int finish(bk_response *resp)
     return code;
 }
 
+/* The progress bar of `buckle simulate` on a terminal: redrawn when the
+ * shown percentage changes, erased at the end. */
+typedef struct {
+    int shown;
+} bar_state;
+
+static void bar(void *ctx, double fraction)
+{
+    bar_state *b = ctx;
+    int pct = (int)(100.0 * (fraction < 0 ? 0 : fraction > 1 ? 1 : fraction));
+    if (pct == b->shown)
+        return;
+    b->shown = pct;
+    char line[48];
+    memset(line, ' ', 40);
+    memset(line, '#', (size_t)(pct * 40 / 100));
+    line[40] = '\0';
+    fprintf(stderr, "\rsimulating [%s] %3d%%", line, pct);
+    fflush(stderr);
+}
+
 static int run_scene(int argc, char **argv)
 {
     bk_response resp;
     memset(&resp, 0, sizeof resp);
     if (argc != 3) {
-        bk_response_problem(&resp, 400, "invalid-parameter", "Invalid parameter", NULL,
-                            "usage: buckle scene FILE.json (FILE - reads standard input)");
+        char detail[120];
+        snprintf(detail, sizeof detail, "usage: buckle %s FILE.json (FILE - reads standard input)",
+                 argv[1]);
+        bk_response_problem(&resp, 400, "invalid-parameter", "Invalid parameter", NULL, detail);
         return finish(&resp);
     }
     size_t len = 0;
@@ -128,7 +156,11 @@ static int run_scene(int argc, char **argv)
                             too_long ? "Content too large" : "Invalid parameter", NULL, detail);
         return finish(&resp);
     }
-    bk_api_handle_json("scene", body, len, &resp);
+    bar_state b = {-1};
+    bk_api_options opt = {0.0, isatty(2) ? bar : NULL, &b};
+    bk_api_handle_json_ex(argv[1], body, len, &opt, &resp);
+    if (b.shown >= 0)
+        fprintf(stderr, "\r%60s\r", "");
     free(body);
     return finish(&resp);
 }
@@ -149,7 +181,7 @@ int main(int argc, char **argv)
     }
     bk_library_init();
     json_object_seed(0); /* random; output order is insertion order anyway */
-    if (strcmp(argv[1], "scene") == 0)
+    if (strcmp(argv[1], "scene") == 0 || strcmp(argv[1], "simulate") == 0)
         return run_scene(argc, argv);
     const char *endpoint = argv[1];
     if (endpoint[0] == '/')

@@ -80,7 +80,7 @@ struct bks_server {
     bks_metrics *metrics;
     size_t max_uri;
     long soft_connections;
-    int l_dashboard, l_healthz, l_metrics, l_openapi, l_scene;
+    int l_dashboard, l_healthz, l_metrics, l_openapi, l_scene, l_simulate;
     size_t max_body;
     static_res dashboard, favicon, healthz, openapi;
     unsigned port;
@@ -688,21 +688,31 @@ static void compute_scene(job *j, bk_response *out)
     bk_api_handle_json("scene", j->body, j->len, out);
 }
 
-static enum MHD_Result serve_scene(bks_server *s, struct MHD_Connection *c, req_state *rs)
+/* POST /simulate: the same, and a request whose estimated cost exceeds the
+ * compute deadline is refused before it starts (a 422 saying what fits) */
+static void compute_simulate(job *j, bk_response *out)
 {
+    bk_api_options opt = {j->s->cfg.deadline, NULL, NULL};
+    bk_api_handle_json_ex("simulate", j->body, j->len, &opt, out);
+}
+
+static enum MHD_Result serve_scene(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                                   const char *url)
+{
+    int sim = strcmp(url, "/simulate") == 0;
     job *j = calloc(1, sizeof *j);
     if (j == NULL)
         return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
                             "Retry-After", "1");
     uint8_t d[32];
     bks_sha256(rs->body ? rs->body : "", rs->body_len, d);
-    size_t k = (size_t)snprintf(j->key, sizeof j->key, "POST scene#");
+    size_t k = (size_t)snprintf(j->key, sizeof j->key, "POST %s#", sim ? "simulate" : "scene");
     for (int i = 0; i < 32; i++)
         k += (size_t)snprintf(j->key + k, sizeof j->key - k, "%02x", d[i]);
     j->keyp = j->key;
     j->body = rs->body ? rs->body : "";
     j->len = rs->body_len;
-    j->compute = compute_scene;
+    j->compute = sim ? compute_simulate : compute_scene;
     return dispatch(s, c, rs, j);
 }
 
@@ -748,9 +758,9 @@ static enum route classify(bks_server *s, const char *url, int *label)
         *label = s->l_openapi;
         return R_OPENAPI;
     }
-    if (strcmp(url, "/scene") == 0) {
-        *label = s->l_scene;
-        return R_SCENE;
+    if (strcmp(url, "/scene") == 0 || strcmp(url, "/simulate") == 0) {
+        *label = url[1] == 's' && url[2] == 'c' ? s->l_scene : s->l_simulate;
+        return R_SCENE; /* a JSON body */
     }
     if (url[0] == '/')
         for (const char *const *e = bk_api_endpoints(); *e; e++)
@@ -873,7 +883,7 @@ static int is_json_type(const char *ct)
  * and for POST /scene the media type and the absence of query arguments.
  * Returns 1 and *r when the request was answered. */
 static int refuse_early(bks_server *s, struct MHD_Connection *c, req_state *rs,
-                        const char *version, int post_scene, enum MHD_Result *r)
+                        const char *version, const char *post_scene, enum MHD_Result *r)
 {
     char detail[200];
     if (rs->refuse == 400) {
@@ -920,7 +930,7 @@ static int refuse_early(bks_server *s, struct MHD_Connection *c, req_state *rs,
     const char *ct = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Type");
     if (!is_json_type(ct)) {
         snprintf(detail, sizeof detail,
-                 "POST /scene takes Content-Type: application/json, got %s%.60s%s",
+                 "POST %s takes Content-Type: application/json, got %s%.60s%s", post_scene,
                  ct ? "\"" : "", ct && printable_header(ct) ? ct : ct ? "?" : "none",
                  ct ? "\"" : "");
         *r = send_problem(c, rs, 415, "unsupported-media-type", "Unsupported media type", detail,
@@ -933,9 +943,9 @@ static int refuse_early(bks_server *s, struct MHD_Connection *c, req_state *rs,
         bk_response b;
         memset(&b, 0, sizeof b);
         snprintf(detail, sizeof detail,
-                 "POST /scene takes no query parameters (got \"%.60s\"); the request is the "
+                 "POST %s takes no query parameters (got \"%.60s\"); the request is the "
                  "JSON body",
-                 printable(arg) ? arg : "?");
+                 post_scene, printable(arg) ? arg : "?");
         bk_response_problem(&b, 400, "invalid-parameter", "Invalid parameter",
                             printable(arg) && strlen(arg) < BK_ERROR_PARAM_LEN ? arg : NULL, detail);
         *r = send_bk(c, rs, &b, CC_NONE, NULL, NULL);
@@ -991,7 +1001,7 @@ static enum MHD_Result serve_route(bks_server *s, struct MHD_Connection *c, req_
 {
     switch (rt) {
     case R_API: return serve_api(s, c, rs, url + 1);
-    case R_SCENE: return serve_scene(s, c, rs);
+    case R_SCENE: return serve_scene(s, c, rs, url);
     case R_DASHBOARD: return serve_static(c, rs, &s->dashboard);
     case R_FAVICON: return serve_static(c, rs, &s->favicon);
     case R_HEALTHZ: return serve_static(c, rs, &s->healthz);
@@ -1073,7 +1083,7 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
     if (!rs->called) {
         /* the request line and the header block, before any body is read */
         bks_guard_phase(guarded(c), post_scene ? BKS_BODY : BKS_BUSY);
-        if (refuse_early(s, c, rs, version, post_scene, &r))
+        if (refuse_early(s, c, rs, version, post_scene ? url : NULL, &r))
             return r;
     }
     int body = 0;
@@ -1337,7 +1347,8 @@ static size_t gate_format(void *ctx, const bks_head_refusal *why, char *buf, siz
 /* The metric labels: the API endpoints, then the daemon's own resources. */
 static int make_metrics(bks_server *s)
 {
-    const char *const own[] = {"dashboard", "healthz", "metrics", "openapi.yaml", "scene"};
+    const char *const own[] = {"dashboard", "healthz", "metrics", "openapi.yaml", "scene",
+                               "simulate"};
     const char *const *eps = bk_api_endpoints();
     size_t n = 0, k = sizeof own / sizeof own[0];
     while (eps[n])
@@ -1356,6 +1367,7 @@ static int make_metrics(bks_server *s)
     s->l_metrics = bks_metrics_label(s->metrics, "metrics");
     s->l_openapi = bks_metrics_label(s->metrics, "openapi.yaml");
     s->l_scene = bks_metrics_label(s->metrics, "scene");
+    s->l_simulate = bks_metrics_label(s->metrics, "simulate");
     return 0;
 }
 

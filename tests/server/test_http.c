@@ -524,6 +524,33 @@ static void group_basic(void)
         resp_free(&r);
     }
 
+    /* POST /simulate: every body shape of the schema (theory by each solver,
+     * none, profiles), small enough for the deadline on a loaded machine */
+    static const char *const sims[] = {
+        "{\"rod\": {\"L\": 1, \"M\": 32, \"ends\": \"hinged\"}, \"initial\": {\"modes\":"
+        " \"flat\", \"N\": 4, \"eps0\": 1e-6}, \"times\": [1e-3, 1e-2], \"observables\":"
+        " [\"phi_mean\", \"width\", \"delta_RG\", \"phi_profile\"], \"tol\": 1e-5}",
+        "{\"rod\": {\"L\": 20, \"M\": 40}, \"initial\": {\"spectrum\": \"power\", \"beta\": 2,"
+        " \"Lambda\": 2000, \"qmin\": 0.2}, \"times\": [1], \"observables\": [\"phi_mid\","
+        " \"delta_R\", \"w2\", \"eps_profile\"], \"realisations\": 4, \"seed\": 3,"
+        " \"effects\": [\"anisotropy\", \"two_components\"], \"tol\": 1e-3}",
+        "{\"rod\": {\"L\": 1, \"M\": 8}, \"initial\": {\"contour\": [0, 1e-3, 2e-3, 1e-3, 0,"
+        " -1e-3, -2e-3, -1e-3, 0]}, \"times\": [1e-4], \"observables\": [\"stored\"],"
+        " \"theory\": false}",
+    };
+    for (size_t i = 0; i < sizeof sims / sizeof sims[0]; i++) {
+        r = req("POST", "/simulate", jh, sims[i]);
+        bkt_ok(r.status == 200 && strncmp(r.ctype, "application/json", 16) == 0 &&
+                   has(&r, "Cache-Status", "buckled; fwd=miss; stored"),
+               "POST /simulate, body shape %zu: 200, computed (%ld)", i, r.status);
+        size_t n = r.body.len;
+        resp_free(&r);
+        r = req("POST", "/simulate", jh, sims[i]);
+        bkt_ok(r.status == 200 && r.body.len == n && has(&r, "Cache-Status", "buckled; hit"),
+               "POST /simulate, body shape %zu again: hit", i);
+        resp_free(&r);
+    }
+
     /* CORS preflight */
     const char *pre[] = {"Origin: http://dash.example", "Access-Control-Request-Method: GET",
                          "Access-Control-Request-Headers: if-none-match", NULL};
@@ -706,6 +733,30 @@ static void group_errors(void)
     resp_free(&r);
     r = req("POST", "/scene", jt, NULL);
     check_problem("POST /scene, no body", &r, 400, NULL);
+    resp_free(&r);
+    /* POST /simulate errors */
+    r = req("POST", "/simulate", jt, "{\"rod\": ");
+    check_problem("POST /simulate, malformed JSON", &r, 400, "malformed-body");
+    resp_free(&r);
+    r = req("POST", "/simulate", jt,
+            "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"N\": 4, \"eps0\": 1e-6},"
+            " \"times\": [1e-3], \"observables\": [\"phi_mid\"], \"realisations\": 1000000}");
+    check_problem("POST /simulate, a million realisations", &r, 422, "cost-exceeds-deadline");
+    bkt_ok(r.body.data && strstr(r.body.data, "\"param\":\"realisations\"") &&
+               strstr(r.body.data, "realisations <= "),
+           "POST /simulate, cost: says how many realisations fit");
+    resp_free(&r);
+    r = req("POST", "/simulate", jt,
+            "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"N\": 4, \"eps0\": 1e-6},"
+            " \"times\": [1e-3], \"observables\": [\"phi_mid\"], \"effects\": [\"thermal_noise\"]}");
+    check_problem("POST /simulate, thermal noise", &r, 422, "outside-domain");
+    resp_free(&r);
+    r = get("/simulate");
+    check_problem("GET /simulate", &r, 405, "method-not-allowed");
+    resp_free(&r);
+    r = req("POST", "/simulate", NULL, "{}");
+    check_problem("POST /simulate, form-encoded", &r, 415, "unsupported-media-type");
+    bkt_ok(r.body.data && strstr(r.body.data, "POST /simulate takes"), "415 names /simulate");
     resp_free(&r);
     r = get("/scene");
     check_problem("GET /scene", &r, 405, "method-not-allowed");
@@ -1123,6 +1174,23 @@ static void group_identity(void)
         free(body);
         resp_free(&r);
     }
+    /* POST /simulate with its example file against `buckle simulate FILE` */
+    char *sbody = slurp(BK_SOURCE_DIR "/docs/simulate-hinged.json");
+    if (sbody != NULL) {
+        buf out = {0, 0};
+        char *w[] = {(char *)BK_SOURCE_DIR "/docs/simulate-hinged.json"};
+        int code = run_cli("simulate", w, 1, &out);
+        const char *jh[] = {"Content-Type: application/json", NULL};
+        resp r = req("POST", "/simulate", jh, sbody);
+        bkt_ok(code == 0 && r.body.len == out.len && memcmp(r.body.data, out.data, out.len) == 0,
+               "`buckle simulate docs/simulate-hinged.json` and POST /simulate: identical bytes "
+               "(%zu vs %zu, exit %d)",
+               out.len, r.body.len, code);
+        free(out.data);
+        resp_free(&r);
+    }
+    bkt_ok(sbody != NULL, "docs/simulate-hinged.json is readable");
+    free(sbody);
     /* words as the CLI gets them; the query is the same words joined by '&'
      * (percent-encoded where needed) */
     const char *lines[] = {

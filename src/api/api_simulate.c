@@ -1,0 +1,642 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* api_simulate.c — POST /simulate and `buckle simulate FILE.json`: a direct
+ * simulation of the rod's equations of motion (libbuckle: buckle/sim.h) in
+ * reduced units, with the theory's prediction side by side.
+ *
+ * Request body (application/json; unknown members are a 400):
+ *   {
+ *     "rod":      {"L": length, ["M": grid intervals, default 256],
+ *                  ["ends": "free" | "hinged"], ["zeta": zeta_par/zeta_perp, default 1/2]},
+ *     "initial":  {"modes": "flat" | "power" | "peaked", "N": modes, ["beta"], ["n0", "w"],
+ *                  "eps0": stored length per length, ["random": false]}
+ *               | {"spectrum": "power", "beta", "Lambda", ["qmin"], ["qmax"]}
+ *               | {"spectrum": "thermal", "lp", ["dims": 3 | 2], ["qmin"], ["qmax"]}
+ *               | {"spectrum": "table", "q": [...], "eps": [...]}
+ *               | {"contour": [(M + 1) x components numbers, node-major]},
+ *     "times":        [tau, ...]  (1 .. SIM_MAX_TIMES, increasing),
+ *     "observables":  ["phi_mean" | "phi_mid" | "Phi_mid" | "width" | "delta_R" | "delta_RG" |
+ *                      "w2" | "stored" | "phi_profile" | "Phi_profile" | "eps_profile", ...],
+ *     ["realisations": 1 .. 1e6, default 1], ["seed": 0 .. 2^53, default 1],
+ *     ["effects": ["anisotropy" | "two_components" | "thermal_noise" |
+ *                  "longitudinal_bending", ...]], ["tol": default 1e-6],
+ *     ["max_steps": per realisation], ["theory": true], ["theory_tol": default 1e-8]
+ *   }
+ * The effects "thermal_noise" and "longitudinal_bending" are not simulated
+ * by libbuckle (sim.h): asking for them is a 422 that says so.
+ *
+ * Response: rod{L, M, ds, ends, components, zeta}, realisations, seed, tol,
+ * effects{simulated[], left_out[{effect, why}]}, cost{estimated_seconds,
+ * estimated_steps}, stats{steps, rejected, evals, h_min, h_max}, accuracy,
+ * s[] (edge midpoints, with a profile), times[]: per time tau, theory{solver,
+ * dropped, why}, each scalar asked {value, error (standard error of the
+ * mean), theory {value, error} | null, z (null without a standard error: one
+ * realisation), rel, why}, each profile
+ * {mean[], sem[]}.
+ *
+ * Cost: before running, bk_sim_cost_estimate holds the request against
+ * opt->budget_s (the daemon's compute deadline); more is a 422
+ * "cost-exceeds-deadline" that says how many realisations, or how fine a
+ * grid, would fit.  The run itself polls the interrupt hook (deadline,
+ * client gone: 422 deadline-exceeded). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "api_private.h"
+#include "buckle/sim.h"
+
+#define SIM_MAX_TIMES 1000
+#define SIM_MAX_TABLE 100000
+#define SIM_MAX_POINTS 200000 /* profile values in a response (M x times x profiles) */
+#define SIM_DEFAULT_TOL 1e-6
+#define SIM_DEFAULT_THEORY_TOL 1e-8
+#define SIM_MAX_SEED 9007199254740992.0 /* 2^53: every integer up to it is exact */
+#define SIM_INTEGRATOR_ERROR 10.0       /* global error / tol, docs/SIMULATION.md: ~9 */
+
+/* observables: the scalars in enum order, then the profiles */
+#define OBS_PROFILE0 BK_SIM_NSCALAR
+static const char *const profile_names[BK_SIM_NFIELD] = {"phi_profile", "Phi_profile",
+                                                         "eps_profile"};
+static const char *const effect_names[] = {"anisotropy", "two_components", "thermal_noise",
+                                           "longitudinal_bending"};
+enum { EFF_ANISO = 1, EFF_TWO = 2, EFF_NOISE = 4, EFF_LBEND = 8 };
+static const char *const left_out_why[] = {
+    [2] = "thermal noise during relaxation is not simulated by this version (docs/SIMULATION.md)",
+    [3] = "the longitudinal bending terms are O(eps Q^2) against the bulk tension (Eq. "
+          "tension-integral-eq) and are not simulated"};
+
+typedef struct {
+    bk_sim_params p;
+    double *tau, *q, *e, *contour;
+    size_t nt, R;
+    unsigned obs;     /* bit k: scalar k; bit OBS_PROFILE0 + f: profile f */
+    unsigned effects; /* EFF_* asked */
+    int theory;
+    double theory_tol;
+    char param[BK_ERROR_PARAM_LEN];
+    char detail[BK_ERROR_MSG_LEN + 64];
+} sim_in;
+
+static int bad(sim_in *in, const char *param, const char *fmt, ...) BK_PRINTF(3, 4);
+static int bad(sim_in *in, const char *param, const char *fmt, ...)
+{
+    snprintf(in->param, sizeof in->param, "%s", param);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(in->detail, sizeof in->detail, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int unpack(sim_in *in, json_t *obj, const char *param, const char *fmt, ...)
+{
+    json_error_t je;
+    va_list ap;
+    va_start(ap, fmt);
+    int r = json_vunpack_ex(obj, &je, JSON_STRICT, fmt, ap);
+    va_end(ap);
+    return r != 0 ? bad(in, param, "%s: %s", param, je.text) : 0;
+}
+
+static int num_array(sim_in *in, json_t *a, const char *param, double **out, size_t *n,
+                     size_t maxn)
+{
+    size_t k = json_array_size(a);
+    if (!json_is_array(a) || k == 0 || k > maxn)
+        return bad(in, param, "%s must be an array of 1 to %zu numbers", param, maxn);
+    double *v = malloc(k * sizeof *v);
+    if (v == NULL)
+        return bad(in, "", "out of memory");
+    for (size_t i = 0; i < k; i++) {
+        json_t *x = json_array_get(a, i);
+        v[i] = json_number_value(x);
+        if (!json_is_number(x) || !isfinite(v[i])) {
+            free(v);
+            return bad(in, param, "%s[%zu] is not a finite number", param, i);
+        }
+    }
+    *out = v;
+    *n = k;
+    return 0;
+}
+
+/* a whole number in [lo, hi] (JSON does not tell 8 from 8.0) */
+static int whole(sim_in *in, json_t *j, const char *param, double lo, double hi, double *out)
+{
+    double v = json_number_value(j);
+    if (!json_is_number(j) || !(v == floor(v)) || !(v >= lo && v <= hi))
+        return bad(in, param, "%s must be a whole number in [%.0f, %.0f]", param, lo, hi);
+    *out = v;
+    return 0;
+}
+
+static int parse_rod(sim_in *in, json_t *rod)
+{
+    bk_sim_params *p = &in->p;
+    json_t *jM = NULL;
+    const char *ends = "free";
+    if (unpack(in, rod, "rod", "{s:F, s?o, s?s, s?F}", "L", &p->L, "M", &jM, "ends", &ends,
+               "zeta", &p->zeta))
+        return -1;
+    double M = (double)p->M;
+    if (jM != NULL && whole(in, jM, "rod.M", BK_SIM_M_MIN, BK_SIM_M_MAX, &M))
+        return -1;
+    p->M = (size_t)M;
+    if (strcmp(ends, "free") == 0)
+        p->ends = BK_SIM_FREE;
+    else if (strcmp(ends, "hinged") == 0)
+        p->ends = BK_SIM_HINGED;
+    else
+        return bad(in, "rod.ends", "rod.ends must be \"free\" or \"hinged\"");
+    return 0;
+}
+
+static int parse_modes(sim_in *in, json_t *ini, const char *kind)
+{
+    bk_sim_params *p = &in->p;
+    json_t *jN = NULL;
+    int random = 0;
+    double N;
+    p->init = BK_SIM_INIT_MODES;
+    if (unpack(in, ini, "initial", "{s:s, s:o, s:F, s?F, s?F, s?F, s?b}", "modes", &kind, "N",
+               &jN, "eps0", &p->eps0, "beta", &p->modes.beta, "n0", &p->modes.n0, "w",
+               &p->modes.w, "random", &random) ||
+        whole(in, jN, "initial.N", 1, BK_SIM_M_MAX, &N))
+        return -1;
+    p->modes.N = N;
+    p->random = random;
+    if (strcmp(kind, "flat") == 0)
+        p->modes.kind = BK_SPECTRUM_FLAT;
+    else if (strcmp(kind, "power") == 0)
+        p->modes.kind = BK_SPECTRUM_POWER;
+    else if (strcmp(kind, "peaked") == 0)
+        p->modes.kind = BK_SPECTRUM_PEAKED;
+    else
+        return bad(in, "initial.modes", "initial.modes must be \"flat\", \"power\" or \"peaked\"");
+    return 0;
+}
+
+static int parse_spectrum(sim_in *in, json_t *ini, const char *kind)
+{
+    bk_eps0 *sp = &in->p.spectrum;
+    double beta = 0, Lambda = 0, lp = 0, qmin = 0, qmax = 0;
+    json_int_t dims = 3;
+    in->p.init = BK_SIM_INIT_EPS0;
+    if (strcmp(kind, "power") == 0) {
+        if (unpack(in, ini, "initial", "{s:s, s:F, s:F, s?F, s?F}", "spectrum", &kind, "beta",
+                   &beta, "Lambda", &Lambda, "qmin", &qmin, "qmax", &qmax))
+            return -1;
+        *sp = bk_eps0_power(beta, Lambda);
+    } else if (strcmp(kind, "thermal") == 0) {
+        if (unpack(in, ini, "initial", "{s:s, s:F, s?I, s?F, s?F}", "spectrum", &kind, "lp", &lp,
+                   "dims", &dims, "qmin", &qmin, "qmax", &qmax))
+            return -1;
+        if (dims != 2 && dims != 3)
+            return bad(in, "initial.dims", "initial.dims must be 3 or 2");
+        *sp = bk_eps0_thermal_dims(lp, (int)dims);
+    } else if (strcmp(kind, "table") == 0) {
+        json_t *jq, *je;
+        size_t nq, ne;
+        if (unpack(in, ini, "initial", "{s:s, s:o, s:o}", "spectrum", &kind, "q", &jq, "eps",
+                   &je) ||
+            num_array(in, jq, "initial.q", &in->q, &nq, SIM_MAX_TABLE) ||
+            num_array(in, je, "initial.eps", &in->e, &ne, SIM_MAX_TABLE))
+            return -1;
+        if (nq != ne)
+            return bad(in, "initial.eps", "initial.q and initial.eps differ in length");
+        *sp = bk_eps0_table(in->q, in->e, nq);
+        return 0;
+    } else {
+        return bad(in, "initial.spectrum",
+                   "initial.spectrum must be \"power\", \"thermal\" or \"table\"");
+    }
+    sp->qmin = qmin;
+    sp->qmax = qmax;
+    return 0;
+}
+
+static int parse_initial(sim_in *in, json_t *ini)
+{
+    const char *kind = NULL;
+    json_t *c = json_object_get(ini, "contour");
+    int n = (json_object_get(ini, "modes") != NULL) + (json_object_get(ini, "spectrum") != NULL) +
+            (c != NULL);
+    if (!json_is_object(ini) || n != 1)
+        return bad(in, "initial", "initial must have exactly one of modes, spectrum, contour");
+    if (json_unpack(ini, "{s:s}", "modes", &kind) == 0)
+        return parse_modes(in, ini, kind);
+    if (json_unpack(ini, "{s:s}", "spectrum", &kind) == 0)
+        return parse_spectrum(in, ini, kind);
+    if (c == NULL)
+        return bad(in, "initial", "initial.modes and initial.spectrum are names (strings)");
+    size_t k = 0, want = (in->p.M + 1) * (size_t)in->p.components;
+    if (unpack(in, ini, "initial", "{s:o}", "contour", &c) ||
+        num_array(in, c, "initial.contour", &in->contour, &k, BK_SIM_M_MAX * 2 + 2))
+        return -1;
+    if (k != want)
+        return bad(in, "initial.contour",
+                   "initial.contour has %zu numbers; rod.M = %zu with %d component(s) needs %zu",
+                   k, in->p.M, in->p.components, want);
+    in->p.init = BK_SIM_INIT_CONTOUR;
+    in->p.contour = in->contour;
+    return 0;
+}
+
+/* the index of s in names[n], or -1 */
+static int name_index(const char *s, const char *const *names, int n)
+{
+    for (int i = 0; s && i < n; i++)
+        if (names[i] && strcmp(s, names[i]) == 0)
+            return i;
+    return -1;
+}
+
+static int parse_names(sim_in *in, json_t *obs, json_t *eff)
+{
+    if (!json_is_array(obs) || json_array_size(obs) == 0 || json_array_size(obs) > 64)
+        return bad(in, "observables", "observables must be an array of 1 to 64 names");
+    for (size_t i = 0; i < json_array_size(obs); i++) {
+        const char *s = json_string_value(json_array_get(obs, i));
+        int k = -1;
+        for (int j = 0; s && j < BK_SIM_NSCALAR && k < 0; j++)
+            if (strcmp(s, bk_sim_scalar_name((enum bk_sim_scalar)j)) == 0)
+                k = j;
+        int f = name_index(s, profile_names, BK_SIM_NFIELD);
+        if (k < 0 && f < 0)
+            return bad(in, "observables",
+                       "observables[%zu] must be one of phi_mean, phi_mid, Phi_mid, width, "
+                       "delta_R, delta_RG, w2, stored, phi_profile, Phi_profile, eps_profile",
+                       i);
+        in->obs |= 1u << (k >= 0 ? k : OBS_PROFILE0 + f);
+    }
+    if (eff != NULL && (!json_is_array(eff) || json_array_size(eff) > 16))
+        return bad(in, "effects", "effects must be an array of at most 16 names");
+    for (size_t i = 0; i < json_array_size(eff); i++) {
+        int k = name_index(json_string_value(json_array_get(eff, i)), effect_names, 4);
+        if (k < 0)
+            return bad(in, "effects",
+                       "effects[%zu] must be one of anisotropy, two_components, "
+                       "thermal_noise, longitudinal_bending",
+                       i);
+        in->effects |= 1u << k;
+    }
+    return 0;
+}
+
+static int parse_run(sim_in *in, json_t *jR, json_t *jseed, json_t *jsteps)
+{
+    double R = 1, seed = 1, steps = 0;
+    if ((jR && whole(in, jR, "realisations", 1, 1e6, &R)) ||
+        (jseed && whole(in, jseed, "seed", 0, SIM_MAX_SEED, &seed)) ||
+        (jsteps && whole(in, jsteps, "max_steps", 1, 1e12, &steps)))
+        return -1;
+    in->R = (size_t)R;
+    in->p.seed = (unsigned long)seed;
+    in->p.max_steps = (size_t)steps;
+    if (!(in->theory_tol >= BK_TOL_MIN && in->theory_tol <= BK_TOL_MAX))
+        return bad(in, "theory_tol", "theory_tol must be in [%g, %g]", BK_TOL_MIN, BK_TOL_MAX);
+    size_t nprof = 0;
+    for (int f = 0; f < BK_SIM_NFIELD; f++)
+        nprof += (in->obs >> (OBS_PROFILE0 + f)) & 1u;
+    if ((double)nprof * (double)in->p.M * (double)in->nt > SIM_MAX_POINTS)
+        return bad(in, "observables",
+                   "%zu profile(s) of M = %zu edges at %zu times is more than %d values; ask "
+                   "fewer times, a smaller rod.M or scalars only",
+                   nprof, in->p.M, in->nt, SIM_MAX_POINTS);
+    return 0;
+}
+
+static int parse(sim_in *in, json_t *root)
+{
+    json_t *rod, *ini, *times, *obs, *eff = NULL, *jR = NULL, *jseed = NULL, *jsteps = NULL;
+    int theory = 1;
+    in->p = bk_sim_params_default();
+    in->p.tol = SIM_DEFAULT_TOL;
+    in->theory_tol = SIM_DEFAULT_THEORY_TOL;
+    if (!json_is_object(root))
+        return bad(in, "", "the body must be a JSON object");
+    if (unpack(in, root, "simulate", "{s:o, s:o, s:o, s:o, s?o, s?o, s?o, s?F, s?o, s?b, s?F}",
+               "rod", &rod, "initial", &ini, "times", &times, "observables", &obs,
+               "realisations", &jR, "seed", &jseed, "effects", &eff, "tol", &in->p.tol,
+               "max_steps", &jsteps, "theory", &theory, "theory_tol", &in->theory_tol) ||
+        parse_rod(in, rod) || parse_names(in, obs, eff))
+        return -1;
+    in->theory = theory;
+    in->p.components = (in->effects & EFF_TWO) ? 2 : 1;
+    in->p.effects = (in->effects & EFF_ANISO) ? BK_SIM_ANISOTROPY : 0u;
+    if (parse_initial(in, ini) || num_array(in, times, "times", &in->tau, &in->nt, SIM_MAX_TIMES))
+        return -1;
+    return parse_run(in, jR, jseed, jsteps);
+}
+
+/* ---- output -------------------------------------------------------------- */
+
+static void put_value(bkp_out *o, json_t *j, const char *key, double v, double e)
+{
+    json_t *x = json_object();
+    bkp_set_real(o, x, "value", v);
+    bkp_set_real(o, x, "error", e);
+    json_object_set_new(j, key, x);
+}
+
+static void put_scalar(bkp_out *o, json_t *j, const char *name, const bk_sim_versus *v,
+                       int theory)
+{
+    json_t *x = json_object();
+    bkp_set_real(o, x, "value", v->sim.val);
+    bkp_set_real(o, x, "error", v->sim.err);
+    if (theory && v->available) {
+        put_value(o, x, "theory", v->theory.val, v->theory.err);
+        if (v->sim.err > 0.0) /* one realisation has no statistical error */
+            bkp_set_real(o, x, "z", v->z);
+        else
+            json_object_set_new(x, "z", json_null());
+        bkp_set_real(o, x, "rel", v->rel);
+    } else {
+        json_object_set_new(x, "theory", json_null());
+        json_object_set_new(x, "z", json_null());
+        json_object_set_new(x, "rel", json_null());
+        if (theory)
+            bkp_set_str(o, x, "why", v->why ? v->why : "no prediction");
+    }
+    json_object_set_new(j, name, x);
+}
+
+static void put_profiles(bkp_out *o, json_t *j, const sim_in *in, const bk_sim *s, size_t it,
+                         double *mean, double *sem)
+{
+    for (int f = 0; f < BK_SIM_NFIELD; f++) {
+        if (!((in->obs >> (OBS_PROFILE0 + f)) & 1u))
+            continue;
+        if (bk_sim_profile(s, it, (enum bk_sim_field)f, mean, sem, NULL) != BK_OK)
+            continue;
+        json_t *x = json_object();
+        bkp_set_array(o, x, "mean", mean, in->p.M);
+        bkp_set_array(o, x, "sem", sem, in->p.M);
+        json_object_set_new(j, profile_names[f], x);
+    }
+}
+
+/* one time: the theory, the scalars asked, the profiles asked */
+static enum bk_status put_time(bkp_out *o, json_t *arr, const sim_in *in, const bk_sim *s,
+                               size_t it, double *mean, double *sem, bk_error *err)
+{
+    bk_sim_theory th;
+    memset(&th, 0, sizeof th);
+    enum bk_status st = BK_OK;
+    if (in->theory)
+        st = bk_sim_theory_get(s, &in->p, in->tau, it, in->theory_tol, &th, err);
+    else
+        for (int k = 0; k < BK_SIM_NSCALAR; k++)
+            (void)bk_sim_scalar(s, it, (enum bk_sim_scalar)k, &th.scalar[k].sim, NULL);
+    if (st != BK_OK)
+        return st;
+    json_t *j = json_object();
+    bkp_set_real(o, j, "tau", in->tau[it]);
+    if (in->theory) {
+        json_t *t = json_object();
+        bkp_set_str(o, t, "solver", th.solver);
+        bkp_set_real(o, t, "dropped", th.dropped);
+        if (th.why[0])
+            bkp_set_str(o, t, "why", th.why);
+        json_object_set_new(j, "theory", t);
+    }
+    for (int k = 0; k < BK_SIM_NSCALAR; k++)
+        if ((in->obs >> k) & 1u)
+            put_scalar(o, j, bk_sim_scalar_name((enum bk_sim_scalar)k), &th.scalar[k],
+                       in->theory);
+    put_profiles(o, j, in, s, it, mean, sem);
+    json_array_append_new(arr, j);
+    return BK_OK;
+}
+
+static void put_head(bkp_out *o, const sim_in *in, const bk_sim *s, const bk_sim_cost *cost)
+{
+    json_t *b = o->body, *rod = json_object(), *eff = json_object();
+    bk_sim_stats stt;
+    bk_sim_stats_get(s, &stt);
+    bkp_set_real(o, rod, "L", in->p.L);
+    bkp_set_int(o, rod, "M", (long long)in->p.M);
+    bkp_set_real(o, rod, "ds", stt.ds);
+    bkp_set_str(o, rod, "ends", in->p.ends == BK_SIM_HINGED ? "hinged" : "free");
+    bkp_set_int(o, rod, "components", in->p.components);
+    bkp_set_real(o, rod, "zeta", in->p.zeta);
+    json_object_set_new(b, "rod", rod);
+    bkp_set_int(o, b, "realisations", (long long)in->R);
+    bkp_set_int(o, b, "seed", (long long)in->p.seed);
+    bkp_set_real(o, b, "tol", in->p.tol);
+    json_t *sim = json_array(), *left = json_array();
+    for (int k = 0; k < 4; k++) {
+        if (k < 2 && (in->effects >> k) & 1u)
+            json_array_append_new(sim, json_string(effect_names[k]));
+        if (k >= 2) {
+            json_t *x = json_object();
+            bkp_set_str(o, x, "effect", effect_names[k]);
+            bkp_set_str(o, x, "why", left_out_why[k]);
+            json_array_append_new(left, x);
+        }
+    }
+    json_object_set_new(eff, "simulated", sim);
+    json_object_set_new(eff, "left_out", left);
+    json_object_set_new(b, "effects", eff);
+    json_t *c = json_object(), *x = json_object();
+    bkp_set_real(o, c, "estimated_seconds", cost->seconds);
+    bkp_set_real(o, c, "estimated_steps", cost->steps);
+    json_object_set_new(b, "cost", c);
+    bkp_set_int(o, x, "steps", (long long)stt.steps);
+    bkp_set_int(o, x, "rejected", (long long)stt.rejected);
+    bkp_set_int(o, x, "evals", (long long)stt.evals);
+    bkp_set_real(o, x, "h_min", stt.h_min);
+    bkp_set_real(o, x, "h_max", stt.h_max);
+    json_object_set_new(b, "stats", x);
+    bkp_set_accuracy(o, in->p.tol, SIM_INTEGRATOR_ERROR * in->p.tol);
+}
+
+static enum bk_status encode(bkp_out *o, const sim_in *in, const bk_sim *s,
+                             const bk_sim_cost *cost, bk_error *err)
+{
+    put_head(o, in, s, cost);
+    double *mean = malloc(in->p.M * sizeof *mean), *sem = malloc(in->p.M * sizeof *sem);
+    if (mean == NULL || sem == NULL) {
+        free(mean);
+        free(sem);
+        return bk_error_set(err, BK_ENOMEM, "", "out of memory for the response");
+    }
+    if (in->obs >> OBS_PROFILE0) {
+        for (size_t e = 0; e < in->p.M; e++)
+            mean[e] = bk_sim_edge_s(s, e);
+        bkp_set_array(o, o->body, "s", mean, in->p.M);
+    }
+    json_t *arr = json_array();
+    json_object_set_new(o->body, "times", arr);
+    enum bk_status st = BK_OK;
+    for (size_t it = 0; it < in->nt && st == BK_OK; it++)
+        st = put_time(o, arr, in, s, it, mean, sem, err);
+    free(mean);
+    free(sem);
+    return st;
+}
+
+/* ---- running ------------------------------------------------------------- */
+
+/* The library names its own parameters; a problem names the body's member. */
+static const char *body_param(const char *p)
+{
+    static const struct {
+        const char *lib, *body;
+    } map[] = {{"L", "rod.L"},           {"M", "rod.M"},
+               {"zeta", "rod.zeta"},     {"ends", "rod.ends"},
+               {"components", "effects"}, {"effects", "effects"},
+               {"modes.N", "initial.N"}, {"modes.beta", "initial.beta"},
+               {"modes.w", "initial.w"}, {"modes.kind", "initial.modes"},
+               {"eps0", "initial.eps0"}, {"random", "initial.random"},
+               {"spectrum", "initial"},  {"contour", "initial.contour"},
+               {"beta", "initial.beta"}, {"Lambda", "initial.Lambda"},
+               {"qmin", "initial.qmin"}, {"qmax", "initial.qmax"},
+               {"q", "initial.q"},       {"eps", "initial.eps"},
+               {"tau", "times"},         {"h_fixed", "tol"}};
+    for (size_t i = 0; p && i < sizeof map / sizeof map[0]; i++)
+        if (strcmp(p, map[i].lib) == 0)
+            return map[i].body;
+    return p;
+}
+
+static int progress_cb(void *ctx, double fraction)
+{
+    const bk_api_options *opt = ctx;
+    opt->progress(opt->progress_ctx, fraction);
+    return 0;
+}
+
+/* 422 when the estimate exceeds the budget: what would fit */
+static int over_budget(bkp_out *o, const sim_in *in, const bk_sim_cost *c, double budget)
+{
+    char fit[96];
+    if (c->realisations_fit >= 1)
+        snprintf(fit, sizeof fit, "realisations <= %zu (with rod.M = %zu)", c->realisations_fit,
+                 in->p.M);
+    else if (c->M_fit >= BK_SIM_M_MIN)
+        snprintf(fit, sizeof fit, "rod.M <= %zu (with %zu realisation(s))", c->M_fit, in->R);
+    else
+        snprintf(fit, sizeof fit, "fewer or earlier times, or a looser tol");
+    o->status = 422;
+    o->slug = "cost-exceeds-deadline";
+    o->title = "Estimated cost exceeds the compute deadline";
+    snprintf(o->param, sizeof o->param, "%s",
+             c->realisations_fit >= 1 ? "realisations" : c->M_fit >= BK_SIM_M_MIN ? "rod.M"
+                                                                                   : "times");
+    snprintf(o->detail, sizeof o->detail,
+             "the simulation is estimated at %.3g s (%.3g steps per realisation, %zu "
+             "realisation(s), M = %zu) against a compute deadline of %g s: ask %.96s, or run it "
+             "with the CLI (buckle simulate FILE.json), which has no deadline",
+             c->seconds, c->steps, in->R, in->p.M, budget, fit);
+    return -1;
+}
+
+static void run(bkp_out *o, sim_in *in, const bk_api_options *opt)
+{
+    bk_error err;
+    bk_error_clear(&err);
+    bk_sim_cost cost;
+    double budget = opt ? opt->budget_s : 0.0;
+    enum bk_status st = bk_sim_cost_estimate(&in->p, in->tau, in->nt, in->R, budget, &cost, &err);
+    if (st == BK_OK && budget > 0.0 && cost.seconds > budget) {
+        over_budget(o, in, &cost, budget);
+        return;
+    }
+    if (st == BK_OK && (in->effects & (EFF_NOISE | EFF_LBEND))) {
+        int k = (in->effects & EFF_NOISE) ? 2 : 3;
+        st = bk_error_set(&err, BK_EDOM, "effects", "%s; leave %s out of effects",
+                          left_out_why[k], effect_names[k]);
+    }
+    if (opt && opt->progress) {
+        in->p.progress = progress_cb;
+        in->p.progress_ctx = (void *)opt;
+    }
+    bk_sim *s = st == BK_OK ? bk_sim_alloc(&in->p, &err) : NULL;
+    if (st == BK_OK && s == NULL)
+        st = err.status != BK_OK ? err.status : BK_ENOMEM;
+    if (st == BK_OK)
+        st = bk_sim_run(s, in->tau, in->nt, in->R, &err);
+    if (st == BK_OK)
+        st = encode(o, in, s, &cost, &err);
+    bk_sim_free(s);
+    if (st == BK_OK)
+        return;
+    snprintf(err.param, sizeof err.param, "%s",
+             st == BK_ECANCELED ? bkp_cost_param("simulate") : body_param(err.param));
+    bkp_out_fail(o, st, &err);
+}
+
+static void in_free(sim_in *in)
+{
+    free(in->tau);
+    free(in->q);
+    free(in->e);
+    free(in->contour);
+}
+
+static void respond(bk_response *out, bkp_out *o)
+{
+    if (o->status != 200) {
+        bk_response_problem(out, o->status, o->slug, o->title, o->param, o->detail);
+        return;
+    }
+    char *s = bkp_json_dump(o->body);
+    if (s == NULL) {
+        bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
+        return;
+    }
+    out->status = 200;
+    out->content_type = "application/json";
+    out->body = s;
+    out->body_len = strlen(s);
+}
+
+static void simulate(const char *body, size_t len, const bk_api_options *opt, bk_response *out)
+{
+    json_error_t je;
+    json_t *root = json_loadb(body ? body : "", len, JSON_REJECT_DUPLICATES, &je);
+    if (root == NULL) {
+        char d[BK_ERROR_MSG_LEN];
+        snprintf(d, sizeof d, "malformed JSON at line %d, column %d: %s", je.line, je.column,
+                 je.text);
+        bk_response_problem(out, 400, "malformed-body", "Malformed JSON body", NULL, d);
+        return;
+    }
+    sim_in in;
+    memset(&in, 0, sizeof in);
+    if (parse(&in, root) != 0) {
+        bk_response_problem(out, 400, "invalid-parameter", "Invalid parameter", in.param,
+                            in.detail);
+    } else {
+        bkp_out o;
+        memset(&o, 0, sizeof o);
+        o.status = 200;
+        o.body = json_object();
+        double t0 = bkp_now();
+        if (o.body == NULL)
+            bkp_out_fail(&o, BK_ENOMEM, NULL);
+        else
+            run(&o, &in, opt);
+        respond(out, &o);
+        out->compute_seconds = bkp_now() - t0;
+        json_decref(o.body);
+    }
+    json_decref(root);
+    in_free(&in);
+}
+
+void bk_api_handle_json_ex(const char *endpoint, const char *body, size_t len,
+                           const bk_api_options *opt, bk_response *out)
+{
+    const char *e = endpoint && endpoint[0] == '/' ? endpoint + 1 : endpoint;
+    if (e != NULL && strcmp(e, "simulate") == 0) {
+        memset(out, 0, sizeof *out);
+        simulate(body, len, opt, out);
+        return;
+    }
+    bk_api_handle_json(endpoint, body, len, out);
+}
