@@ -1277,6 +1277,9 @@ int main(int argc, char **argv)
     const char *conc[] = {"--threads", "4", NULL};
     const char *over[] = {"--max-connections", "8", "--threads", "2", NULL};
     const char *two[] = {"--threads", "2", "--shutdown-timeout", "120", NULL};
+    /* the CLI has no deadline: a loaded machine must not turn a daemon body
+     * into a deadline problem the CLI never gives */
+    const char *same[] = {"--deadline", "60", NULL};
     const char *const *flags = none;
     if (strcmp(group, "eviction") == 0)
         flags = evict;
@@ -1286,6 +1289,8 @@ int main(int argc, char **argv)
         flags = over;
     else if (strcmp(group, "shutdown") == 0)
         flags = two;
+    else if (strcmp(group, "identity") == 0)
+        flags = same;
     if (start_server(flags) != 0)
         return bkt_done(group);
 
