@@ -565,8 +565,10 @@ static void run(bkp_out *o, sim_in *in, const bk_api_options *opt)
     bk_sim_free(s);
     if (st == BK_OK)
         return;
-    snprintf(err.param, sizeof err.param, "%s",
+    char param[BK_ERROR_PARAM_LEN]; /* not snprintf onto its own argument */
+    snprintf(param, sizeof param, "%s",
              st == BK_ECANCELED ? bkp_cost_param("simulate") : body_param(err.param));
+    memcpy(err.param, param, sizeof param);
     bkp_out_fail(o, st, &err);
 }
 

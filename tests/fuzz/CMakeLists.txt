@@ -6,7 +6,7 @@
 # ctest (fuzz_<target>, label fuzz) that runs the corpus, then fuzzes for
 # BK_FUZZ_SECONDS seconds with a 10 s per-input timeout.
 set(BK_FUZZ_SECONDS 20 CACHE STRING "seconds of fuzzing per target in ctest")
-foreach(t query number scene csv solvers head)
+foreach(t query number scene csv solvers head simulate)
   add_executable(fuzz_${t} fuzz_${t}.c)
   target_include_directories(fuzz_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_${t} PRIVATE bkapi buckle::buckle)

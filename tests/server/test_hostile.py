@@ -166,6 +166,122 @@ def scene(**kw):
     return json.dumps(b).encode()
 
 
+SIM_OK = {"rod": {"L": 1, "M": 32, "ends": "hinged"},
+          "initial": {"modes": "flat", "N": 4, "eps0": 1e-6},
+          "times": [1e-4, 1e-2], "observables": ["phi_mean", "Phi_mid"], "tol": 1e-5}
+
+
+def sim(**kw):
+    """SIM_OK with members replaced ("rod.M": 7) or removed (value ...)."""
+    b = json.loads(json.dumps(SIM_OK))
+    for k, v in kw.items():
+        a, _, c = k.partition(".")
+        o, key = (b[a], c) if c else (b, a)
+        if v is Ellipsis:
+            o.pop(key, None)
+        else:
+            o[key] = v
+    return json.dumps(b).encode()
+
+
+def simulate_rows():
+    """POST /simulate (issue 16): the reader's every member, the library's
+    checks as the body names them, the cost refusal, the effects not
+    simulated."""
+    S = "/simulate"
+    post = lambda body, hdr=(JSON,): request("POST", S, list(hdr), body)
+    free = {"spectrum": "power", "beta": 2, "Lambda": 2000, "qmin": 0.02}
+    return [
+        ("simulate ok", post(sim()), 200, None, None),
+        ("simulate free rod, contour, thermal", post(sim(**{"rod.ends": "free", "rod.L": 20, "rod.M": 40, "initial": {"spectrum": "thermal", "lp": 1000, "qmin": 0.2}, "times": [0.5], "realisations": 2})), 200, None, None),
+        ("simulate text/plain", post(sim(), ["Content-Type: text/plain"]), 415, "unsupported-media-type", None),
+        ("simulate no type", post(sim(), []), 415, "unsupported-media-type", None),
+        ("simulate query", request("POST", S + "?seed=2", [JSON], sim()), 400, P, "seed"),
+        ("simulate malformed", post(b'{"rod": '), 400, "malformed-body", None),
+        ("simulate 10k deep", post(b"[" * 10000 + b"]" * 10000), 400, "malformed-body", None),
+        ("simulate NaN", post(sim().replace(b"1e-05", b"NaN")), 400, "malformed-body", None),
+        ("simulate 1e999", post(sim().replace(b"1e-05", b"1e999")), 400, "malformed-body", None),
+        ("simulate duplicate member", post(sim()[:-1] + b', "tol": 1e-6}'), 400, "malformed-body", None),
+        ("simulate 2 MiB announced", request("POST", S, [JSON, "Content-Length: 2097152"], b""), 413, "payload-too-large", None),
+        ("simulate not an object", post(b"[1, 2]"), 400, P, None),
+        ("simulate unknown member", post(sim(colour="red")), 400, P, "simulate"),
+        ("simulate no rod", post(sim(rod=...)), 400, P, "simulate"),
+        ("simulate rod unknown member", post(sim(**{"rod.d": 1})), 400, P, "rod"),
+        ("simulate rod.L=0", post(sim(**{"rod.L": 0})), 400, P, "rod.L"),
+        ("simulate rod.L=1e13", post(sim(**{"rod.L": 1e13})), 400, P, "rod.L"),
+        ("simulate rod.L string", post(sim(**{"rod.L": "1"})), 400, P, "rod"),
+        ("simulate rod.M=7", post(sim(**{"rod.M": 7})), 400, P, "rod.M"),
+        ("simulate rod.M=2^20+1", post(sim(**{"rod.M": 1048577})), 400, P, "rod.M"),
+        ("simulate rod.M=32.5", post(sim(**{"rod.M": 32.5})), 400, P, "rod.M"),
+        ("simulate rod.M=1e300", post(sim(**{"rod.M": 1e300})), 400, P, "rod.M"),
+        ("simulate rod.ends", post(sim(**{"rod.ends": "clamped"})), 400, P, "rod.ends"),
+        ("simulate rod.zeta=0", post(sim(**{"rod.zeta": 0})), 400, P, "rod.zeta"),
+        ("simulate rod.zeta=1.5", post(sim(**{"rod.zeta": 1.5})), 400, P, "rod.zeta"),
+        ("simulate two initial kinds", post(sim(**{"initial.spectrum": "power"})), 400, P, "initial"),
+        ("simulate no initial kind", post(sim(initial={"N": 4})), 400, P, "initial"),
+        ("simulate initial.modes", post(sim(**{"initial.modes": "bumpy"})), 400, P, "initial.modes"),
+        ("simulate initial.modes number", post(sim(**{"initial.modes": 1})), 400, P, "initial"),
+        ("simulate initial.N=0", post(sim(**{"initial.N": 0})), 400, P, "initial.N"),
+        ("simulate initial.N=M", post(sim(**{"initial.N": 32})), 422, "outside-domain", "initial.N"),
+        ("simulate initial.eps0=0.2", post(sim(**{"initial.eps0": 0.2})), 422, "outside-domain", "initial.eps0"),
+        ("simulate initial.eps0=-1", post(sim(**{"initial.eps0": -1})), 400, P, "initial.eps0"),
+        ("simulate peaked w=0", post(sim(initial={"modes": "peaked", "N": 8, "n0": 3, "w": 0, "eps0": 1e-6})), 400, P, "initial.w"),
+        ("simulate power beta=1e5", post(sim(initial={"modes": "power", "N": 8, "beta": 1e5, "eps0": 1e-6})), 400, P, "initial.beta"),
+        ("simulate spectrum too bent", post(sim(initial={"spectrum": "power", "beta": 2, "Lambda": 1e-6, "qmin": 1})), 422, "outside-domain", "initial"),
+        ("simulate spectrum bogus", post(sim(initial={"spectrum": "pink"})), 400, P, "initial.spectrum"),
+        ("simulate spectrum Lambda<0", post(sim(initial=dict(free, Lambda=-1))), 400, P, "initial.Lambda"),
+        ("simulate table mismatch", post(sim(initial={"spectrum": "table", "q": [1, 2, 3], "eps": [1e-3, 1e-4]})), 400, P, "initial.eps"),
+        ("simulate table decreasing q", post(sim(initial={"spectrum": "table", "q": [3, 2, 1], "eps": [1e-3, 1e-4, 1e-5]})), 400, P, "initial.q"),
+        ("simulate contour short", post(sim(initial={"contour": [0.0] * 32})), 400, P, "initial.contour"),
+        ("simulate contour strings", post(sim(initial={"contour": ["0"] * 33})), 400, P, "initial.contour"),
+        ("simulate times []", post(sim(times=[])), 400, P, "times"),
+        ("simulate 1001 times", post(sim(times=[1e-3 * (i + 1) for i in range(1001)])), 400, P, "times"),
+        ("simulate times decreasing", post(sim(times=[1e-2, 1e-4])), 400, P, "times"),
+        ("simulate times negative", post(sim(times=[-1.0])), 400, P, "times"),
+        ("simulate times 1e301", post(sim(times=[1e301])), 400, P, "times"),
+        ("simulate observables []", post(sim(observables=[])), 400, P, "observables"),
+        ("simulate observables bogus", post(sim(observables=["tension_mid"])), 400, P, "observables"),
+        ("simulate realisations 0", post(sim(realisations=0)), 400, P, "realisations"),
+        ("simulate realisations 1e6+1", post(sim(realisations=1000001)), 400, P, "realisations"),
+        ("simulate realisations 2.5", post(sim(realisations=2.5)), 400, P, "realisations"),
+        ("simulate seed -1", post(sim(seed=-1)), 400, P, "seed"),
+        ("simulate seed 2^53+2", post(sim(seed=9007199254740994)), 400, P, "seed"),
+        ("simulate effects bogus", post(sim(effects=["gravity"])), 400, P, "effects"),
+        ("simulate effects not a list", post(sim(effects="anisotropy")), 400, P, "effects"),
+        ("simulate thermal noise", post(sim(effects=["thermal_noise"])), 422, "outside-domain", "effects"),
+        ("simulate longitudinal bending", post(sim(effects=["longitudinal_bending"])), 422, "outside-domain", "effects"),
+        ("simulate tol=1e-13", post(sim(tol=1e-13)), 400, P, "tol"),
+        ("simulate tol=0.5", post(sim(tol=0.5)), 400, P, "tol"),
+        ("simulate theory_tol=1e-16", post(sim(theory_tol=1e-16)), 400, P, "theory_tol"),
+        ("simulate theory not a bool", post(sim(theory=1)), 400, P, "simulate"),
+        ("simulate max_steps=1", post(sim(max_steps=1)), 422, "not-converged", None),
+        ("simulate profiles 2e5+", post(sim(**{"rod.M": 100000, "observables": ["phi_profile"], "times": [1e-3 * (i + 1) for i in range(3)]})), 400, P, "observables"),
+        ("simulate a million realisations", post(sim(realisations=1000000)), 422, "cost-exceeds-deadline", "realisations"),
+        ("simulate M=2^20 x 1000 times", post(sim(**{"rod.M": 1048576, "initial.N": 4, "times": [1e-6 * (i + 1) for i in range(1000)]})), 422, "cost-exceeds-deadline", "rod.M"),
+    ]
+
+
+def most_expensive_simulation(port):
+    """The most expensive legal simulate request: as many realisations as the
+    cost refusal says fit the deadline; answered (a result, or stopped at the
+    deadline on a loaded machine) within the deadline + 1 s."""
+    body = lambda r: json.dumps(dict(json.loads(sim(realisations=r)), **{"rod": {"L": 1, "M": 256, "ends": "hinged"}})).encode()
+    st, h, b, dt = raw(port, request("POST", "/simulate", [JSON], body(1000000)))
+    m = re.search(rb"realisations <= (\d+)", b)
+    ok(st == 422 and m is not None, f"simulate: the refusal says how many realisations fit ({b[:200]!r})")
+    if m is None:
+        return
+    fit = int(m.group(1))
+    st, h, b, dt = raw(port, request("POST", "/simulate", [JSON], body(fit)))
+    slug = json.loads(b).get("type") if st != 200 else None
+    print(f"simulate: the most expensive legal request ({fit} realisations, M = 256): {st} {slug or ''} in {dt:.2f} s")
+    ok(st == 200 or (st == 422 and slug == "/problems/deadline-exceeded"),
+       f"simulate {fit} realisations: a result or the deadline (got {st} {slug})")
+    ok(dt <= 3.0 * SLACK, f"simulate {fit} realisations: answered in {dt:.2f} s (deadline 2 s + 1 s)")
+    st, h, b, dt = raw(port, request("POST", "/simulate", [JSON], body(2 * fit + 2)))
+    ok(st == 422 and b"cost-exceeds-deadline" in b, f"simulate {2 * fit + 2} realisations: refused ({st})")
+
+
 def matrix_rows():
     """(name, raw request, status, problem slug or None for a result, param)."""
     rows = []
@@ -175,7 +291,8 @@ def matrix_rows():
             rows.append((f"{m} /{ep}", request(m, "/" + ep), 405, "method-not-allowed", None))
     for m in ["GET", "PUT", "DELETE", "PATCH"]:
         rows.append((f"{m} /scene", request(m, "/scene"), 405, "method-not-allowed", None))
-    for ep in GET_EPS + ["scene"]:  # the CORS preflight
+        rows.append((f"{m} /simulate", request(m, "/simulate"), 405, "method-not-allowed", None))
+    for ep in GET_EPS + ["scene", "simulate"]:  # the CORS preflight
         rows.append((f"OPTIONS /{ep}", request("OPTIONS", "/" + ep), 204, None, None))
     # hostile numbers, in every numeric parameter of /alpha and /bulk
     bad_numbers = ["NaN", "nan", "inf", "-inf", "Infinity", "1e309", "-1e309", "0x1p1", "0x10",
@@ -328,7 +445,7 @@ def matrix_rows():
         ("scene n=21.5", request("POST", "/scene", [JSON], scene(n=21.5)), 400, P, "n"),
         ("scene duplicate member", request("POST", "/scene", [JSON], scene()[:-1] + b', "tol": 1e-6}'), 400, "malformed-body", None),
     ]
-    return rows
+    return rows + simulate_rows()
 
 
 def group_matrix(exe):
@@ -371,6 +488,7 @@ def group_matrix(exe):
             hs, _, hb, hdt = get(d.port, "/healthz")
             ok(hs == 200 and hdt < 1.0 * SLACK, f"{name}: /healthz right after: {hs} in {hdt:.3f} s")
         print(f"matrix: {len(rows)} requests, slowest answer {worst:.2f} s")
+        most_expensive_simulation(d.port)
     finally:
         ok(d.stop() == 0, "matrix: SIGTERM -> exit 0")
 
