@@ -254,7 +254,7 @@ def simulate_rows():
         ("simulate tol=0.5", post(sim(tol=0.5)), 400, P, "tol"),
         ("simulate theory_tol=1e-16", post(sim(theory_tol=1e-16)), 400, P, "theory_tol"),
         ("simulate theory not a bool", post(sim(theory=1)), 400, P, "simulate"),
-        ("simulate max_steps=1", post(sim(max_steps=1)), 422, "not-converged", None),
+        ("simulate max_steps=1", post(sim(max_steps=1)), 422, "not-converged", "max_steps"),
         ("simulate profiles 2e5+", post(sim(**{"rod.M": 100000, "observables": ["phi_profile"], "times": [1e-3 * (i + 1) for i in range(3)]})), 400, P, "observables"),
         ("simulate a million realisations", post(sim(realisations=1000000)), 422, "cost-exceeds-deadline", "realisations"),
         ("simulate M=2^20 x 1000 times", post(sim(**{"rod.M": 1048576, "initial.N": 4, "times": [1e-6 * (i + 1) for i in range(1000)]})), 422, "cost-exceeds-deadline", "rod.M"),
