@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what buckle needs on Debian 12 (as root), skipping what is there.
-# Build: cmake, a C compiler, GSL, jansson, libmicrohttpd; tests: clang
+# Build: cmake, a C compiler, GSL, jansson, libmicrohttpd, zlib; tests: clang
 # (sanitizers), curl/libcurl, Python's mpmath/scipy (references, baseline),
 # Node.js/npm (OpenAPI and JSON-schema validators; the dashboard's uPlot),
 # chromium (the dashboard's browser test, driven by playwright-core from npm);
@@ -9,7 +9,7 @@
 # debootstrap (fresh Debian); valgrind (memcheck stage of deploy/test.sh).
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git ca-certificates
-      libgsl-dev libjansson-dev libmicrohttpd-dev
+      libgsl-dev libjansson-dev libmicrohttpd-dev zlib1g-dev
       clang libclang-rt-14-dev curl libcurl4-openssl-dev
       python3 python3-mpmath python3-numpy python3-scipy python3-jsonschema python3-yaml
       nodejs npm chromium fonts-dejavu-core wrk nginx-light gnuplot-nox procps

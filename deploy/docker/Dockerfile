@@ -13,7 +13,7 @@ ARG BUCKLE_VERSION=0.1.0
 FROM debian:12 AS build
 RUN apt-get update \
  && apt-get install -y --no-install-recommends build-essential cmake pkg-config \
-        libgsl-dev libjansson-dev libmicrohttpd-dev nodejs npm ca-certificates \
+        libgsl-dev libjansson-dev libmicrohttpd-dev zlib1g-dev nodejs npm ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY CMakeLists.txt LICENSE CHANGES openapi.yaml ./
@@ -36,7 +36,7 @@ LABEL org.opencontainers.image.title="buckled" \
       org.opencontainers.image.version="${BUCKLE_VERSION}" \
       org.opencontainers.image.licenses="GPL-3.0-or-later"
 RUN apt-get update \
- && apt-get install -y --no-install-recommends libgsl27 libjansson4 libmicrohttpd12 \
+ && apt-get install -y --no-install-recommends libgsl27 libjansson4 libmicrohttpd12 zlib1g \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --no-create-home --uid 10001 --shell /usr/sbin/nologin buckle
 COPY --from=build /out/ /

@@ -48,6 +48,7 @@ endforeach()
 
 include(GNUInstallDirs)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED) # gzip answers (Debian zlib1g-dev)
 
 add_executable(buckled
   main.c
@@ -61,12 +62,13 @@ add_executable(buckled
   clients.c
   gate.c
   head.c
+  encoding.c
   ${BKS_EMBEDDED})
 target_include_directories(buckled PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(buckled PRIVATE
   BKS_OPENAPI_PATH="${PROJECT_SOURCE_DIR}/openapi.yaml"
   BKS_OPENAPI_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/buckle/openapi.yaml")
-target_link_libraries(buckled PRIVATE bkapi PkgConfig::MHD PkgConfig::GSL Threads::Threads)
+target_link_libraries(buckled PRIVATE bkapi PkgConfig::MHD PkgConfig::GSL ZLIB::ZLIB Threads::Threads)
 
 install(TARGETS buckled RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT server)
 install(FILES ${PROJECT_SOURCE_DIR}/openapi.yaml ${BKS_PAGE} ${BKS_DASH}/favicon.svg

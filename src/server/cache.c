@@ -4,6 +4,7 @@
 
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,6 +15,8 @@ struct bks_entry {
     bks_result r;
     char *key, *body;
     void (*aux_free)(void *);
+    _Atomic(void *) alt; /* bks_entry_attach_alt; set under the cache mutex */
+    void (*alt_free)(void *);
     atomic_long refs;
     size_t cost;
     uint64_t hash;
@@ -99,6 +102,9 @@ void bks_entry_unref(bks_entry *e)
         return;
     if (e->aux_free && e->r.aux)
         e->aux_free(e->r.aux);
+    void *alt = atomic_load(&e->alt);
+    if (alt)
+        e->alt_free(alt);
     free(e->body);
     free(e->key);
     free(e);
@@ -190,6 +196,35 @@ static void evict(bks_cache *c, bks_entry *e)
     c->entries--;
     e->stored = 0;
     bks_entry_unref(e);
+}
+
+void *bks_entry_attach_alt(bks_cache *c, bks_entry *e, void *alt, void (*alt_free)(void *),
+                           size_t bytes)
+{
+    pthread_mutex_lock(&c->mu);
+    void *have = atomic_load(&e->alt);
+    if (have == NULL) {
+        e->alt_free = alt_free;
+        e->cost += bytes;
+        atomic_store(&e->alt, alt);
+        if (e->stored) {
+            c->bytes += bytes;
+            while (c->bytes > c->capacity && c->tail) {
+                evict(c, c->tail); /* e itself perhaps: the caller holds a reference */
+                c->evictions++;
+            }
+        }
+    }
+    pthread_mutex_unlock(&c->mu);
+    if (have == NULL)
+        return alt;
+    alt_free(alt);
+    return have;
+}
+
+void *bks_entry_alt(const bks_entry *e)
+{
+    return atomic_load(&((bks_entry *)(uintptr_t)e)->alt);
 }
 
 void bks_cache_free(bks_cache *c)

@@ -58,6 +58,16 @@ void bks_entry_mark_load_dependent(bks_entry *e);
 void bks_entry_ref(bks_entry *e);
 void bks_entry_unref(bks_entry *e); /* NULL-safe */
 
+/* A second representation of the result (the gzip-compressed body),
+ * attached at most once and at any time, also after publishing; its bytes
+ * count toward the entry's cost and the cache's cap (evicting others if
+ * needed).  Returns what is attached: alt, or the one an earlier call
+ * attached (alt is then freed with alt_free).  bks_entry_alt: NULL until
+ * then.  Thread-safe. */
+void *bks_entry_attach_alt(bks_cache *c, bks_entry *e, void *alt, void (*alt_free)(void *),
+                           size_t bytes);
+void *bks_entry_alt(const bks_entry *e);
+
 /* capacity_bytes = 0 disables storage (single flight still works). */
 bks_cache *bks_cache_new(size_t capacity_bytes) __attribute__((warn_unused_result));
 void bks_cache_free(bks_cache *c); /* NULL-safe; no flight may be running */

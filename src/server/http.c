@@ -40,6 +40,7 @@
 #include "buckle/buckle.h"
 #include "cache.h"
 #include "clients.h"
+#include "encoding.h"
 #include "gate.h"
 #include "guard.h"
 #include "metrics.h"
@@ -63,12 +64,24 @@ extern const size_t bks_favicon_svg_len;
 #define CT_JSON "application/json"
 #define CT_PROBLEM "application/problem+json"
 
+/* The gzip form of a body (issue 13, item 5): its own strong ETag (the
+ * identity ETag with "-gz"), and a prebuilt response that owns the bytes,
+ * so that they live while a connection still sends them. */
+#define GZ_ETAG_LEN (BKS_ETAG_LEN + 3)
+typedef struct {
+    struct MHD_Response *hit; /* owns body */
+    const char *body;
+    size_t len;
+    char etag[GZ_ETAG_LEN];
+} gz_rep;
+
 typedef struct {
     char *body;
     size_t len;
     char etag[BKS_ETAG_LEN];
     const char *type, *cache_control;
     struct MHD_Response *resp; /* prebuilt 200, shared by all requests */
+    gz_rep *gz;                /* NULL: sent as is only (no-store, small) */
 } static_res;
 
 enum route { R_UNKNOWN, R_API, R_SCENE, R_DASHBOARD, R_FAVICON, R_HEALTHZ, R_METRICS, R_OPENAPI };
@@ -108,6 +121,7 @@ typedef struct {
     int refuse;       /* found in the raw request line: 400 (NUL) or 414 (arguments) */
     size_t nargs;     /* query arguments counted in the raw target */
     struct job *job;  /* the computation this request waits for (suspended) */
+    enum bks_coding coding; /* negotiated from Accept-Encoding */
     int overflow;     /* the compute queue was full */
 } req_state;
 
@@ -241,18 +255,71 @@ static int etag_matches(const char *inm, const char *etag)
     return 0;
 }
 
-static enum MHD_Result send_304(struct MHD_Connection *c, req_state *rs, const char *etag,
-                                const char *cache_control, const char *cache_status)
+static ssize_t no_body(void *cls, uint64_t pos, char *buf, size_t max)
 {
-    struct MHD_Response *r = MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
+    (void)cls;
+    (void)pos;
+    (void)buf;
+    (void)max;
+    return MHD_CONTENT_READER_END_WITH_ERROR; /* never called: a 304 has no content */
+}
+
+/* 304 (RFC 9110 §15.4.5): ETag, Cache-Control and Vary as the 200 would
+ * carry them, and the 200's Content-Length (§8.6: a 304 may carry it only
+ * with the value the 200 would have; libmicrohttpd 0.9.75 always writes
+ * one, so it is that value rather than 0). */
+static enum MHD_Result send_304(struct MHD_Connection *c, req_state *rs, const char *etag,
+                                size_t len, const char *cache_control, const char *cache_status)
+{
+    struct MHD_Response *r = MHD_create_response_from_callback(len, 4096, no_body, NULL, NULL);
     if (r == NULL)
         return MHD_NO;
     MHD_add_response_header(r, "ETag", etag);
     MHD_add_response_header(r, "Cache-Control", cache_control);
+    MHD_add_response_header(r, "Vary", "Accept-Encoding");
     if (cache_status)
         MHD_add_response_header(r, "Cache-Status", cache_status);
     add_common(r);
     return queue(c, rs, 304, r, 0, 1);
+}
+
+/* ---- content codings ------------------------------------------------------ */
+
+static int want_gzip(const req_state *rs, size_t len)
+{
+    return rs->coding == BKS_GZIP_ONLY || (rs->coding == BKS_GZIP && len >= BKS_GZIP_MIN);
+}
+
+static void gz_free(void *p)
+{
+    gz_rep *g = p;
+    if (g->hit)
+        MHD_destroy_response(g->hit);
+    free(g);
+}
+
+/* body gzip-compressed, with its ETag and the headers every gzip answer
+ * carries; the caller adds the rest to g->hit.  NULL on failure. */
+static gz_rep *gz_make(const char *body, size_t len, const char *etag)
+{
+    size_t n = 0;
+    char *z = bks_gzip(body, len, &n);
+    gz_rep *g = z ? calloc(1, sizeof *g) : NULL;
+    if (g)
+        g->hit = MHD_create_response_from_buffer_with_free_callback(n, z, free);
+    if (g == NULL || g->hit == NULL) {
+        free(z);
+        free(g);
+        return NULL;
+    }
+    g->body = z;
+    g->len = n;
+    size_t el = strlen(etag);
+    snprintf(g->etag, sizeof g->etag, "%.*s-gz\"", (int)(el > 0 ? el - 1 : 0), etag);
+    MHD_add_response_header(g->hit, "Content-Encoding", "gzip");
+    MHD_add_response_header(g->hit, "ETag", g->etag);
+    MHD_add_response_header(g->hit, "Vary", "Accept-Encoding");
+    return g;
 }
 
 /* ---- static resources --------------------------------------------------- */
@@ -272,6 +339,15 @@ static int static_init(static_res *s, char *body, size_t len, const char *type,
     MHD_add_response_header(s->resp, "Cache-Control", cache_control);
     MHD_add_response_header(s->resp, "ETag", s->etag);
     add_common(s->resp);
+    if (strcmp(cache_control, CC_NONE) == 0)
+        return 0; /* not cacheable (/healthz): one representation */
+    MHD_add_response_header(s->resp, "Vary", "Accept-Encoding");
+    s->gz = gz_make(body, len, s->etag);
+    if (s->gz) {
+        MHD_add_response_header(s->gz->hit, "Content-Type", type);
+        MHD_add_response_header(s->gz->hit, "Cache-Control", cache_control);
+        add_common(s->gz->hit);
+    }
     return 0;
 }
 
@@ -279,6 +355,8 @@ static void static_free(static_res *s)
 {
     if (s->resp)
         MHD_destroy_response(s->resp);
+    if (s->gz)
+        gz_free(s->gz);
     free(s->body);
     memset(s, 0, sizeof *s);
 }
@@ -316,10 +394,12 @@ static char *read_file(const char *path, size_t *len)
 
 static enum MHD_Result serve_static(struct MHD_Connection *c, req_state *rs, static_res *s)
 {
+    const gz_rep *gz = s->gz && want_gzip(rs, s->len) ? s->gz : NULL;
     const char *inm = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "If-None-Match");
-    if (etag_matches(inm, s->etag))
-        return send_304(c, rs, s->etag, s->cache_control, NULL);
-    return queue(c, rs, 200, s->resp, s->len, 0);
+    if (etag_matches(inm, gz ? gz->etag : s->etag))
+        return send_304(c, rs, gz ? gz->etag : s->etag, gz ? gz->len : s->len,
+                        s->cache_control, NULL);
+    return queue(c, rs, 200, gz ? gz->hit : s->resp, gz ? gz->len : s->len, 0);
 }
 
 static enum MHD_Result serve_metrics(bks_server *s, struct MHD_Connection *c, req_state *rs)
@@ -400,33 +480,55 @@ static void response_free_cb(void *cls)
 /* The response for an entry; for HOW_HIT a copy of the body is made so the
  * response can be prebuilt and outlive nothing (it is freed with the entry,
  * and libmicrohttpd keeps it alive while a connection still sends it). */
+/* A result any cache may keep: a 200, or a 422 that does not depend on
+ * the load (a deadline does).  Only these vary by Accept-Encoding. */
+static int cacheable_result(const bks_result *res)
+{
+    return res->status == 200 || (res->status == 422 && !res->load_dependent);
+}
+
+/* The headers of an entry's answer that do not depend on how it was
+ * found: type, validators, caching, coding. */
+static void result_headers(struct MHD_Response *r, const bks_result *res, const gz_rep *gz)
+{
+    MHD_add_response_header(r, "Content-Type", res->content_type);
+    if (res->status == 200) {
+        if (gz == NULL) /* the gzip response has its own */
+            MHD_add_response_header(r, "ETag", res->etag);
+        MHD_add_response_header(r, "Cache-Control", CC_IMMUTABLE);
+    } else {
+        /* a deadline 422 depends on the load, not on the request */
+        MHD_add_response_header(r, "Cache-Control",
+                                cacheable_result(res) ? CC_DOMAIN_ERROR : CC_NONE);
+        if (res->status == 503)
+            MHD_add_response_header(r, "Retry-After", "1");
+    }
+    if (cacheable_result(res) && gz == NULL)
+        MHD_add_response_header(r, "Vary", "Accept-Encoding");
+}
+
 static struct MHD_Response *entry_response(const bks_result *res, bks_entry *e, enum how how,
-                                           enum bks_store st, double wait_s)
+                                           enum bks_store st, double wait_s, const gz_rep *gz)
 {
     struct MHD_Response *r;
     if (how == HOW_HIT) {
         r = MHD_create_response_from_buffer(res->body_len, (void *)res->body,
                                             MHD_RESPMEM_MUST_COPY);
     } else {
-        bks_entry_ref(e);
+        bks_entry_ref(e); /* the entry holds gz, gz the bytes */
         r = MHD_create_response_from_buffer_with_free_callback_cls(
-            res->body_len, (void *)res->body, entry_unref_cb, e);
+            gz ? gz->len : res->body_len, (void *)(gz ? gz->body : res->body), entry_unref_cb,
+            e);
         if (r == NULL)
             bks_entry_unref(e);
     }
     if (r == NULL)
         return NULL;
-    MHD_add_response_header(r, "Content-Type", res->content_type);
-    if (res->status == 200) {
-        MHD_add_response_header(r, "ETag", res->etag);
-        MHD_add_response_header(r, "Cache-Control", CC_IMMUTABLE);
-    } else {
-        /* a deadline 422 depends on the load, not on the request */
-        MHD_add_response_header(r, "Cache-Control", res->status == 422 && !res->load_dependent
-                                                        ? CC_DOMAIN_ERROR
-                                                        : CC_NONE);
-        if (res->status == 503)
-            MHD_add_response_header(r, "Retry-After", "1");
+    result_headers(r, res, gz);
+    if (gz) {
+        MHD_add_response_header(r, "Content-Encoding", "gzip");
+        MHD_add_response_header(r, "ETag", gz->etag);
+        MHD_add_response_header(r, "Vary", "Accept-Encoding");
     }
     char timing[96];
     switch (how) {
@@ -453,18 +555,62 @@ static struct MHD_Response *entry_response(const bks_result *res, bks_entry *e, 
     return r;
 }
 
-static enum MHD_Result reply_entry(struct MHD_Connection *c, req_state *rs, bks_entry *e,
-                                   enum how how, enum bks_store st, double wait_s)
+/* The entry's gzip form, made (once, on the calling thread) if need be and
+ * kept with the entry in the cache; NULL if it cannot be made. */
+static const gz_rep *entry_gz(bks_server *s, bks_entry *e)
+{
+    gz_rep *g = bks_entry_alt(e);
+    if (g)
+        return g;
+    const bks_result *res = bks_entry_result(e);
+    if ((g = gz_make(res->body, res->body_len, res->etag)) == NULL)
+        return NULL;
+    result_headers(g->hit, res, g);
+    MHD_add_response_header(g->hit, "Cache-Status", "buckled; hit");
+    MHD_add_response_header(g->hit, "Server-Timing", "cache;desc=\"hit\", compute;dur=0");
+    add_common(g->hit);
+    return bks_entry_attach_alt(s->cache, e, g, gz_free, g->len + 512);
+}
+
+/* If-None-Match on a 200 (RFC 9110 §13.1.2): a match is 304 for GET and
+ * HEAD, 412 for POST /scene ("*" there: no current representation of
+ * /scene, so the condition holds and the request is answered).  Returns 1
+ * and *r when answered. */
+static int conditional(struct MHD_Connection *c, req_state *rs, const bks_result *res,
+                       const gz_rep *gz, enum how how, enum MHD_Result *r)
+{
+    const char *inm = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "If-None-Match");
+    const char *etag = gz ? gz->etag : res->etag;
+    if (res->status != 200 || !etag_matches(inm, etag))
+        return 0;
+    if (strcmp(rs->method, "POST") == 0) {
+        if (strspn(inm, " \t*") == strlen(inm))
+            return 0;
+        *r = send_problem(c, rs, 412, "precondition-failed", "Precondition failed",
+                          "If-None-Match matches this scene's result: a POST is not answered "
+                          "with 304; send the request without If-None-Match",
+                          "ETag", etag);
+        return 1;
+    }
+    *r = send_304(c, rs, etag, gz ? gz->len : res->body_len, CC_IMMUTABLE,
+                  how == HOW_HIT ? "buckled; hit" : "buckled; fwd=miss");
+    return 1;
+}
+
+static enum MHD_Result reply_entry(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                                   bks_entry *e, enum how how, enum bks_store st, double wait_s)
 {
     const bks_result *res = bks_entry_result(e);
     rs->cache = how == HOW_HIT ? "hit" : how == HOW_COLLAPSED ? "collapsed" : "miss";
-    const char *inm = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "If-None-Match");
-    if (res->status == 200 && etag_matches(inm, res->etag))
-        return send_304(c, rs, res->etag, CC_IMMUTABLE,
-                        how == HOW_HIT ? "buckled; hit" : "buckled; fwd=miss");
-    if (how == HOW_HIT && res->aux)
-        return queue(c, rs, res->status, res->aux, res->body_len, 0);
-    return queue(c, rs, res->status, entry_response(res, e, how, st, wait_s), res->body_len, 1);
+    const gz_rep *gz =
+        cacheable_result(res) && want_gzip(rs, res->body_len) ? entry_gz(s, e) : NULL;
+    enum MHD_Result r;
+    if (conditional(c, rs, res, gz, how, &r))
+        return r;
+    size_t len = gz ? gz->len : res->body_len;
+    if (how == HOW_HIT && (gz || res->aux))
+        return queue(c, rs, res->status, gz ? gz->hit : res->aux, len, 0);
+    return queue(c, rs, res->status, entry_response(res, e, how, st, wait_s, gz), len, 1);
 }
 
 /* ---- computations on the worker pool ------------------------------------
@@ -485,6 +631,7 @@ typedef struct job {
     const char *body;          /* borrowed from the suspended request       */
     size_t len;
     compute_fn compute;
+    enum bks_coding coding; /* the client's, to compress in the worker */
     double deadline, next_poll;
     int fd, gone;
     /* results */
@@ -561,13 +708,16 @@ static void job_run(void *arg)
         } else {
             const bks_result *res = bks_entry_result(e);
             if (cacheable && s->cfg.cache_mb > 0) {
-                struct MHD_Response *hit = entry_response(res, e, HOW_HIT, BKS_STORED, 0);
+                struct MHD_Response *hit = entry_response(res, e, HOW_HIT, BKS_STORED, 0, NULL);
                 if (hit)
                     bks_entry_set_aux(e, hit, response_free_cb, res->body_len + 512);
             }
             j->st = bks_cache_complete(s->cache, f, e, cacheable);
             j->e = e;
             j->how = HOW_MISS;
+            if (cacheable && (j->coding == BKS_GZIP_ONLY ||
+                              (j->coding == BKS_GZIP && res->body_len >= BKS_GZIP_MIN)))
+                entry_gz(s, e); /* here, not on the I/O thread */
         }
     }
     bk_response_clear(&b);
@@ -593,7 +743,7 @@ static enum MHD_Result dispatch(bks_server *s, struct MHD_Connection *c, req_sta
 {
     bks_entry *e = NULL;
     if (bks_cache_peek(s->cache, j->keyp, &e)) {
-        enum MHD_Result ret = reply_entry(c, rs, e, HOW_HIT, BKS_NOT_STORED, 0);
+        enum MHD_Result ret = reply_entry(s, c, rs, e, HOW_HIT, BKS_NOT_STORED, 0);
         bks_entry_unref(e);
         job_free(j);
         return ret;
@@ -616,6 +766,7 @@ static enum MHD_Result dispatch(bks_server *s, struct MHD_Connection *c, req_sta
     j->s = s;
     j->c = c;
     j->deadline = now() + s->cfg.deadline;
+    j->coding = rs->coding;
     rs->job = j;
     MHD_suspend_connection(c);
     bks_pool_push(s->pool, job_run, job_deliver, j, who);
@@ -629,7 +780,7 @@ static enum MHD_Result answer_job(struct MHD_Connection *c, req_state *rs)
     rs->job = NULL;
     enum MHD_Result ret;
     if (j->e) {
-        ret = reply_entry(c, rs, j->e, j->how, j->st, j->wait_s);
+        ret = reply_entry(j->s, c, rs, j->e, j->how, j->st, j->wait_s);
     } else {
         rs->cache = "miss";
         ret = send_bk(c, rs, &j->fail, CC_NONE, j->fail.status == 503 ? "Retry-After" : NULL,
@@ -877,6 +1028,51 @@ static int is_json_type(const char *ct)
 #define BKS_MAX_HEADER_BYTES 8192 /* the header block; more gets 431 */
 #define BKS_MAX_HEADERS 100
 
+/* POST /scene or /simulate (path) before its body is read: an
+ * uncompressed body (415), of media type application/json (415), and no
+ * query arguments (400).
+ * Returns 1 and *r when answered. */
+static int refuse_scene(struct MHD_Connection *c, req_state *rs, const char *path,
+                        enum MHD_Result *r)
+{
+    char detail[200];
+    const char *ce = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Encoding");
+    if (ce && strcasecmp(ce, "identity") != 0) {
+        /* RFC 9110 §15.5.16: 415 with the codings accepted in Accept-Encoding */
+        snprintf(detail, sizeof detail,
+                 "POST %s takes an uncompressed JSON body, got Content-Encoding \"%.40s\"",
+                 path, printable_header(ce) ? ce : "?");
+        *r = send_problem(c, rs, 415, "unsupported-media-type", "Unsupported media type", detail,
+                          "Accept-Encoding", "identity");
+        return 1;
+    }
+    const char *ct = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Type");
+    if (!is_json_type(ct)) {
+        snprintf(detail, sizeof detail,
+                 "POST %s takes Content-Type: application/json, got %s%.60s%s", path,
+                 ct ? "\"" : "", ct && printable_header(ct) ? ct : ct ? "?" : "none",
+                 ct ? "\"" : "");
+        *r = send_problem(c, rs, 415, "unsupported-media-type", "Unsupported media type", detail,
+                          "Accept-Post", "application/json");
+        return 1;
+    }
+    const char *arg = NULL;
+    MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, first_arg, &arg);
+    if (arg) {
+        bk_response b;
+        memset(&b, 0, sizeof b);
+        snprintf(detail, sizeof detail,
+                 "POST %s takes no query parameters (got \"%.60s\"); the request is the "
+                 "JSON body",
+                 path, printable(arg) ? arg : "?");
+        bk_response_problem(&b, 400, "invalid-parameter", "Invalid parameter",
+                            printable(arg) && strlen(arg) < BK_ERROR_PARAM_LEN ? arg : NULL, detail);
+        *r = send_bk(c, rs, &b, CC_NONE, NULL, NULL);
+        return 1;
+    }
+    return 0;
+}
+
 /* Checks on the first call, before any body is read: what the raw request
  * line showed (NUL, too many arguments), the header block's size, framing
  * (one Host on HTTP/1.1, one Content-Length, not with Transfer-Encoding),
@@ -925,33 +1121,7 @@ static int refuse_early(bks_server *s, struct MHD_Connection *c, req_state *rs,
         *r = send_problem(c, rs, 400, "bad-request", "Bad request", why, NULL, NULL);
         return 1;
     }
-    if (!post_scene)
-        return 0;
-    const char *ct = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Type");
-    if (!is_json_type(ct)) {
-        snprintf(detail, sizeof detail,
-                 "POST %s takes Content-Type: application/json, got %s%.60s%s", post_scene,
-                 ct ? "\"" : "", ct && printable_header(ct) ? ct : ct ? "?" : "none",
-                 ct ? "\"" : "");
-        *r = send_problem(c, rs, 415, "unsupported-media-type", "Unsupported media type", detail,
-                          "Accept-Post", "application/json");
-        return 1;
-    }
-    const char *arg = NULL;
-    MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, first_arg, &arg);
-    if (arg) {
-        bk_response b;
-        memset(&b, 0, sizeof b);
-        snprintf(detail, sizeof detail,
-                 "POST %s takes no query parameters (got \"%.60s\"); the request is the "
-                 "JSON body",
-                 post_scene, printable(arg) ? arg : "?");
-        bk_response_problem(&b, 400, "invalid-parameter", "Invalid parameter",
-                            printable(arg) && strlen(arg) < BK_ERROR_PARAM_LEN ? arg : NULL, detail);
-        *r = send_bk(c, rs, &b, CC_NONE, NULL, NULL);
-        return 1;
-    }
-    return 0;
+    return post_scene ? refuse_scene(c, rs, post_scene, r) : 0;
 }
 
 /* The request line's checks once the request is complete: overload (503),
@@ -982,6 +1152,11 @@ static int refuse_request(bks_server *s, struct MHD_Connection *c, req_state *rs
                  rt == R_SCENE ? "POST (a JSON body) and OPTIONS" : "GET, HEAD and OPTIONS");
         *r = send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail,
                           "Allow", rt == R_SCENE ? ALLOW_POST : ALLOW);
+    } else if (rs->coding == BKS_UNACCEPTABLE) {
+        *r = send_problem(c, rs, 406, "not-acceptable", "Not acceptable",
+                          "Accept-Encoding refuses both identity and gzip, the codings this "
+                          "server sends; accept one of them",
+                          NULL, NULL);
     } else if (body) {
         *r = send_problem(c, rs, 413, "payload-too-large", "Content too large",
                           "GET and HEAD take no request body", NULL, NULL);
@@ -1083,6 +1258,8 @@ static enum MHD_Result handler(void *cls, struct MHD_Connection *c, const char *
     if (!rs->called) {
         /* the request line and the header block, before any body is read */
         bks_guard_phase(guarded(c), post_scene ? BKS_BODY : BKS_BUSY);
+        rs->coding = bks_coding_negotiate(
+            MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Accept-Encoding"));
         if (refuse_early(s, c, rs, version, post_scene ? url : NULL, &r))
             return r;
     }
@@ -1163,6 +1340,7 @@ static void *uri_log(void *cls, const char *uri, struct MHD_Connection *c)
     rs->job = NULL;
     rs->overflow = 0;
     rs->refuse = 0;
+    rs->coding = BKS_IDENTITY;
     snprintf(rs->method, sizeof rs->method, "-");
     screen_target(s, rs, uri);
     bks_metrics_request_begin(s->metrics);

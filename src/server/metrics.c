@@ -11,7 +11,7 @@
 #include "buckle/buckle.h"
 
 /* Status codes the daemon answers with; anything else counts as "other". */
-static const int codes[] = {200, 204, 304, 400, 404, 405, 413, 414, 422, 503, 0};
+static const int codes[] = {200, 204, 304, 400, 404, 405, 406, 412, 413, 414, 415, 422, 431, 503, 0};
 #define NCODES (sizeof codes / sizeof codes[0])
 
 /* Latency buckets, seconds (upper bounds; +Inf implied). */

@@ -49,7 +49,7 @@ set_tests_properties(server_schema PROPERTIES
 # (python3 standard library only) starts its own daemon on 127.0.0.1.
 find_program(BK_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(BK_PYTHON3)
-  foreach(group matrix thresholds dos saturate share)
+  foreach(group matrix thresholds dos saturate share encoding)
     add_test(NAME server_hostile_${group}
       COMMAND ${BK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile.py ${group}
               $<TARGET_FILE:buckled>)

@@ -19,6 +19,8 @@ GROUP
   share       one address (127.0.0.2) flooding the compute queue gets its
               own 503s while another (127.0.0.1) is served; the queue and
               worker gauges and the rejection counters of /metrics.
+  encoding    gzip negotiation, Vary, cached gzip bytes, 304 headers, 412 on
+              a conditional POST, 415 on an encoded body (issue 13).
   saturate    every worker busy with maximal-cost requests (and the queue
               full) while /healthz and cached answers keep p99 <= 50 ms;
               a client that disconnects cancels its computation; SIGTERM
@@ -706,6 +708,129 @@ def group_share(exe):
         ok(d.stop() == 0, "share: SIGTERM -> exit 0")
 
 
+PROFILE = "/profile?type=II&beta=2&xi_max=10&n=2001"  # 197 kB of JSON
+
+
+def group_encoding(exe):
+    """Issue 13, item 5: gzip negotiated by Accept-Encoding (q-values, 406),
+    Vary on every cacheable answer, the compressed bytes cached, 304 with
+    the 200's validators and length, 412 for a conditional POST, 415 for
+    an encoded request body."""
+    import gzip
+    d = Daemon(exe)
+    try:
+        st, h, ident, _ = get(d.port, PROFILE)
+        ok(st == 200 and "content-encoding" not in h and h.get("vary") == "Accept-Encoding",
+           f"encoding: identity 200 with Vary ({st}, {h.get('vary')})")
+        etag = h.get("etag", "")
+        table = [(None, "identity"), ("gzip", "gzip"), ("gzip, deflate, br", "gzip"),
+                 ("GZIP", "gzip"), ("x-gzip", "gzip"), ("br", "identity"), ("", "identity"),
+                 ("*", "gzip"), ("gzip;q=0", "identity"), ("gzip;q=0.5, identity;q=1", "identity"),
+                 ("gzip;q=1, identity;q=0.5", "gzip"), ("gzip;q=0.001", "identity"),
+                 ("identity;q=0", 406), ("gzip;q=0, identity;q=0", 406), ("*;q=0", 406),
+                 ("*;q=0, gzip", "gzip"), ("identity;q=0, gzip;q=0.1", "gzip"),
+                 ("gzip;q=abc", "identity"), ("gzip;q=2", "identity"), ("gzip ; q=1.0", "gzip")]
+        gz_etag = None
+        for ae, want in table:
+            extra = b"" if ae is None else b"Accept-Encoding: " + ae.encode() + b"\r\n"
+            st, h, b, _ = get(d.port, PROFILE, extra)
+            if want == 406:
+                ok(st == 406 and h.get("content-type") == "application/problem+json" and
+                   json.loads(b or b"{}").get("type") == "/problems/not-acceptable" and
+                   h.get("access-control-allow-origin") == "*",
+                   f"encoding: Accept-Encoding {ae!r}: 406 problem with CORS (got {st})")
+                continue
+            ce = h.get("content-encoding", "identity")
+            ok(st == 200 and ce == want and h.get("vary") == "Accept-Encoding",
+               f"encoding: Accept-Encoding {ae!r}: {want} (got {st} {ce}, Vary {h.get('vary')})")
+            body = gzip.decompress(b) if ce == "gzip" else b
+            ok(body == ident, f"encoding: Accept-Encoding {ae!r}: the same bytes once decoded")
+            if ce == "gzip":
+                gz_etag = gz_etag or h.get("etag")
+                ok(h.get("etag") == etag[:-1] + '-gz"' and h.get("etag") == gz_etag,
+                   f"encoding: the gzip form has its own strong ETag ({h.get('etag')} vs {etag})")
+                ok(h.get("cache-status") == "buckled; hit", f"encoding: gzip bytes cached "
+                                                            f"({h.get('cache-status')})")
+        ratio = len(ident) / len(gzip.compress(ident))
+        print(f"encoding: {PROFILE}: {len(ident)} bytes, gzip about {ratio:.1f}x smaller")
+        # the compressed bytes count in the cache
+        target = "/profile?type=II&beta=2.5&xi_max=10&n=2001"
+        get(d.port, target)
+        b0 = metrics(d.port)["buckled_cache_bytes"]
+        st, h1, z1, _ = get(d.port, target, b"Accept-Encoding: gzip\r\n")
+        b1 = metrics(d.port)["buckled_cache_bytes"]
+        st, h2, z2, _ = get(d.port, target, b"Accept-Encoding: gzip\r\n")
+        ok(b0 < b1 and b1 - b0 >= len(z1) and z1 == z2 and h2.get("cache-status") == "buckled; hit",
+           f"encoding: gzip bytes cached next to the identity bytes (cache {b0:.0f} -> {b1:.0f} "
+           f"bytes for {len(z1)} gzip bytes; second: {h2.get('cache-status')})")
+        # a cold request that asks for gzip is compressed by the worker and cached
+        st, h3, z3, _ = get(d.port, "/profile?type=II&beta=2.75&xi_max=10&n=2001",
+                            b"Accept-Encoding: gzip\r\n")
+        ok(st == 200 and h3.get("content-encoding") == "gzip" and "stored" in h3.get("cache-status", ""),
+           f"encoding: a miss asking for gzip gets gzip ({st}, {h3.get('cache-status')})")
+        # small bodies stay identity unless identity is refused
+        st, h, b, _ = get(d.port, "/exponents?beta=0.5", b"Accept-Encoding: gzip\r\n")
+        ok(st == 200 and len(b) < 256 and "content-encoding" not in h,
+           f"encoding: a {len(b)}-byte body is sent as is")
+        st, h, b, _ = get(d.port, "/exponents?beta=0.5", b"Accept-Encoding: gzip, identity;q=0\r\n")
+        ok(st == 200 and h.get("content-encoding") == "gzip", "encoding: ... gzip when identity is refused")
+        encoding_conditional(d, etag, gz_etag, len(ident))
+        encoding_post(d)
+    finally:
+        ok(d.stop() == 0, "encoding: SIGTERM -> exit 0")
+
+
+def encoding_conditional(d, etag, gz_etag, ident_len):
+    """304: no content, the 200's ETag, Cache-Control, Vary and length."""
+    st, h, b, _ = get(d.port, PROFILE, f"If-None-Match: {etag}\r\n".encode())
+    ok(st == 304 and b == b"" and h.get("etag") == etag and
+       h.get("cache-control") == "public, max-age=31536000, immutable" and
+       h.get("vary") == "Accept-Encoding" and h.get("content-length") == str(ident_len),
+       f"encoding: 304 keeps ETag, Cache-Control, Vary; Content-Length {h.get('content-length')} "
+       f"= the 200's {ident_len}, not 0 ({st})")
+    st, hz, _, _ = get(d.port, PROFILE, b"Accept-Encoding: gzip\r\n")
+    st, h, b, _ = get(d.port, PROFILE, f"Accept-Encoding: gzip\r\nIf-None-Match: {gz_etag}\r\n".encode())
+    ok(st == 304 and h.get("etag") == gz_etag and h.get("content-length") == hz.get("content-length"),
+       f"encoding: 304 of the gzip form: its ETag and length ({st}, {h.get('content-length')})")
+    st, h, b, _ = get(d.port, PROFILE, f"Accept-Encoding: gzip\r\nIf-None-Match: {etag}\r\n".encode())
+    ok(st == 200 and h.get("content-encoding") == "gzip",
+       f"encoding: the identity ETag does not validate the gzip form ({st})")
+    st, h, b, _ = get(d.port, PROFILE, b"If-None-Match: W/" + etag.encode() + b", \"x\"\r\n")
+    ok(st == 304, f"encoding: weak comparison in a list ({st})")
+    st, h, _, _ = get(d.port, "/openapi.yaml", b"Accept-Encoding: gzip\r\n")
+    st2, h2, b2, _ = get(d.port, "/openapi.yaml", f"Accept-Encoding: gzip\r\nIf-None-Match: {h.get('etag')}\r\n".encode())
+    ok(h.get("content-encoding") == "gzip" and st2 == 304 and b2 == b"" and
+       h2.get("vary") == "Accept-Encoding" and h2.get("cache-control") == "no-cache",
+       f"encoding: /openapi.yaml gzip and 304 ({h.get('content-encoding')}, {st2})")
+    raw_head = request("HEAD", PROFILE, ["Accept-Encoding: gzip"])
+    st, h, b, _ = raw(d.port, raw_head)
+    ok(st == 200 and h.get("content-encoding") == "gzip" and b == b"" and
+       h.get("content-length") == hz.get("content-length"), "encoding: HEAD with gzip: headers only")
+
+
+def encoding_post(d):
+    """POST /scene: If-None-Match is 412 (RFC 9110 §13.1.2), encoded bodies 415."""
+    body = scene()
+    st, h, _, _ = raw(d.port, request("POST", "/scene", [JSON], body))
+    etag = h.get("etag", "")
+    ok(st == 200 and etag, "encoding: POST /scene 200 with an ETag")
+    st, h, b, _ = raw(d.port, request("POST", "/scene", [JSON, "If-None-Match: " + etag], body))
+    j = json.loads(b or b"{}")
+    ok(st == 412 and j.get("type") == "/problems/precondition-failed" and
+       h.get("access-control-allow-origin") == "*" and h.get("cache-control") == "no-store",
+       f"encoding: POST /scene with a matching If-None-Match: 412 problem (got {st})")
+    for inm in ["*", '"other"']:
+        st, _, _, _ = raw(d.port, request("POST", "/scene", [JSON, "If-None-Match: " + inm], body))
+        ok(st == 200, f"encoding: POST /scene If-None-Match {inm}: 200 (got {st})")
+    for ce, want in [("gzip", 415), ("br", 415), ("deflate, gzip", 415), ("identity", 200)]:
+        st, h, b, _ = raw(d.port, request("POST", "/scene", [JSON, "Content-Encoding: " + ce], body))
+        ok(st == want and (want == 200 or (json.loads(b).get("type") == "/problems/unsupported-media-type"
+                                          and h.get("accept-encoding") == "identity")),
+           f"encoding: POST /scene Content-Encoding {ce}: {want} (got {st})")
+    st, h, b, _ = raw(d.port, request("POST", "/scene", [JSON, "Accept-Encoding: gzip"], scene(n=2001, observables=["tension_profile"])))
+    ok(st == 200 and h.get("content-encoding") == "gzip", "encoding: POST /scene answered with gzip")
+
+
 def cpu_seconds(pid):
     with open(f"/proc/{pid}/stat") as f:
         v = f.read().rsplit(")", 1)[1].split()
@@ -717,7 +842,7 @@ def main():
         raise SystemExit("usage: test_hostile.py GROUP BUCKLED")
     group, exe = sys.argv[1], sys.argv[2]
     {"matrix": group_matrix, "thresholds": group_thresholds, "dos": group_dos,
-     "saturate": group_saturate, "share": group_share}[group](exe)
+     "saturate": group_saturate, "share": group_share, "encoding": group_encoding}[group](exe)
     done(group)
 
 
