@@ -68,7 +68,8 @@ target_include_directories(buckled PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(buckled PRIVATE
   BKS_OPENAPI_PATH="${PROJECT_SOURCE_DIR}/openapi.yaml"
   BKS_OPENAPI_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/buckle/openapi.yaml")
-target_link_libraries(buckled PRIVATE bkapi PkgConfig::MHD PkgConfig::GSL ZLIB::ZLIB Threads::Threads)
+# GSL only through libbuckle (bk_library_init), not linked here
+target_link_libraries(buckled PRIVATE bkapi PkgConfig::MHD ZLIB::ZLIB Threads::Threads)
 
 install(TARGETS buckled RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT server)
 install(FILES ${PROJECT_SOURCE_DIR}/openapi.yaml ${BKS_PAGE} ${BKS_DASH}/favicon.svg

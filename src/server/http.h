@@ -7,7 +7,7 @@
  * Lifecycle:  s = bks_server_start(&cfg, err, sizeof err);
  *             ... bks_server_quiesce(s);  bks_server_drain(s, 30);
  *             bks_server_stop(s);
- * json_object_seed() and gsl_set_error_handler_off() must have been called
+ * json_object_seed() and bk_library_init() must have been called
  * before bks_server_start (its threads use jansson and libbuckle). */
 #ifndef BUCKLE_SERVER_HTTP_H
 #define BUCKLE_SERVER_HTTP_H

@@ -13,8 +13,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 #include <jansson.h>
+
+#include "buckle/buckle.h"
 
 #include "config.h"
 #include "http.h"
@@ -28,11 +29,12 @@ int main(int argc, char **argv)
 
     /* Before any thread exists: jansson's hash seed (doc/threadsafety.rst;
      * 0 = from /dev/urandom, against hash flooding with POST bodies; bodies
-     * stay identical because jansson >= 2.8 keeps insertion order), GSL's default handler
-     * aborts the process (every status is checked instead), and the signals
+     * stay identical because jansson >= 2.8 keeps insertion order), libbuckle's
+     * start-up (bk_library_init: GSL's aborting error handler off; every
+     * status is checked instead), and the signals
      * are blocked so that only sigwait below receives them. */
     json_object_seed(0);
-    gsl_set_error_handler_off();
+    bk_library_init();
     signal(SIGPIPE, SIG_IGN);
     sigset_t set;
     sigemptyset(&set);
