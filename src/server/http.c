@@ -1711,10 +1711,11 @@ void bks_server_stop(bks_server *s)
         return;
     /* cancel what still computes; the workers resume their connections */
     atomic_store(&s->stopping, 1);
-    bks_gate_free(s->gate);
+    bks_gate_stop(s->gate); /* no new connections; its counters stay readable */
     bks_pool_free(s->pool);
     if (s->d)
         MHD_stop_daemon(s->d);
+    bks_gate_free(s->gate); /* after the I/O threads, which read it */
     bks_guard_free(s->guard);
     bks_clients_free(s->clients);
     static_free(&s->dashboard);
