@@ -4,18 +4,43 @@ info:
   version: 0.1.0
   summary: HTTP/JSON interface to libbuckle (DESIGN.md section 3).
   description: |
+    The API is versioned in its paths: `/v1/alpha`, `/v1/scene`, ...
+    (`info.version` is the software version; what may change within v1 and
+    what may not is the compatibility promise of docs/API.md).  The paths
+    of before v1 (`/alpha?beta=2`, `POST /scene`) answer
+    `308 Permanent Redirect` with `Location: /v1/...` (same query; 308
+    keeps the method and body).  Every answer carries the header
+    `Buckle-Version: 0.1.0 (API v1)`, and every JSON body a `meta` member
+    (software, version, API, the normalised request); a CSV body says the
+    same in its first comment line.
+
     Every computation but one is a `GET` with query parameters; the body is
     a pure function of the normalised query (parameter order, number
-    spelling and defaults do not matter).  The exception, `POST /scene`,
-    takes a JSON body and is a pure function of that body (cached by its
-    SHA-256).  Results are cached by the daemon and can be cached by
-    clients: a `200` carries a strong `ETag` and
-    `Cache-Control: public, max-age=31536000, immutable` (results do not
-    change within a version), `If-None-Match` gives `304`.  Per-request facts
-    are in headers only: `Cache-Status` (RFC 9211; `buckled; hit`,
-    `buckled; fwd=miss; stored`, `buckled; fwd=miss; collapsed` when the
-    request waited for an identical one), `Server-Timing`
-    (`compute;dur=` milliseconds).  CORS: `Access-Control-Allow-Origin: *`.
+    spelling and defaults do not matter) and of the software version.  The
+    exception, `POST /v1/scene`, takes a JSON body and is a pure function of
+    that body (cached by its SHA-256).  Results are cached by the daemon and
+    can be cached by clients: a `200` carries a strong `ETag` (a hash of the
+    body, which names the software version, so an upgrade changes every
+    ETag) and, on the versioned paths only,
+    `Cache-Control: public, max-age=31536000, immutable`; `If-None-Match`
+    gives `304`.  Per-request facts are in headers only: `Cache-Status`
+    (RFC 9211; `buckled; hit`, `buckled; fwd=miss; stored`,
+    `buckled; fwd=miss; collapsed` when the request waited for an
+    identical one), `Server-Timing` (`compute;dur=` milliseconds).  CORS:
+    `Access-Control-Allow-Origin: *`.
+
+    Numbers are written in their shortest round-trip form (`1e-12`, not
+    `9.9999999999999998e-13`): parsing one gives back the very double.
+    A CSV body (`format=csv`) starts with `#` comment lines: the software,
+    API and request, then one line per column with its meaning and unit;
+    then a header row; a quantity with an error estimate has a `NAME_err`
+    column next to it.  It is sent with
+    `Content-Disposition: attachment; filename="buckle-ENDPOINT.csv"`.
+
+    List parameters (`xi`, `tau`, `s`, `q`, `eps`) may be written
+    comma-separated (`xi=0.5,1,2`) or repeated (`xi=0.5&xi=1&xi=2`, what
+    `requests` and openapi-fetch send), or both; every other parameter must
+    be given once.
 
     The command-line tool prints the same bodies: `buckle alpha beta=2`
     prints the body of `GET /alpha?beta=2`, `buckle scene FILE.json` the
@@ -68,7 +93,7 @@ tags:
     description: Health, metrics, this document and the dashboard.
 
 paths:
-  /alpha:
+  /v1/alpha:
     get:
       tags: [similarity]
       operationId: getAlpha
@@ -99,7 +124,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /alpha/curve:
+  /v1/alpha/curve:
     get:
       tags: [similarity]
       operationId: getAlphaCurve
@@ -138,7 +163,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /exponents:
+  /v1/exponents:
     get:
       tags: [similarity]
       operationId: getExponents
@@ -169,7 +194,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /profile:
+  /v1/profile:
     get:
       tags: [profiles]
       operationId: getProfile
@@ -198,7 +223,7 @@ paths:
           in: query
           description: Comma-separated list of ξ ≥ 0 (1 to 10000 values).
           style: form
-          explode: false
+          explode: true
           schema:
             type: array
             minItems: 1
@@ -232,7 +257,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /bulk:
+  /v1/bulk:
     get:
       tags: [confined]
       operationId: getBulk
@@ -255,7 +280,7 @@ paths:
           in: query
           description: Comma-separated list of τ > 0.
           style: form
-          explode: false
+          explode: true
           schema:
             type: array
             minItems: 1
@@ -294,7 +319,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /modes:
+  /v1/modes:
     get:
       tags: [confined]
       operationId: getModes
@@ -339,7 +364,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /tension:
+  /v1/tension:
     get:
       tags: [free rod]
       operationId: getTension
@@ -406,13 +431,13 @@ paths:
           in: query
           description: Wave numbers of `spectrum=table`, increasing, > 0 (with `eps`, the same length, at least 2).
           style: form
-          explode: false
+          explode: true
           schema: {type: array, minItems: 2, maxItems: 10000, items: {type: number, exclusiveMinimum: 0}}
         - name: eps
           in: query
           description: Stored length ε⁰ > 0 at each `q` of `spectrum=table`.
           style: form
-          explode: false
+          explode: true
           schema: {type: array, minItems: 2, maxItems: 10000, items: {type: number, exclusiveMinimum: 0}}
         - name: qmin
           in: query
@@ -450,7 +475,7 @@ paths:
           in: query
           description: Arc lengths in [0, L], any order (1 to 10000 values); instead of `n`.
           style: form
-          explode: false
+          explode: true
           schema: {type: array, minItems: 1, maxItems: 10000, items: {type: number, minimum: 0}}
         - name: n
           in: query
@@ -478,7 +503,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /amplification:
+  /v1/amplification:
     get:
       tags: [amplification]
       operationId: getAmplification
@@ -518,7 +543,7 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '503':
           $ref: '#/components/responses/Overloaded'
-  /scene:
+  /v1/scene:
     post:
       tags: [free rod]
       operationId: postScene
@@ -959,6 +984,7 @@ components:
               summary: A thermal spectrum (lp = 1) on a rod of length 10 at τ = 1, 5 points
               description: 'The body of `buckle tension spectrum=thermal lp=1 L=10 tau=1 n=5` (version 0.1.0).'
               value:
+                meta: {"software": "buckle", "version": "0.1.0", "api": "v1", "request": "GET /v1/tension?L=10&dims=3&format=json&lp=1&modes=continuum&n=5&nk=41&qmax=0&qmin=0&spectrum=thermal&tau=1&tol=1e-10&zeta_hat=0.5"}
                 spectrum: {"kind": "thermal", "beta": 2.0, "Lambda": 3.141592653589793, "lp": 1.0, "dims": 3, "qmin": 0.0, "qmax": 0.0, "modes": "continuum"}
                 L: 10.0
                 tau: 1.0
@@ -995,12 +1021,18 @@ components:
         text/csv:
           schema: {type: string, description: 'Columns s,Phi,phi.'}
           example: |
-              s,Phi,phi
-              0,0,0
-              2.5,0.5830333844687049,0.25376628570262061
-              5,0.68944606181555224,0.31536226665680733
-              7.5,0.5830333844687049,0.25376628570262061
-              10,0,0
+              # buckle 0.1.0, API v1: GET /v1/tension?L=10&dims=3&format=csv&lp=1&modes=continuum&n=5&nk=41&qmax=0&qmin=0&spectrum=thermal&tau=1&tol=1e-10&zeta_hat=0.5
+              # s: arc length s along the rod, 0..L [reduced length]
+              # Phi: time-integrated tension Phi(s, tau) [reduced]
+              # Phi_err: error estimate of Phi [reduced]
+              # phi: tension phi(s, tau) = f/kappa [1/length^2, reduced]
+              # phi_err: error estimate of phi [reduced]
+              s,Phi,Phi_err,phi,phi_err
+              0,0,6.12351113651812e-16,0,2.8009795963229263e-16
+              2.5,0.5830333844687049,1.2696398951814085e-14,0.2537662857026206,2.0119700426082862e-13
+              5,0.6894460618155522,1.2243149094866094e-14,0.31536226665680733,9.595434737509306e-14
+              7.5,0.5830333844687049,1.2696398951814085e-14,0.2537662857026206,2.0119700426082862e-13
+              10,0,6.12351113651812e-16,0,2.8009795963229263e-16
     Scene:
       description: The classified and solved times.
       headers: *resultHeaders
@@ -1012,6 +1044,7 @@ components:
               summary: The actin filament of the request example
               description: 'The body of `buckle scene docs/scene-actin.json` (version 0.1.0).  With its 7 nm diameter the slender-body friction is 8.1 times below 4πη, so t_f = 0.030 s; λ/L = 0.28 already at 1 µs (overlapping layers), terminal relaxation from 0.1 s on.  The stored length L/(π² lp) = 0.060 is small (weakly bending holds); the quench check fails because the rod relaxes from the solvent''s own temperature (the theory leaves that noise out).'
               value:
+                meta: {"software": "buckle", "version": "0.1.0", "api": "v1", "request": "POST /v1/scene"}
                 units: {"L": 1.0e-05, "kappa": 6.880533323949999e-26, "lp": 1.7e-05, "T": 293.15, "eta": 0.001, "zeta_perp": 0.0015507222587339375, "zeta_par": 0.0008902071270504251, "zeta_hat": 0.5740596822136419, "tau_per_second": 4.436986239926356e-23, "friction": "slender body", "d": 7.0e-09, "viscous_time": 4.89118e-11, "rho": 998.2}
                 spectrum: {"spectrum": "thermal", "beta": 2.0, "Lambda": 5.340707511102648e-05, "lp": 1.7e-05, "dims": 3, "qmin": 0.0, "qmax": 448798950.5128276}
                 tol: 1.0e-06
@@ -1025,6 +1058,7 @@ components:
               summary: The microtubule of the request example
               description: 'The body of `buckle scene docs/scene-microtubule.json` (version 0.1.0).  So stiff a rod stores so little length (4.1e-4) that λ reaches L after t_f = 3.9 ps, far below the viscous time ρd²/η = 0.62 ns: every listed time is terminal relaxation, and from 10 ms on fewer than 3 modes are live.'
               value:
+                meta: {"software": "buckle", "version": "0.1.0", "api": "v1", "request": "POST /v1/scene"}
                 units: {"L": 2.0e-05, "kappa": 2.02368627175e-23, "lp": 0.005, "T": 293.15, "eta": 0.001, "zeta_perp": 0.0016702063086110194, "zeta_par": 0.0009698014894995057, "zeta_hat": 0.5806477226792504, "tau_per_second": 1.2116385031696728e-20, "friction": "slender body", "d": 2.5e-08, "viscous_time": 6.23875e-10, "rho": 998.2}
                 spectrum: {"spectrum": "thermal", "beta": 2.0, "Lambda": 0.015707963267948967, "lp": 0.005, "dims": 3, "qmin": 0.0, "qmax": 125663706.14359173}
                 tol: 1.0e-06
@@ -1080,10 +1114,10 @@ components:
           examples:
             unknown-member:
               summary: An unknown member of rod
-              value: {type: /problems/invalid-parameter, title: Invalid parameter, status: 400, detail: 'rod: 1 object item(s) left unpacked: color', param: rod}
+              value: {type: /problems/invalid-parameter, title: Invalid parameter, status: 400, detail: 'rod: 1 object item(s) left unpacked: color', param: rod, meta: {software: buckle, version: 0.1.0, api: v1, request: null}}
             malformed:
               summary: A body cut short
-              value: {type: /problems/malformed-body, title: Malformed JSON body, status: 400, detail: 'malformed JSON at line 2, column 0: unexpected token near end of file', param: null}
+              value: {type: /problems/malformed-body, title: Malformed JSON body, status: 400, detail: 'malformed JSON at line 2, column 0: unexpected token near end of file', param: null, meta: {software: buckle, version: 0.1.0, api: v1, request: null}}
     UnsupportedMediaType:
       description: "The body is not declared `Content-Type: application/json` (so that a cross-site form or `text/plain` POST, which a browser sends without a CORS preflight, cannot run a computation; docs/RELIABILITY.md)."
       headers:
@@ -1127,12 +1161,25 @@ components:
       content: *problemContent
 
   schemas:
+    Meta:
+      type: object
+      description: 'Which software made this body, and for which request (every body has it; docs/API.md "Versions").'
+      required: [software, version, api, request]
+      additionalProperties: false
+      properties:
+        software: {const: buckle, description: The software.}
+        version: {type: string, pattern: '^[0-9]+\.[0-9]+\.[0-9]+', description: 'The version of buckle that computed the body (also the `Buckle-Version` header and `info.version` of this document).'}
+        api: {const: v1, description: 'The API version: the path prefix `/v1`.'}
+        request:
+          type: [string, 'null']
+          description: 'The normalised request, `GET /v1/alpha?beta=2&tol=1e-10` (keys sorted, defaults filled in, numbers in shortest form; cut at 4095 bytes), `POST /v1/scene`, or null for a problem.'
     Problem:
       type: object
       description: RFC 9457 problem details.
-      required: [type, title, status, detail, param]
+      required: [meta, type, title, status, detail, param]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         type:
           type: string
           pattern: '^/problems/[a-z0-9-]+$'
@@ -1140,7 +1187,7 @@ components:
         title: {type: string, description: Short summary of the problem type.}
         status:
           type: integer
-          enum: [400, 404, 405, 413, 414, 415, 422, 431, 503]
+          enum: [308, 400, 404, 405, 412, 413, 414, 415, 422, 431, 503]
         detail: {type: string, description: What went wrong with this request.}
         param:
           type: [string, 'null']
@@ -1170,9 +1217,10 @@ components:
       items: {type: number}
     Alpha:
       type: object
-      required: [beta, regime, alpha, sqrt_alpha, psi_inf, exponents, accuracy]
+      required: [meta, beta, regime, alpha, sqrt_alpha, psi_inf, exponents, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         beta: {type: number}
         regime: {$ref: '#/components/schemas/Regime'}
         alpha: {type: number, exclusiveMinimum: 0, description: α_β.}
@@ -1182,27 +1230,30 @@ components:
         accuracy: {$ref: '#/components/schemas/Accuracy'}
     AlphaCurve:
       type: object
-      required: [beta, alpha, sqrt_alpha, accuracy]
+      required: [meta, beta, alpha, sqrt_alpha, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         beta: {$ref: '#/components/schemas/NumberArray'}
         alpha: {$ref: '#/components/schemas/NumberArray'}
         sqrt_alpha: {$ref: '#/components/schemas/NumberArray'}
         accuracy: {$ref: '#/components/schemas/Accuracy'}
     Exponents:
       type: object
-      required: [beta, regime, exponents]
+      required: [meta, beta, regime, exponents]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         beta: {type: number}
         regime: {$ref: '#/components/schemas/Regime'}
         exponents: {$ref: '#/components/schemas/ExponentSet'}
     ProfileII:
       type: object
-      required: [type, beta, alpha, sqrt_alpha, psi_inf, delta, psi_prime_0, xi, psi, psi_prime, chi,
+      required: [meta, type, beta, alpha, sqrt_alpha, psi_inf, delta, psi_prime_0, xi, psi, psi_prime, chi,
                  sqrt_alpha_chi, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         type: {const: 'II'}
         beta: {type: number}
         alpha: {type: number, description: α_β.}
@@ -1218,9 +1269,10 @@ components:
         accuracy: {$ref: '#/components/schemas/Accuracy'}
     ProfileI:
       type: object
-      required: [type, beta, alpha_inf, alpha_c, psi_prime_0, xi, psi, psi_prime, chi, accuracy]
+      required: [meta, type, beta, alpha_inf, alpha_c, psi_prime_0, xi, psi, psi_prime, chi, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         type: {const: 'I'}
         beta: {type: number}
         alpha_inf: {type: number, description: α∞.}
@@ -1256,9 +1308,10 @@ components:
       enum: [direct, 'direct,linear', continuum, 'continuum,linear', direct+continuum, 'direct+continuum,linear']
     Bulk:
       type: object
-      required: [spectrum, tau, Phi, phi, phi_over_phi1, Q, alpha, w2, dominant_mode, method, accuracy]
+      required: [meta, spectrum, tau, Phi, phi, phi_over_phi1, Q, alpha, w2, dominant_mode, method, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         spectrum: {$ref: '#/components/schemas/ConfinedSpectrum'}
         tau: {$ref: '#/components/schemas/NumberArray'}
         Phi: {$ref: '#/components/schemas/NumberArray'}
@@ -1277,10 +1330,11 @@ components:
         accuracy: {$ref: '#/components/schemas/Accuracy'}
     Modes:
       type: object
-      required: [spectrum, tau, Phi, phi_over_phi1, dominant_mode, rel_min, carrying, stride, rows_rule,
+      required: [meta, spectrum, tau, Phi, phi_over_phi1, dominant_mode, rel_min, carrying, stride, rows_rule,
                  n, q, eps, eps0, log_A, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         spectrum: {$ref: '#/components/schemas/ConfinedSpectrum'}
         tau: {type: number}
         Phi: {type: number}
@@ -1331,13 +1385,14 @@ components:
             modes: {const: continuum}
     Tension:
       type: object
-      required: [spectrum, L, tau, zeta_hat, s, Phi, phi, Phi_err, phi_err, release, release_err,
+      required: [meta, spectrum, L, tau, zeta_hat, s, Phi, phi, Phi_err, phi_err, release, release_err,
                  Phi_bulk, phi_bulk, Phi_mid, phi_mid,
                  alpha_bulk, Q_bulk, lambda, lambda_def, lambda_over_L, tau_f, delta_R, delta_RG,
                  Phi_prime_0, w2, bending_energy, dissipation, ends_independent, mid_deficit,
                  regime, mode_spectrum, errors, accuracy]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         spectrum: {$ref: '#/components/schemas/TensionSpectrum'}
         L: {type: number}
         tau: {type: number}
@@ -1413,9 +1468,10 @@ components:
         not: {required: [tau_f_detail]}
     Amplification:
       type: object
-      required: [alpha, u, A, log_A]
+      required: [meta, alpha, u, A, log_A]
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         alpha: {type: number}
         u: {$ref: '#/components/schemas/NumberArray'}
         A: {$ref: '#/components/schemas/NumberArray'}
@@ -1635,7 +1691,7 @@ components:
             eps: {$ref: '#/components/schemas/NumberArray'}
     Scene:
       type: object
-      required: [units, spectrum, tol, tau_f, t_f, lambda_def, stored_length, observables, times]
+      required: [meta, units, spectrum, tol, tau_f, t_f, lambda_def, stored_length, observables, times]
       if:
         properties:
           tau_f: {type: 'null'}
@@ -1645,6 +1701,7 @@ components:
         not: {required: [tau_f_detail]}
       additionalProperties: false
       properties:
+        meta: {$ref: '#/components/schemas/Meta'}
         units:
           type: object
           description: The conversion (units.h) in SI.

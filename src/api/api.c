@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "api_private.h"
+#include "buckle/buckle.h"
 #include "args_private.h"
 #include "query_private.h"
 
@@ -65,20 +66,151 @@ static void set_body(bk_response *r, char *body, const char *type)
     r->content_type = type;
 }
 
+/* Every body says which software and API made it (the lab notebook's
+ * question); request is "GET /v1/alpha?beta=2&tol=1e-10" or NULL. */
+json_t *bkp_meta(const char *request)
+{
+    json_t *m = json_object();
+    json_object_set_new(m, "software", json_string("buckle"));
+    json_object_set_new(m, "version", json_string(BK_VERSION));
+    json_object_set_new(m, "api", json_string(BK_API_VERSION));
+    json_object_set_new(m, "request", request ? json_string(request) : json_null());
+    return m;
+}
+
+/* ---- wire encoding -------------------------------------------------------
+ * Bodies are written by this encoder, not json_dumps: jansson 2.14 prints a
+ * real with a fixed %.17g (1e-12 becomes 9.9999999999999998e-13); here
+ * every double is its shortest round-trip spelling (bkp_format_double),
+ * with the exponent written without '+' and leading zeros.  Objects keep
+ * their insertion order; strings are escaped as JSON requires and UTF-8 is
+ * written as is, as json_dumps does. */
+typedef struct {
+    char *s;
+    size_t len, cap;
+    int oom;
+} wbuf;
+
+static void w_put(wbuf *w, const char *p, size_t n)
+{
+    if (w->oom)
+        return;
+    if (w->len + n + 2 > w->cap) {
+        size_t cap = w->cap ? w->cap : 256;
+        while (w->len + n + 2 > cap)
+            cap *= 2;
+        char *t = realloc(w->s, cap);
+        if (t == NULL) {
+            w->oom = 1;
+            return;
+        }
+        w->s = t;
+        w->cap = cap;
+    }
+    memcpy(w->s + w->len, p, n);
+    w->len += n;
+}
+
+static void w_str(wbuf *w, const char *s)
+{
+    static const char hex[] = "0123456789abcdef";
+    w_put(w, "\"", 1);
+    const char *run = s;
+    for (const char *p = s; *p; p++) {
+        unsigned char c = (unsigned char)*p;
+        if (c >= 0x20 && c != '"' && c != '\\')
+            continue;
+        w_put(w, run, (size_t)(p - run));
+        char e[7] = {'\\', (char)c, 0};
+        size_t n = 2;
+        switch (c) {
+        case '"': case '\\': break;
+        case '\n': e[1] = 'n'; break;
+        case '\t': e[1] = 't'; break;
+        case '\r': e[1] = 'r'; break;
+        case '\b': e[1] = 'b'; break;
+        case '\f': e[1] = 'f'; break;
+        default:
+            memcpy(e, "\\u00", 4);
+            e[4] = hex[c >> 4];
+            e[5] = hex[c & 15];
+            n = 6;
+        }
+        w_put(w, e, n);
+        run = p + 1;
+    }
+    w_put(w, run, strlen(run));
+    w_put(w, "\"", 1);
+}
+
+/* A JSON real: the shortest round-trip digits, marked as a real (a '.' or
+ * an exponent) as jansson does, so 1.0 stays "1.0". */
+void bkp_format_real(char *buf, size_t len, double v)
+{
+    bkp_format_double(buf, len, v);
+    if (strpbrk(buf, ".e") == NULL && strlen(buf) + 3 <= len)
+        strcat(buf, ".0");
+}
+
+static void w_value(wbuf *w, json_t *j, int depth)
+{
+    char num[48];
+    if (depth > 64) {
+        w->oom = 1; /* our bodies are a few levels deep: a guard, not a path */
+        return;
+    }
+    switch (json_typeof(j)) {
+    case JSON_OBJECT: {
+        const char *k;
+        json_t *v;
+        int first = 1;
+        w_put(w, "{", 1);
+        json_object_foreach(j, k, v) {
+            if (!first)
+                w_put(w, ",", 1);
+            first = 0;
+            w_str(w, k);
+            w_put(w, ":", 1);
+            w_value(w, v, depth + 1);
+        }
+        w_put(w, "}", 1);
+        break;
+    }
+    case JSON_ARRAY:
+        w_put(w, "[", 1);
+        for (size_t i = 0; i < json_array_size(j); i++) {
+            if (i)
+                w_put(w, ",", 1);
+            w_value(w, json_array_get(j, i), depth + 1);
+        }
+        w_put(w, "]", 1);
+        break;
+    case JSON_STRING: w_str(w, json_string_value(j)); break;
+    case JSON_INTEGER:
+        snprintf(num, sizeof num, "%" JSON_INTEGER_FORMAT, json_integer_value(j));
+        w_put(w, num, strlen(num));
+        break;
+    case JSON_REAL:
+        bkp_format_real(num, sizeof num, json_real_value(j));
+        w_put(w, num, strlen(num));
+        break;
+    case JSON_TRUE: w_put(w, "true", 4); break;
+    case JSON_FALSE: w_put(w, "false", 5); break;
+    case JSON_NULL: w_put(w, "null", 4); break;
+    }
+}
+
 char *bkp_json_dump(json_t *j)
 {
-    char *s = json_dumps(j, JSON_COMPACT | JSON_REAL_PRECISION(17));
-    if (s == NULL)
-        return NULL;
-    size_t n = strlen(s);
-    char *t = realloc(s, n + 2);
-    if (t == NULL) {
-        free(s);
+    wbuf w = {NULL, 0, 0, 0};
+    w_value(&w, j, 0);
+    w_put(&w, "\n", 1);
+    if (w.oom) {
+        free(w.s);
         return NULL;
     }
-    t[n] = '\n';
-    t[n + 1] = '\0';
-    return t;
+    w.s[w.len] = '\0';
+    return w.s;
 }
 
 /* json_string, or, if s is not valid UTF-8 (a value echoed from the query,
@@ -114,6 +246,7 @@ void bk_response_problem(bk_response *r, int status, const char *slug, const cha
         json_object_set_new(j, "param", string_lossy(param));
     else
         json_object_set_new(j, "param", json_null());
+    json_object_set_new(j, "meta", bkp_meta(NULL));
     char *s = bkp_json_dump(j);
     json_decref(j);
     r->status = status;
@@ -121,7 +254,9 @@ void bk_response_problem(bk_response *r, int status, const char *slug, const cha
     if (s == NULL) {
         /* last resort, still a well-formed problem */
         s = strdup("{\"type\":\"/problems/overloaded\",\"title\":\"Out of memory\","
-                   "\"status\":503,\"detail\":\"out of memory\",\"param\":null}\n");
+                   "\"status\":503,\"detail\":\"out of memory\",\"param\":null,"
+                   "\"meta\":{\"software\":\"buckle\",\"version\":\"" BK_VERSION
+                   "\",\"api\":\"" BK_API_VERSION "\",\"request\":null}}\n");
         r->status = 503;
         r->problem_type = "overloaded";
     }
@@ -216,10 +351,6 @@ int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **out, bk
         if (q->key[i][0] == '\0')
             bkp_args_problem(a, 400, "invalid-parameter", "Invalid parameter", NULL,
                              "empty parameter name");
-        for (size_t j = 0; j < i && !a->failed; j++)
-            if (strcmp(q->key[i], q->key[j]) == 0)
-                bkp_args_problem(a, 400, "duplicate-parameter", "Duplicate parameter", q->key[i],
-                                 "the parameter %.40s is given more than once", q->key[i]);
     }
     if (!a->failed) {
         static const char *const formats[] = {"json", "csv", NULL};
@@ -250,42 +381,87 @@ int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **out, bk
     return 0;
 }
 
-/* CSV: header row of the columns present, one row per element. */
-static char *encode_csv(json_t *body, const char *const *cols)
+/* CSV (docs/API.md "CSV"): comment lines starting with '#' -- the
+ * software, API and request, then one line per column with its meaning and
+ * unit -- then the header row and one row per element.  A column whose JSON
+ * member is a {value, error} pair of arrays becomes two columns, NAME and
+ * NAME_err. */
+typedef struct {
+    const char *name;
+    json_t *arr;
+    int err;
+} csv_col;
+
+static size_t csv_pick(json_t *body, const bkp_column *cols, csv_col *c, size_t max,
+                       size_t *nrow)
 {
-    size_t ncol = 0, nrow = 0;
-    json_t *arr[32];
-    const char *name[32];
-    for (size_t i = 0; cols[i] && ncol < 32; i++) {
-        json_t *a = json_object_get(body, cols[i]);
-        if (!json_is_array(a))
+    size_t n = 0;
+    *nrow = 0;
+    for (size_t i = 0; cols[i].name && n + 2 <= max; i++) {
+        json_t *a = json_object_get(body, cols[i].name);
+        json_t *v = json_object_get(a, "value"), *e = json_object_get(a, "error");
+        if (json_is_array(v) && json_is_array(e)) {
+            c[n++] = (csv_col){cols[i].name, v, 0};
+            c[n++] = (csv_col){cols[i].name, e, 1};
+        } else if (json_is_array(a)) {
+            c[n++] = (csv_col){cols[i].name, a, 0};
+        } else {
             continue; /* a column this variant does not have */
-        name[ncol] = cols[i];
-        arr[ncol++] = a;
-        if (json_array_size(a) > nrow)
-            nrow = json_array_size(a);
-    }
-    size_t cap = 64 + ncol * 32 * (nrow + 1), pos = 0;
-    char *s = malloc(cap);
-    if (s == NULL)
-        return NULL;
-    for (size_t c = 0; c < ncol; c++)
-        pos += (size_t)snprintf(s + pos, cap - pos, "%s%s", c ? "," : "", name[c]);
-    s[pos++] = '\n';
-    for (size_t r = 0; r < nrow; r++) {
-        for (size_t c = 0; c < ncol; c++) {
-            json_t *v = json_array_get(arr[c], r);
-            char buf[40] = "";
-            if (json_is_integer(v))
-                snprintf(buf, sizeof buf, "%lld", (long long)json_integer_value(v));
-            else if (json_is_real(v))
-                snprintf(buf, sizeof buf, "%.17g", json_real_value(v));
-            pos += (size_t)snprintf(s + pos, cap - pos, "%s%s", c ? "," : "", buf);
         }
-        s[pos++] = '\n';
+        if (json_array_size(c[n - 1].arr) > *nrow)
+            *nrow = json_array_size(c[n - 1].arr);
     }
-    s[pos] = '\0';
-    return s;
+    return n;
+}
+
+static const char *csv_desc(const bkp_column *cols, const char *name)
+{
+    for (size_t i = 0; cols[i].name; i++)
+        if (strcmp(cols[i].name, name) == 0)
+            return cols[i].desc;
+    return "";
+}
+
+static char *encode_csv(json_t *body, const bkp_column *cols, const char *request)
+{
+    csv_col c[32];
+    size_t nrow, ncol = csv_pick(body, cols, c, 32, &nrow);
+    wbuf w = {NULL, 0, 0, 0};
+    char line[512];
+    snprintf(line, sizeof line, "# buckle %s, API %s: ", BK_VERSION, BK_API_VERSION);
+    w_put(&w, line, strlen(line));
+    w_put(&w, request ? request : "", request ? strlen(request) : 0);
+    w_put(&w, "\n", 1);
+    for (size_t k = 0; k < ncol; k++) {
+        snprintf(line, sizeof line, "# %s%s: %s%s\n", c[k].name, c[k].err ? "_err" : "",
+                 c[k].err ? "error estimate of " : "", csv_desc(cols, c[k].name));
+        w_put(&w, line, strlen(line));
+    }
+    for (size_t k = 0; k < ncol; k++) {
+        snprintf(line, sizeof line, "%s%s%s", k ? "," : "", c[k].name, c[k].err ? "_err" : "");
+        w_put(&w, line, strlen(line));
+    }
+    w_put(&w, "\n", 1);
+    for (size_t r = 0; r < nrow; r++) {
+        for (size_t k = 0; k < ncol; k++) {
+            json_t *v = json_array_get(c[k].arr, r);
+            char buf[48] = "";
+            if (json_is_integer(v))
+                snprintf(buf, sizeof buf, "%" JSON_INTEGER_FORMAT, json_integer_value(v));
+            else if (json_is_real(v))
+                bkp_format_double(buf, sizeof buf, json_real_value(v));
+            if (k)
+                w_put(&w, ",", 1);
+            w_put(&w, buf, strlen(buf));
+        }
+        w_put(&w, "\n", 1);
+    }
+    if (w.oom) {
+        free(w.s);
+        return NULL;
+    }
+    w.s[w.len] = '\0';
+    return w.s;
 }
 
 void bk_api_execute(const bk_request *req, bk_response *out)
@@ -295,7 +471,10 @@ void bk_api_execute(const bk_request *req, bk_response *out)
     memset(&o, 0, sizeof o);
     o.status = 200;
     o.body = json_object();
-    if (o.body == NULL) {
+    char request[BKP_REQUEST_LEN];
+    snprintf(request, sizeof request, "GET %s/%s", BK_API_PREFIX, req->key);
+    if (o.body == NULL || json_object_set_new(o.body, "meta", bkp_meta(request)) != 0) {
+        json_decref(o.body);
         bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
         return;
     }
@@ -310,14 +489,14 @@ void bk_api_execute(const bk_request *req, bk_response *out)
         json_decref(o.body);
         return;
     }
-    char *s = req->csv ? encode_csv(o.body, req->ep->csv_columns) : bkp_json_dump(o.body);
+    char *s = req->csv ? encode_csv(o.body, req->ep->csv_columns, request) : bkp_json_dump(o.body);
     json_decref(o.body);
     if (s == NULL) {
         bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
         return;
     }
     out->status = 200;
-    set_body(out, s, req->csv ? "text/csv; charset=utf-8" : "application/json");
+    set_body(out, s, req->csv ? "text/csv; charset=utf-8; header=present" : "application/json");
 }
 
 void bk_api_handle(const char *endpoint, const bk_query *q, bk_response *out)

@@ -24,6 +24,11 @@
 extern "C" {
 #endif
 
+/* The API version: the path prefix of every endpoint ("/v1/alpha"), and
+ * meta.api of every body.  docs/API.md says what may change within it. */
+#define BK_API_VERSION "v1"
+#define BK_API_PREFIX "/" BK_API_VERSION
+
 /* An ordered list of key/value pairs, as they came (order kept, duplicates
  * kept: duplicates are reported as errors by bk_api_prepare). */
 typedef struct bk_query bk_query;

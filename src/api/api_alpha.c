@@ -115,7 +115,11 @@ static void curve_compute(const void *p, bkp_out *o)
     free(buf);
 }
 
-static const char *const curve_cols[] = {"beta", "alpha", "sqrt_alpha", NULL};
+static const bkp_column curve_cols[] = {
+    {"beta", "spectrum exponent beta [1]"},
+    {"alpha", "similarity amplitude alpha_beta of phi = sqrt(alpha_beta/tau) [1]"},
+    {"sqrt_alpha", "sqrt(alpha_beta) [1]"},
+    {NULL, NULL}};
 const bkp_endpoint bkp_ep_alpha_curve = {"alpha/curve", sizeof(curve_params), curve_parse,
                                          curve_compute, curve_cols};
 

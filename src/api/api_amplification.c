@@ -50,6 +50,9 @@ static void amp_compute(const void *p, bkp_out *o)
     free(buf);
 }
 
-static const char *const amp_cols[] = {"u", "A", "log_A", NULL};
+static const bkp_column amp_cols[] = {{"u", "u = q/Q, wave number over Q = sqrt(Phi/(2 tau)) [1]"},
+                                      {"A", "amplification factor A(u) [1]"},
+                                      {"log_A", "natural logarithm of A [1]"},
+                                      {NULL, NULL}};
 const bkp_endpoint bkp_ep_amplification = {"amplification", sizeof(amp_params), amp_parse,
                                            amp_compute, amp_cols};

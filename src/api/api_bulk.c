@@ -202,8 +202,16 @@ static void bulk_compute(const void *p, bkp_out *o)
     bk_confined_free(c);
 }
 
-static const char *const bulk_cols[] = {"tau", "Phi", "phi", "phi_over_phi1", "Q",
-                                        "alpha", "w2", "dominant_mode", NULL};
+static const bkp_column bulk_cols[] = {
+    {"tau", "reduced time tau = kappa t/zeta_perp [l^4]"},
+    {"Phi", "time-integrated tension Phi = int_0^tau phi [1/l^2 * l^4]"},
+    {"phi", "tension phi = f/kappa [1/l^2]"},
+    {"phi_over_phi1", "phi over the Euler force phi_1 = (pi/l)^2 [1]"},
+    {"Q", "Q = sqrt(Phi/(2 tau)), wave number of the fastest-growing mode [1/l]"},
+    {"alpha", "alpha = tau Q^4 [1]"},
+    {"w2", "mean squared amplitude w^2 = 2 sum eps_n/q_n^2 [l^2]"},
+    {"dominant_mode", "mode number n that carries most stored length [1]"},
+    {NULL, NULL}};
 const bkp_endpoint bkp_ep_bulk = {"bulk", sizeof(bulk_params), bulk_parse, bulk_compute,
                                   bulk_cols};
 
@@ -286,6 +294,12 @@ static void modes_compute(const void *p, bkp_out *o)
     bk_confined_free(c);
 }
 
-static const char *const modes_cols[] = {"n", "q", "eps", "eps0", "log_A", NULL};
+static const bkp_column modes_cols[] = {
+    {"n", "mode number n [1]"},
+    {"q", "wave number q_n = n pi/l [1/l]"},
+    {"eps", "stored length eps_n(tau), normalised to sum eps0 = 1 [1]"},
+    {"eps0", "initial stored length eps0_n, normalised to sum 1 [1]"},
+    {"log_A", "natural logarithm of the amplification A(q_n, tau) [1]"},
+    {NULL, NULL}};
 const bkp_endpoint bkp_ep_modes = {"modes", sizeof(modes_params), modes_parse, modes_compute,
                                    modes_cols};

@@ -76,14 +76,28 @@ char *bkp_json_dump(json_t *j);
 /* Monotonic clock, seconds. */
 double bkp_now(void);
 
+/* A CSV column: the member of the JSON body, and its meaning with unit
+ * (written as a '#' comment line above the header row). */
+typedef struct bkp_column {
+    const char *name, *desc;
+} bkp_column;
+
+/* The "meta" member of every body (software, version, API, request). */
+json_t *bkp_meta(const char *request);
+#define BKP_REQUEST_LEN 4096 /* longer requests are cut in meta.request */
+/* Shortest round-trip spelling of a double ("1e-12", "0.1"); _real marks
+ * a whole number as a JSON real ("1.0"). */
+void bkp_format_double(char *buf, size_t len, double v);
+void bkp_format_real(char *buf, size_t len, double v);
+
 typedef struct bkp_endpoint {
     const char *path;
     size_t params_size;
     int (*parse)(bkp_args *a, void *params);
     /* returns 0; problems go into o */
     void (*compute)(const void *params, bkp_out *o);
-    /* array fields written as CSV columns when format=csv (NULL: no CSV) */
-    const char *const *csv_columns;
+    /* array members written as CSV columns when format=csv (NULL: no CSV) */
+    const bkp_column *csv_columns;
 } bkp_endpoint;
 
 /* Endpoint tables, one per module (api_<module>.c). */

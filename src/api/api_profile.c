@@ -108,7 +108,12 @@ static void profile_compute(const void *p, bkp_out *o)
 }
 
 /* CSV columns: sqrt_alpha_chi exists for type II only. */
-static const char *const profile_cols[] = {"xi", "psi", "psi_prime", "chi", "sqrt_alpha_chi",
-                                           NULL};
+static const bkp_column profile_cols[] = {
+    {"xi", "boundary-layer coordinate xi = s/lambda [1]"},
+    {"psi", "scaled integrated tension psi(xi) [1]"},
+    {"psi_prime", "d psi / d xi [1]"},
+    {"chi", "scaled stored length chi(xi) [1]"},
+    {"sqrt_alpha_chi", "sqrt(alpha_beta) chi (type II) [1]"},
+    {NULL, NULL}};
 const bkp_endpoint bkp_ep_profile = {"profile", sizeof(profile_params), profile_parse,
                                      profile_compute, profile_cols};

@@ -463,6 +463,8 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
     memset(&o, 0, sizeof o);
     o.status = 200;
     o.body = json_object();
+    if (o.body)
+        json_object_set_new(o.body, "meta", bkp_meta("POST " BK_API_PREFIX "/scene"));
     double t0 = bkp_now();
     bk_scene_result *r = NULL;
     bk_error err;

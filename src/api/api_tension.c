@@ -389,6 +389,12 @@ static void tension_compute(const void *p, bkp_out *o)
     free(t.buf);
 }
 
-static const char *const tension_cols[] = {"s", "Phi", "phi", NULL};
+static const bkp_column tension_cols[] = {
+    {"s", "arc length s along the rod, 0..L [reduced length]"},
+    {"Phi", "time-integrated tension Phi(s, tau) [reduced]"},
+    {"Phi_err", "error estimate of Phi [reduced]"},
+    {"phi", "tension phi(s, tau) = f/kappa [1/length^2, reduced]"},
+    {"phi_err", "error estimate of phi [reduced]"},
+    {NULL, NULL}};
 const bkp_endpoint bkp_ep_tension = {"tension", sizeof(tension_params), tension_parse,
                                      tension_compute, tension_cols};

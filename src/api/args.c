@@ -67,14 +67,30 @@ int bkp_arg_fail(bkp_args *a, const char *key, const char *fmt, ...)
     return r;
 }
 
-/* Shortest "%.{15,16,17}g" spelling that reads back as v. */
+/* The shortest of "%.15g", "%.16g", "%.17g" that reads back as v (every
+ * double has a 17-digit one; a double whose shortest form has fewer digits
+ * gets it from %.15g, which drops trailing zeros), with the exponent
+ * written without '+' and leading zeros ("1e-5", "1e20").  Agrees with
+ * the shortest round-trip digits (David Gay's, as Python's repr) on all but
+ * rare doubles next to a power of two: tests/core/test_api.c counts. */
 void bkp_format_double(char *buf, size_t len, double v)
 {
     for (int prec = 15; prec <= 17; prec++) {
         snprintf(buf, len, "%.*g", prec, v);
         if (strtod(buf, NULL) == v)
-            return;
+            break;
     }
+    char *e = strchr(buf, 'e');
+    if (e == NULL)
+        return;
+    char *d = e + 1, *src = e + 1;
+    if (*src == '+')
+        src++;
+    else if (*src == '-')
+        *d++ = *src++;
+    while (*src == '0' && src[1] != '\0')
+        src++;
+    memmove(d, src, strlen(src) + 1);
 }
 
 static int canon_add(bkp_args *a, const char *key, const char *val)
@@ -111,19 +127,59 @@ static int parse_double(const char *s, double *out)
     return 0;
 }
 
+/* The value of a single-valued key (marked used), NULL if absent or given
+ * more than once (then a 400 duplicate-parameter is recorded: only list
+ * parameters may repeat, bkp_arg_list). */
 static const char *take(bkp_args *a, const char *key)
 {
-    int i = find(a, key);
-    if (i < 0)
+    int first = -1;
+    for (size_t i = 0; i < a->q->n; i++) {
+        if (strcmp(a->q->key[i], key) != 0)
+            continue;
+        a->used[i] = 1;
+        if (first >= 0) {
+            bkp_args_problem(a, 400, "duplicate-parameter", "Duplicate parameter", key,
+                             "the parameter %.40s is given more than once; only list "
+                             "parameters may repeat (xi=1&xi=2, or xi=1,2)",
+                             key);
+            return NULL;
+        }
+        first = (int)i;
+    }
+    return first < 0 ? NULL : a->q->val[first];
+}
+
+/* All values of a list key joined with commas (xi=1,2&xi=3 is xi=1,2,3),
+ * marked used; NULL if absent; *oom on allocation failure. */
+static char *take_list(bkp_args *a, const char *key, int *oom)
+{
+    size_t len = 0, k = 0;
+    *oom = 0;
+    for (size_t i = 0; i < a->q->n; i++)
+        if (strcmp(a->q->key[i], key) == 0)
+            len += strlen(a->q->val[i]) + 1, k++;
+    if (k == 0)
         return NULL;
-    a->used[i] = 1;
-    return a->q->val[i];
+    char *s = malloc(len);
+    if (s == NULL) {
+        *oom = 1;
+        return NULL;
+    }
+    size_t pos = 0;
+    for (size_t i = 0; i < a->q->n; i++)
+        if (strcmp(a->q->key[i], key) == 0) {
+            a->used[i] = 1;
+            pos += (size_t)snprintf(s + pos, len - pos, "%s%s", pos ? "," : "", a->q->val[i]);
+        }
+    return s;
 }
 
 int bkp_arg_double(bkp_args *a, const char *key, double def, double *out)
 {
     const char *s = take(a, key);
     double v = def;
+    if (a->failed)
+        return -1;
     if (s != NULL && parse_double(s, &v) != 0)
         return bkp_arg_fail(a, key, "%s must be a finite decimal number, got \"%.40s\"", key, s);
     char buf[40];
@@ -144,6 +200,8 @@ int bkp_arg_long(bkp_args *a, const char *key, long def, long lo, long hi, long 
 {
     const char *s = take(a, key);
     long v = def;
+    if (a->failed)
+        return -1;
     if (s != NULL) {
         double d;
         if (parse_double(s, &d) != 0 || d != floor(d))
@@ -163,6 +221,8 @@ int bkp_arg_enum(bkp_args *a, const char *key, const char *const *choices, int d
 {
     const char *s = take(a, key);
     int v = def;
+    if (a->failed)
+        return -1;
     if (s != NULL) {
         v = -1;
         for (int i = 0; choices[i]; i++)
@@ -186,19 +246,24 @@ int bkp_arg_enum(bkp_args *a, const char *key, const char *const *choices, int d
 
 int bkp_arg_list(bkp_args *a, const char *key, double **out, size_t *n)
 {
-    const char *s = take(a, key);
+    int oom;
+    char *s = take_list(a, key, &oom);
+    if (oom)
+        return bkp_args_problem(a, 503, "overloaded", "Out of memory", NULL, "out of memory");
     if (s == NULL)
         return 1;
     size_t cnt = 1;
     for (const char *p = s; *p; p++)
         cnt += *p == ',';
-    if (cnt > BKP_MAX_LIST)
+    if (cnt > BKP_MAX_LIST) {
+        free(s);
         return bkp_arg_fail(a, key, "%s holds %zu values; at most %d are allowed", key, cnt,
                             BKP_MAX_LIST);
+    }
     double *v = bkp_args_alloc(a, cnt * sizeof *v);
     char *canon = bkp_args_alloc(a, cnt * 26 + 1);
-    char *tmp = strdup(s);
-    if (v == NULL || canon == NULL || tmp == NULL) {
+    char *tmp = s;
+    if (v == NULL || canon == NULL) {
         free(tmp);
         return bkp_args_problem(a, 503, "overloaded", "Out of memory", NULL, "out of memory");
     }

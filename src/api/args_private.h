@@ -25,6 +25,5 @@ struct bkp_args {
 
 int bkp_args_problem(bkp_args *a, int status, const char *slug, const char *title,
                      const char *key, const char *fmt, ...) BK_PRINTF(6, 7);
-void bkp_format_double(char *buf, size_t len, double v);
 
 #endif

@@ -183,9 +183,12 @@ int main(int argc, char **argv)
     json_object_seed(0); /* random; output order is insertion order anyway */
     if (strcmp(argv[1], "scene") == 0 || strcmp(argv[1], "simulate") == 0)
         return run_scene(argc, argv);
+    /* "alpha", "/alpha" and "/v1/alpha" (a path copied from a URL) */
     const char *endpoint = argv[1];
     if (endpoint[0] == '/')
         endpoint++;
+    if (strncmp(endpoint, BK_API_VERSION "/", sizeof BK_API_VERSION) == 0)
+        endpoint += sizeof BK_API_VERSION;
     bk_query *q = bk_query_new();
     bk_response resp;
     memset(&resp, 0, sizeof resp);

@@ -84,7 +84,10 @@ typedef struct {
     gz_rep *gz;                /* NULL: sent as is only (no-store, small) */
 } static_res;
 
-enum route { R_UNKNOWN, R_API, R_SCENE, R_DASHBOARD, R_FAVICON, R_HEALTHZ, R_METRICS, R_OPENAPI };
+enum route {
+    R_UNKNOWN, R_API, R_SCENE, R_DASHBOARD, R_FAVICON, R_HEALTHZ, R_METRICS, R_OPENAPI,
+    R_LEGACY /* an API path without /v1: 308 to it */
+};
 
 struct bks_server {
     struct MHD_Daemon *d;
@@ -166,7 +169,9 @@ static bks_client *conn_client(struct MHD_Connection *c)
  * origin may read the answers, a cross-site POST needs a preflight). */
 static const char *const common_headers[][2] = {
     {"Access-Control-Allow-Origin", "*"},
-    {"Access-Control-Expose-Headers", "ETag, Server-Timing, Cache-Status, Retry-After"},
+    {"Access-Control-Expose-Headers",
+     "ETag, Server-Timing, Cache-Status, Retry-After, Buckle-Version, Location, Content-Disposition"},
+    {"Buckle-Version", BK_VERSION " (API " BK_API_VERSION ")"},
     {"Timing-Allow-Origin", "*"},
     {"X-Content-Type-Options", "nosniff"},
 };
@@ -492,6 +497,16 @@ static int cacheable_result(const bks_result *res)
 static void result_headers(struct MHD_Response *r, const bks_result *res, const gz_rep *gz)
 {
     MHD_add_response_header(r, "Content-Type", res->content_type);
+    if (strncmp(res->content_type, "text/csv", 8) == 0) {
+        /* a download's name: buckle-ENDPOINT.csv (alpha/curve: alpha-curve) */
+        char cd[96];
+        size_t n = strcspn(res->key, "?");
+        int k = snprintf(cd, sizeof cd, "attachment; filename=\"buckle-%.*s.csv\"",
+                         (int)(n < 40 ? n : 40), res->key);
+        for (int i = (int)sizeof "attachment; filename=\"buckle-" - 1; i < k; i++)
+            cd[i] = cd[i] == '/' ? '-' : cd[i];
+        MHD_add_response_header(r, "Content-Disposition", cd);
+    }
     if (res->status == 200) {
         if (gz == NULL) /* the gzip response has its own */
             MHD_add_response_header(r, "ETag", res->etag);
@@ -909,15 +924,18 @@ static enum route classify(bks_server *s, const char *url, int *label)
         *label = s->l_openapi;
         return R_OPENAPI;
     }
-    if (strcmp(url, "/scene") == 0 || strcmp(url, "/simulate") == 0) {
-        *label = url[1] == 's' && url[2] == 'c' ? s->l_scene : s->l_simulate;
-        return R_SCENE; /* a JSON body */
+    /* the API under /v1 (BK_API_PREFIX); its old paths redirect there */
+    int v1 = strncmp(url, BK_API_PREFIX "/", sizeof BK_API_PREFIX) == 0;
+    const char *path = v1 ? url + sizeof BK_API_PREFIX - 1 : url;
+    if (strcmp(path, "/scene") == 0 || strcmp(path, "/simulate") == 0) {
+        *label = path[1] == 's' && path[2] == 'c' ? s->l_scene : s->l_simulate;
+        return v1 ? R_SCENE : R_LEGACY; /* a JSON body */
     }
-    if (url[0] == '/')
+    if (path[0] == '/')
         for (const char *const *e = bk_api_endpoints(); *e; e++)
-            if (strcmp(url + 1, *e) == 0) {
+            if (strcmp(path + 1, *e) == 0) {
                 *label = bks_metrics_label(s->metrics, *e);
-                return R_API;
+                return v1 ? R_API : R_LEGACY;
             }
     *label = bks_metrics_label(s->metrics, "other");
     return R_UNKNOWN;
@@ -1124,6 +1142,78 @@ static int refuse_early(bks_server *s, struct MHD_Connection *c, req_state *rs,
     return post_scene ? refuse_scene(c, rs, post_scene, r) : 0;
 }
 
+/* 308 Permanent Redirect from an API path of before v1 (/alpha?beta=2) to
+ * the same under BK_API_PREFIX (/v1/alpha?beta=2); the query is
+ * re-encoded from the decoded arguments (unreserved characters and ','
+ * as they are, all else %XX).  308 keeps the method and body (POST /scene). */
+typedef struct {
+    char *s;
+    size_t len, cap;
+} loc_buf;
+
+static void loc_put(loc_buf *b, const char *p, int encode)
+{
+    static const char hex[] = "0123456789ABCDEF";
+    for (; *p && b->s; p++) {
+        if (b->len + 4 >= b->cap) {
+            char *t = realloc(b->s, b->cap * 2);
+            if (t == NULL) {
+                free(b->s);
+                b->s = NULL;
+                return;
+            }
+            b->s = t;
+            b->cap *= 2;
+        }
+        unsigned char ch = (unsigned char)*p;
+        if (!encode || (ch < 0x80 && (strchr("-._~,", ch) || (ch >= '0' && ch <= '9') ||
+                                      ((ch | 0x20) >= 'a' && (ch | 0x20) <= 'z')))) {
+            b->s[b->len++] = (char)ch;
+        } else {
+            b->s[b->len++] = '%';
+            b->s[b->len++] = hex[ch >> 4];
+            b->s[b->len++] = hex[ch & 15];
+        }
+        b->s[b->len] = '\0';
+    }
+}
+
+static enum MHD_Result loc_arg(void *cls, enum MHD_ValueKind kind, const char *key,
+                               const char *value)
+{
+    (void)kind;
+    loc_buf *b = cls;
+    loc_put(b, strchr(b->s ? b->s : "", '?') ? "&" : "?", 0);
+    loc_put(b, key, 1);
+    if (value) {
+        loc_put(b, "=", 0);
+        loc_put(b, value, 1);
+    }
+    return b->s ? MHD_YES : MHD_NO;
+}
+
+static enum MHD_Result redirect_v1(struct MHD_Connection *c, req_state *rs, const char *url)
+{
+    loc_buf b = {malloc(256), 0, 256};
+    if (b.s)
+        b.s[0] = '\0';
+    loc_put(&b, BK_API_PREFIX, 0);
+    loc_put(&b, url, 0);
+    MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, loc_arg, &b);
+    if (b.s == NULL)
+        return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
+                            "Retry-After", "1");
+    char detail[200];
+    snprintf(detail, sizeof detail, "the API lives under %s/ now: %s%.120s", BK_API_PREFIX,
+             BK_API_PREFIX, url);
+    bk_response p;
+    memset(&p, 0, sizeof p);
+    bk_response_problem(&p, 308, "moved", "Moved to " BK_API_PREFIX, NULL, detail);
+    enum MHD_Result r = send_bk(c, rs, &p, "public, max-age=86400", "Location", b.s);
+    free(b.s);
+    return r;
+}
+
 /* The request line's checks once the request is complete: overload (503),
  * target length (414), route (404), method (OPTIONS preflight 204, else
  * 405 with Allow) and bodies (413).  Returns 1 and *r when answered. */
@@ -1143,6 +1233,8 @@ static int refuse_request(bks_server *s, struct MHD_Connection *c, req_state *rs
         *r = send_problem(c, rs, 414, "uri-too-long", "URI too long", detail, NULL, NULL);
     } else if (rt == R_UNKNOWN) {
         *r = not_found(c, rs, url);
+    } else if (rt == R_LEGACY) {
+        *r = redirect_v1(c, rs, url);
     } else if (strcmp(method, "OPTIONS") == 0) {
         *r = preflight(c, rs, rt == R_SCENE ? ALLOW_POST : ALLOW);
     } else if (rt == R_SCENE ? strcmp(method, "POST") != 0
@@ -1175,8 +1267,9 @@ static enum MHD_Result serve_route(bks_server *s, struct MHD_Connection *c, req_
                                    enum route rt, const char *url)
 {
     switch (rt) {
-    case R_API: return serve_api(s, c, rs, url + 1);
-    case R_SCENE: return serve_scene(s, c, rs, url);
+    case R_API: return serve_api(s, c, rs, url + sizeof BK_API_PREFIX);
+    case R_LEGACY: break;
+    case R_SCENE: return serve_scene(s, c, rs, url + sizeof BK_API_PREFIX - 1);
     case R_DASHBOARD: return serve_static(c, rs, &s->dashboard);
     case R_FAVICON: return serve_static(c, rs, &s->favicon);
     case R_HEALTHZ: return serve_static(c, rs, &s->healthz);

@@ -84,7 +84,7 @@ const PANELS = [
     want: (reqs) => reqs.length === 1 && reqs[0].method === "POST" &&
       isDeepStrictEqual(JSON.parse(reqs[0].body), JSON.parse(readFileSync(docsDir + "/scene-microtubule.json", "utf8"))),
     async expected() {
-      const b = (await api("/scene", { method: "POST", headers: { "Content-Type": "application/json" },
+      const b = (await api("/v1/scene", { method: "POST", headers: { "Content-Type": "application/json" },
                                        body: readFileSync(docsDir + "/scene-microtubule.json") })).body;
       const prof = b.times.filter((t) => t.tension_profile);
       return [[b.times.map((t) => t.t), positive(b.times.map((t) => t.tension_mid.value * 1e12)),
@@ -92,7 +92,7 @@ const PANELS = [
               [prof[0].tension_profile.s.map((x) => x * 1e6)].concat(prof.map((t) => t.tension_profile.f.map((f) => f * 1e12)))];
     },
     async extra(page) {
-      const b = (await api("/scene", { method: "POST", headers: { "Content-Type": "application/json" },
+      const b = (await api("/v1/scene", { method: "POST", headers: { "Content-Type": "application/json" },
                                        body: readFileSync(docsDir + "/scene-microtubule.json") })).body;
       const rows = await page.$$eval("#panel-scene .tablewrap table tr", (trs) => trs.map((tr) => tr.textContent));
       const crit = b.times.flatMap((t) => t.effects.included.concat(t.effects.skipped).map((e) => e.criterion));
@@ -123,13 +123,13 @@ const PANELS = [
               "the existence bound α_c(0) = " + ac + " is printed"];
     } },
   { id: "alpha", key: "beta", value: "1.5", invalid: { key: "beta", value: "3.5" },
-    want: (reqs) => reqs.some((r) => r.url === "/alpha?beta=1.5") && reqs.some((r) => r.url.startsWith("/alpha/curve?")),
+    want: (reqs) => reqs.some((r) => r.url === "/v1/alpha?beta=1.5") && reqs.some((r) => r.url.startsWith("/v1/alpha/curve?")),
     async expected(reqs) {
-      const c = (await api(reqs.find((r) => r.url.startsWith("/alpha/curve?")).url)).body;
+      const c = (await api(reqs.find((r) => r.url.startsWith("/v1/alpha/curve?")).url)).body;
       return [[c.beta, positive(c.alpha), positive(c.sqrt_alpha)]];
     },
     async extra(page) {
-      const a = (await api("/alpha?beta=1.5")).body;
+      const a = (await api("/v1/alpha?beta=1.5")).body;
       const note = await page.textContent("#panel-alpha .note");
       const spec = await page.evaluate(() => { const s = buckle.panels.alpha.charts[0].spec; return { marks: s.marks, bands: s.bands.map((b) => b.label) }; });
       return [note.includes(String(a.alpha)) && spec.marks.length === 1 && spec.marks[0].x === 1.5 && spec.marks[0].y === a.alpha &&
@@ -272,7 +272,7 @@ async function fragment(ctx) {
   await hp.evaluate(() => { location.hash = "#ampl.alphas=4"; });
   await waitRun(hp, "ampl", n);
   const got = await plotted(hp, "ampl");
-  const want = (await api("/amplification?alpha=4&u_max=2&n=201")).body;
+  const want = (await api("/v1/amplification?alpha=4&u_max=2&n=201")).body;
   ok(isDeepStrictEqual(got, [[want.u, positive(want.A)]]) && (await hp.inputValue("#bl2-betas")) === "1.5, 2, 2.5",
      "editing the fragment (#ampl.alphas=4) redraws with that state and the others at their defaults");
   await hp.close();

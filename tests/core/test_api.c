@@ -3,6 +3,7 @@
  * normalised keys, every 400 class, 422 mapping, CSV, determinism, and a
  * bounded random-word robustness run (never a crash, never a 500). */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -176,8 +177,8 @@ static void test_bodies(void)
                json_is_object(json_object_get(j, "exponents")) &&
                json_is_object(json_object_get(j, "accuracy")),
            "alpha body fields: %s", r1.body);
-    /* 17 significant digits round-trip */
-    bkt_ok(strstr(r1.body, "0.14628745738008631") != NULL, "17 significant digits");
+    /* the shortest round-trip digits (16 here; %.17g would print 0.14628745738008631) */
+    bkt_ok(strstr(r1.body, "\"alpha\":0.1462874573800863,") != NULL, "shortest digits");
     json_decref(j);
     bk_response_clear(&r1);
     bk_response_clear(&r2);
@@ -185,12 +186,17 @@ static void test_bodies(void)
     call("profile", (const char *[]){"type=II", "beta=2", "xi=0,0.5,1", "format=csv", NULL},
          &r1);
     bkt_ok(r1.status == 200 && strncmp(r1.content_type, "text/csv", 8) == 0 &&
-               strncmp(r1.body, "xi,psi,psi_prime,chi,sqrt_alpha_chi\n", 36) == 0,
+               strncmp(r1.body, "# buckle " BK_VERSION ", API v1: GET /v1/profile?", 30) == 0 &&
+               strstr(r1.body, "\nxi,psi,psi_prime,chi,sqrt_alpha_chi\n") != NULL,
            "CSV header: %.60s", r1.body);
-    int rows = 0;
-    for (const char *p = r1.body; *p; p++)
+    int rows = 0, comments = 0;
+    for (const char *p = r1.body; *p; p++) {
         rows += *p == '\n';
-    bkt_ok(rows == 4, "CSV: header and 3 rows (%d lines)", rows);
+        comments += *p == '#' && (p == r1.body || p[-1] == '\n');
+    }
+    bkt_ok(rows == 4 + 1 + 5 && comments == 6,
+           "CSV: request and 5 column comments, header, 3 rows (%d lines, %d comments)", rows,
+           comments);
     bk_response_clear(&r1);
 
     call("profile", (const char *[]){"type=I", "beta=0", "alpha_inf=1", "n=11", "xi_max=5",
@@ -256,6 +262,73 @@ static void test_random_words(void)
     bkt_ok(bad == 0, "3000 random requests: all well-formed 200/400/404/422 (%d bad)", bad);
 }
 
+/* The wire's number spelling (src/api/args.c): every double reads back as
+ * itself, and its length is the shortest "%.Pg" that does (P = 1..17, by
+ * brute force), except for rare doubles next to a power of two, counted. */
+void bkp_format_double(char *buf, size_t len, double v);
+
+static int shortest_len(double v)
+{
+    char b[48];
+    for (int p = 1; p <= 17; p++) {
+        snprintf(b, sizeof b, "%.*e", p - 1, v);
+        if (strtod(b, NULL) == v)
+            return p;
+    }
+    return 17;
+}
+
+static int digits_of(const char *s)
+{
+    int n = 0, lead = 1;
+    for (; *s && *s != 'e'; s++) {
+        if (*s < '0' || *s > '9')
+            continue;
+        if (lead && *s == '0')
+            continue; /* leading zeros of 0.00123 */
+        lead = 0;
+        n++;
+    }
+    return n ? n : 1;
+}
+
+static void test_numbers(void)
+{
+    static const double edge[] = {0.0, 1.0, 0.1, 1e-12, 1e20, 1e300, 5e-324, 2.2250738585072014e-308,
+                                  1.7976931348623157e308, 9007199254740993.0, 0.3, 2.0 / 3.0,
+                                  -1.5e-7, 123456789012345680.0};
+    uint64_t x = 0x9e3779b97f4a7c15u;
+    int bad = 0, longer = 0, n = 0;
+    char buf[48];
+    for (int i = 0; i < 200000 + (int)(sizeof edge / sizeof edge[0]); i++) {
+        double v;
+        if (i < (int)(sizeof edge / sizeof edge[0])) {
+            v = edge[i];
+        } else {
+            x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+            memcpy(&v, &x, sizeof v);
+            if (!isfinite(v))
+                continue;
+            if (i % 2)
+                v = (double)(x >> 11) * 0x1p-53 * pow(10.0, (double)(int)(x % 40) - 20.0);
+        }
+        n++;
+        bkp_format_double(buf, sizeof buf, v);
+        if (strtod(buf, NULL) != v || strchr(buf, '+') || strstr(buf, "e0") || strstr(buf, "e-0"))
+            bad++;
+        if (digits_of(buf) > shortest_len(v))
+            longer++;
+    }
+    bkt_ok(bad == 0, "numbers: %d doubles all read back as themselves, exponent without + "
+                     "or leading zeros (%d bad)", n, bad);
+    bkt_ok(longer * 1000 < n, "numbers: shortest digits for all but %d of %d doubles", longer, n);
+    printf("note: %d of %d doubles one digit longer than the shortest\n", longer, n);
+    bkp_format_double(buf, sizeof buf, 1e-12);
+    bkt_ok(strcmp(buf, "1e-12") == 0, "1e-12 is \"1e-12\" (%s)", buf);
+    bkp_format_double(buf, sizeof buf, 1e-5);
+    bkt_ok(strcmp(buf, "1e-5") == 0, "1e-5 is \"1e-5\" (%s)", buf);
+}
+
 int main(void)
 {
     bk_library_init();
@@ -264,5 +337,6 @@ int main(void)
     test_errors();
     test_bodies();
     test_random_words();
+    test_numbers();
     return bkt_done("test_api");
 }

@@ -62,24 +62,24 @@ def targets(src):
         ("alpha", "alpha?beta=3.5"),          # 422, cached 60 s
         ("alpha", "alpha?beta=x"),            # 400, no-store
     ]
-    out = [(n, "GET", "/" + t, None, False) for n, t in rep]
+    out = [(n, "GET", "/v1/" + t, None, False) for n, t in rep]
     for f in ("scene-actin.json", "scene-microtubule.json"):
         with open(os.path.join(src, "docs", f), "rb") as fh:
-            out.append(("scene", "POST", "/scene", fh.read(), False))
+            out.append(("scene", "POST", "/v1/scene", fh.read(), False))
     uniq = []
     for k in range(120):
         uniq.append(("alpha", "alpha?beta=%.6f" % (1.01 + 0.0163 * k)))
         uniq.append(("profile", "profile?type=II&beta=%.5f&xi_max=8&n=200" % (1.05 + 0.015 * k)))
         uniq.append(("bulk", "bulk?spectrum=flat&N=%de12&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1)))
         uniq.append(("tension", "tension?spectrum=thermal&lp=1&L=%d&tau=0.1&n=51" % (5 + k)))
-    out += [(n, "GET", "/" + t, None, True) for n, t in uniq]
+    out += [(n, "GET", "/v1/" + t, None, True) for n, t in uniq]
     return out  # last field: unique (True) or repeated (False)
 
 
 def heavy_targets():
     """Unique requests of ~0.2 s each (confined rod, N ~ 1e298): sent at
     SIGTERM time, so that the replica has work in flight when it comes."""
-    return [("bulk", "GET", "/bulk?spectrum=flat&N=%de298&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1),
+    return [("bulk", "GET", "/v1/bulk?spectrum=flat&N=%de298&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1),
              None, True) for k in range(HEAVY)]
 
 

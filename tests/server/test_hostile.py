@@ -131,12 +131,23 @@ def raw(port, data, timeout=10.0, src="127.0.0.1"):
     return st, h, b, time.monotonic() - t0
 
 
+API_EPS = {"alpha", "alpha/curve", "exponents", "profile", "amplification", "bulk", "modes",
+           "tension", "scene"}
+
+
+def v1(target):
+    """The API lives under /v1: "/alpha?beta=2" is sent as "/v1/alpha?beta=2"."""
+    path = target.split("?")[0]
+    return "/v1" + target if path[1:] in API_EPS else target
+
+
 def get(port, target, extra=b"", src="127.0.0.1", timeout=10.0):
-    req = b"GET " + target.encode() + b" HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n"
+    req = b"GET " + v1(target).encode() + b" HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n"
     return raw(port, req + extra + b"\r\n", timeout, src)
 
 
 def request(method, target, headers=(), body=None, host=True):
+    target = v1(target)
     h = b"".join(x.encode() + b"\r\n" for x in headers)
     if host:
         h = b"Host: 127.0.0.1\r\n" + h
@@ -508,7 +519,7 @@ def group_thresholds(exe):
             slow = max(slow, dt)
         for kib in [1, 2, 4, 8, 16, 31, 32, 33, 48, 63, 64]:
             n = kib * 1024
-            t = "/profile?type=II&beta=2&xi="
+            t = "/v1/profile?type=II&beta=2&xi="
             t += "1," * ((n - len(t)) // 2)
             t = t[:n - 1] + "1"
             st, h, b, dt = get(d.port, t)
@@ -578,7 +589,7 @@ def group_dos(exe):
         ok(d.stop() == 0, "dos: SIGTERM -> exit 0")
 
 
-HEAVY = "/bulk?spectrum=power&beta=0.5&N=1e300&tol=1e-12&tau_min=1e-10&tau_max=1&n="
+HEAVY = "/v1/bulk?spectrum=power&beta=0.5&N=1e300&tol=1e-12&tau_min=1e-10&tau_max=1&n="
 
 
 def group_saturate(exe):

@@ -31,6 +31,7 @@
 
 #include "api.h"
 #include "bk_test.h"
+#include "buckle/buckle.h"
 
 static const char *group, *buckled, *buckle_cli, *outdir;
 static char gdir[1024];
@@ -168,6 +169,23 @@ static void resp_free(resp *r)
     memset(r, 0, sizeof *r);
 }
 
+/* The API lives under BK_API_PREFIX: a target that names an endpoint
+ * ("/alpha?beta=2", "/scene") is sent as "/v1/alpha?beta=2"; a target
+ * starting with '!' is sent as it is without the '!' (the old paths). */
+static const char *v1_target(const char *target, char *out, size_t len)
+{
+    if (target[0] == '!')
+        return target + 1;
+    size_t pl = strcspn(target, "?");
+    int api = pl == 6 && strncmp(target, "/scene", 6) == 0;
+    for (const char *const *e = bk_api_endpoints(); *e && !api; e++)
+        api = pl == strlen(*e) + 1 && strncmp(target + 1, *e, pl - 1) == 0;
+    if (!api || strlen(target) + sizeof BK_API_PREFIX > len)
+        return target;
+    snprintf(out, len, "%s%s", BK_API_PREFIX, target);
+    return out;
+}
+
 /* Value of response header name (case-insensitive) into out; 1 if present. */
 static int header(const resp *r, const char *name, char *out, size_t outlen)
 {
@@ -196,6 +214,8 @@ static int header(const resp *r, const char *name, char *out, size_t outlen)
 static void setup(CURL *c, const char *method, const char *target, struct curl_slist *hdrs,
                   const char *upload, resp *r, char *url, size_t urllen)
 {
+    static _Thread_local char mapped[300000];
+    target = v1_target(target, mapped, sizeof mapped);
     snprintf(url, urllen, "http://127.0.0.1:%u%s", port, target);
     curl_easy_setopt(c, CURLOPT_URL, url);
     curl_easy_setopt(c, CURLOPT_WRITEFUNCTION, on_data);
@@ -228,10 +248,12 @@ static void finish(CURL *c, resp *r)
     }
 }
 
-static void record_m(const char *method, const char *target, const resp *r)
+static void record_m(const char *method, const char *target0, const resp *r)
 {
     if (manifest == NULL)
         return;
+    static char mapped[300000];
+    const char *target = v1_target(target0, mapped, sizeof mapped);
     char path[2048];
     snprintf(path, sizeof path, "%s/%04d.body", gdir, nrecorded);
     FILE *f = fopen(path, "wb");
@@ -256,9 +278,11 @@ static void record(const char *target, const resp *r)
 }
 
 /* One request on a fresh connection; GET and POST bodies are recorded. */
-static resp req(const char *method, const char *target, const char *const *hdrs,
+static resp req(const char *method, const char *target0, const char *const *hdrs,
                 const char *upload)
 {
+    static char mapped[300000];
+    const char *target = v1_target(target0, mapped, sizeof mapped);
     resp r;
     memset(&r, 0, sizeof r);
     CURL *c = curl_easy_init();
@@ -266,7 +290,7 @@ static resp req(const char *method, const char *target, const char *const *hdrs,
     for (int i = 0; hdrs && hdrs[i]; i++)
         h = curl_slist_append(h, hdrs[i]);
     static char url[300000];
-    setup(c, method, target, h, upload, &r, url, sizeof url);
+    setup(c, method, target0, h, upload, &r, url, sizeof url);
     CURLcode rc = curl_easy_perform(c);
     if (rc != CURLE_OK)
         printf("note: %s %.100s: %s\n", method, target, curl_easy_strerror(rc));
@@ -276,7 +300,7 @@ static resp req(const char *method, const char *target, const char *const *hdrs,
     nrequests++;
     if (rc == CURLE_OK && (strcmp(method, "GET") == 0 || strcmp(method, "POST") == 0) &&
         r.status != 304)
-        record_m(method, target, &r);
+        record_m(method, target0, &r);
     return r;
 }
 
@@ -361,6 +385,11 @@ static void check_result(const char *target, const resp *r, const char *ctype)
                contains(r, "Access-Control-Expose-Headers", "Server-Timing") &&
                contains(r, "Access-Control-Expose-Headers", "Cache-Status"),
            "%s: CORS exposes ETag, Server-Timing, Cache-Status", target);
+    bkt_ok(has(r, "Buckle-Version", BK_VERSION " (API " BK_API_VERSION ")"),
+           "%s: Buckle-Version header", target);
+    bkt_ok(r->body.data && (strstr(r->body.data, "\"meta\":{\"software\":\"buckle\",\"version\":\"" BK_VERSION "\"") ||
+                            strncmp(r->body.data, "# buckle " BK_VERSION ", API v1: ", 22) == 0),
+           "%s: the body names the version", target);
 }
 
 static void check_problem(const char *target, const resp *r, long status, const char *slug)
@@ -382,6 +411,84 @@ static void check_problem(const char *target, const resp *r, long status, const 
     bkt_ok(has(r, "Cache-Control", status == 422 ? "public, max-age=60" : "no-store"),
            "%s: Cache-Control of a %ld", target, status);
     bkt_ok(!has(r, "ETag", NULL) || status == 200, "%s: no ETag on an error", target);
+    bkt_ok(has(r, "Buckle-Version", BK_VERSION " (API " BK_API_VERSION ")"),
+           "%s: Buckle-Version header on a %ld", target, status);
+}
+
+/* Issue 13: the paths of before v1 redirect (308, same query), lists are
+ * accepted comma-separated and repeated, CSV is a named download. */
+static void check_v1(void)
+{
+    static const struct {
+        const char *method, *old, *location;
+    } moved[] = {
+        {"GET", "!/alpha?beta=2&tol=1e-9", "/v1/alpha?beta=2&tol=1e-9"},
+        {"GET", "!/alpha/curve?n=3", "/v1/alpha/curve?n=3"},
+        {"HEAD", "!/tension?spectrum=thermal&lp=1&L=10&tau=1", "/v1/tension?spectrum=thermal&lp=1&L=10&tau=1"},
+        {"GET", "!/profile?type=II&beta=2&xi=0.5&xi=1", "/v1/profile?type=II&beta=2&xi=0.5&xi=1"},
+        {"GET", "!/alpha?beta=1%2C5%20x", "/v1/alpha?beta=1,5%20x"},
+        {"POST", "!/scene", "/v1/scene"},
+    };
+    int nmoved = 0;
+    for (size_t i = 0; i < sizeof moved / sizeof moved[0]; i++) {
+        const char *jh[] = {"Content-Type: application/json", NULL};
+        resp r = req(moved[i].method, moved[i].old, jh,
+                     strcmp(moved[i].method, "POST") == 0 ? "{}" : NULL);
+        char loc[512] = "";
+        header(&r, "Location", loc, sizeof loc);
+        int ok = r.status == 308 && strcmp(loc, moved[i].location) == 0 &&
+                 has(&r, "Buckle-Version", BK_VERSION " (API " BK_API_VERSION ")") &&
+                 !contains(&r, "Cache-Control", "immutable");
+        nmoved += ok;
+        bkt_ok(ok, "%s %s: 308 to %s, not immutable (%ld, %s)", moved[i].method, moved[i].old + 1,
+               moved[i].location, r.status, loc);
+        resp_free(&r);
+    }
+    bkt_ok(nmoved == 6, "6 old paths redirect (%d)", nmoved);
+    /* lists both ways: the same normalised request, the same bytes and ETag */
+    const char *same[] = {"/profile?type=II&beta=2&xi=0.25,1,2",
+                          "/profile?type=II&beta=2&xi=0.25&xi=1&xi=2",
+                          "/profile?xi=0.25&type=II&xi=1,2&beta=2"};
+    char etag0[64] = "";
+    resp r0 = get(same[0]);
+    header(&r0, "ETag", etag0, sizeof etag0);
+    for (size_t i = 1; i < 3; i++) {
+        resp r = get(same[i]);
+        char etag[64] = "";
+        header(&r, "ETag", etag, sizeof etag);
+        bkt_ok(r.status == 200 && strcmp(etag, etag0) == 0 && r.body.len == r0.body.len &&
+                   memcmp(r.body.data, r0.body.data, r.body.len) == 0,
+               "%s: the body and ETag of %s", same[i], same[0]);
+        resp_free(&r);
+    }
+    resp_free(&r0);
+    static const struct {
+        const char *target, *param;
+    } lists[] = {{"/bulk?spectrum=flat&N=100&tau=1e-3&tau=1,2", NULL},
+                 {"/tension?spectrum=table&q=1&q=2&eps=0.1&eps=0.1&L=10&tau=1&s=0&s=5", NULL},
+                 {"/alpha?beta=2&beta=2", "beta"},
+                 {"/bulk?spectrum=flat&N=100&tau_min=1e-3&tau_max=1&n=3&n=3", "n"},
+                 {"/profile?type=II&type=II&beta=2&xi=1", "type"}};
+    for (size_t i = 0; i < sizeof lists / sizeof lists[0]; i++) {
+        resp r = get(lists[i].target);
+        if (lists[i].param == NULL) {
+            bkt_ok(r.status == 200, "%s: repeated list keys: 200 (%ld %.200s)", lists[i].target,
+                   r.status, r.body.data);
+        } else {
+            char want[64];
+            snprintf(want, sizeof want, "\"param\":\"%s\"", lists[i].param);
+            check_problem(lists[i].target, &r, 400, "duplicate-parameter");
+            bkt_ok(strstr(r.body.data, want) != NULL, "%s: param %s", lists[i].target,
+                   lists[i].param);
+        }
+        resp_free(&r);
+    }
+    resp r = get("/alpha/curve?n=3&format=csv");
+    bkt_ok(has(&r, "Content-Disposition", "attachment; filename=\"buckle-alpha-curve.csv\""),
+           "CSV: Content-Disposition names buckle-alpha-curve.csv");
+    bkt_ok(strncmp(r.ctype, "text/csv; charset=utf-8; header=present", 39) == 0,
+           "CSV: text/csv with header=present (%s)", r.ctype);
+    resp_free(&r);
 }
 
 static int endpoint_exists(const char *name)
@@ -396,6 +503,7 @@ static int endpoint_exists(const char *name)
 
 static void group_basic(void)
 {
+    check_v1();
     /* every endpoint the request layer has, with at least one example */
     for (const char *const *e = bk_api_endpoints(); *e; e++) {
         int n = 0;
@@ -585,8 +693,8 @@ static void group_basic(void)
     /* built where npm was not reachable (BK_NO_UPLOT): a page that says what
      * is missing; else the dashboard with uPlot inlined */
     int page_ok = BK_NO_UPLOT ? strstr(r.body.data, "built without its dashboard") != NULL
-                              : strstr(r.body.data, "uPlot") && strstr(r.body.data, "\"/tension\"") &&
-                                    strstr(r.body.data, "\"/scene\"");
+                              : strstr(r.body.data, "uPlot") && strstr(r.body.data, "\"/v1/tension\"") &&
+                                    strstr(r.body.data, "\"/v1/scene\"");
     bkt_ok(r.status == 200 && strncmp(r.ctype, "text/html", 9) == 0 && page_ok &&
                !strstr(r.body.data, "src=\"http") && !strstr(r.body.data, "href=\"http") &&
                !strstr(r.body.data, "url(http"),
@@ -1027,8 +1135,9 @@ static void *bg_get(void *p)
 {
     bg *b = p;
     CURL *c = curl_easy_init();
-    char url[256];
-    setup(c, "GET", b->target, NULL, NULL, &b->r, url, sizeof url);
+    char url[512], mapped[256];
+    setup(c, "GET", v1_target(b->target, mapped, sizeof mapped), NULL, NULL, &b->r, url,
+          sizeof url);
     curl_easy_perform(c);
     finish(c, &b->r);
     curl_easy_cleanup(c);

@@ -73,6 +73,12 @@ for (const g of groups) {
         ? { ptr: "/components/schemas/Problem" }
         : { err: `${method.toUpperCase()} ${path} answered ${status} ${mt}, not a 405 problem` };
     }
+    if (sp.err && !spec.paths[path] && spec.paths["/v1" + path]) {
+      // a path of before v1: a 308 problem pointing at /v1 + path
+      sp = status === "308" && mt === "application/problem+json"
+        ? { ptr: "/components/schemas/Problem" }
+        : { err: `old path ${path} answered ${status} ${mt}, not a 308 problem` };
+    }
     if (sp.err && !spec.paths[path]) {
       // an unknown path: must be a 404 problem
       sp = status === "404" && mt === "application/problem+json"

@@ -77,6 +77,12 @@ def validate(spec_path, rdir):
                     ptr, err = "/components/schemas/Problem", None
                 else:
                     err = f"{method.upper()} {path} answered {status} {mt}, not a 405 problem"
+            if err and path not in spec["paths"] and "/v1" + path in spec["paths"]:
+                # a path of before v1: a 308 problem pointing at /v1 + path
+                if status == "308" and mt == "application/problem+json":
+                    ptr, err = "/components/schemas/Problem", None
+                else:
+                    err = f"old path {path} answered {status} {mt}, not a 308 problem"
             if err and path not in spec["paths"]:
                 if status == "404" and mt == "application/problem+json":
                     ptr, err = "/components/schemas/Problem", None

@@ -489,12 +489,12 @@ buildPanel({
   async run(v, ctx) {
     const base = Object.assign(tensionSpectrum(v), { L: v.L, tol: v.tol });
     const taus = numList(v.taus);
-    const profiles = await Promise.all(taus.map((tau) => ctx.get("/tension", Object.assign({}, base, { tau, n: v.n }))));
+    const profiles = await Promise.all(taus.map((tau) => ctx.get("/v1/tension", Object.assign({}, base, { tau, n: v.n }))));
     const [a, b, k] = numList(v.sweep).map(Number);
     if (!(a > 0 && b > a && k >= 2 && k <= 200))
       throw new ApiError({ detail: "the sweep needs 0 < τ_min < τ_max and 2 to 200 points", param: "sweep" }, "");
     const stau = logspace(a, b, k);
-    const sweep = await Promise.all(stau.map((tau) => ctx.tryGet("/tension", Object.assign({}, base, { tau, n: 2 }))));
+    const sweep = await Promise.all(stau.map((tau) => ctx.tryGet("/v1/tension", Object.assign({}, base, { tau, n: 2 }))));
     const tau_f = profiles[0].tau_f;
     const sw = tensionSweep(stau, sweep, tau_f);
     const miss = sweep.find((r) => r.problem);
@@ -580,7 +580,7 @@ buildPanel({
     { key: "times", label: "times t (s)", value: PRESETS.actin.times.map(numText).join(", "), list: true, params: ["times"] },
   ],
   async run(v, ctx) {
-    const res = await ctx.post("/scene", sceneBody(v));
+    const res = await ctx.post("/v1/scene", sceneBody(v));
     const ts = res.times.map((r) => r.t);
     const tf = res.t_f && typeof res.t_f.value === "number" ? res.t_f.value : null;
     const spec = {
@@ -620,7 +620,7 @@ buildPanel({
     { key: "n", label: "points", value: "201" },
   ],
   async run(v, ctx) {
-    const rs = await Promise.all(numList(v.betas).map((beta) => ctx.get("/profile", { type: "II", beta, xi_max: v.xi_max, n: v.n })));
+    const rs = await Promise.all(numList(v.betas).map((beta) => ctx.get("/v1/profile", { type: "II", beta, xi_max: v.xi_max, n: v.n })));
     return { charts: [{
       title: "√α_β χ_β(ξ) (Eq. identify-alfa), √α_β dashed", x: { label: "ξ = s/λ_β" }, y: { label: "√α_β χ_β" },
       series: rs.flatMap((r, i) => [{ label: "β = " + fmt(r.beta), color: COLORS[i % 8] },
@@ -640,7 +640,7 @@ buildPanel({
   ],
   async run(v, ctx) {
     const rs = await Promise.all(numList(v.alphas).map((alpha_inf) =>
-      ctx.get("/profile", { type: "I", beta: v.beta, alpha_inf, xi_max: v.xi_max, n: v.n })));
+      ctx.get("/v1/profile", { type: "I", beta: v.beta, alpha_inf, xi_max: v.xi_max, n: v.n })));
     const ac = rs[0].alpha_c;
     return { charts: [{
       title: "χ(ξ) for several α∞ (Sec. ass)", x: { label: "ξ = s/λ" }, y: { label: "χ" },
@@ -663,8 +663,8 @@ buildPanel({
     { key: "n", label: "points", value: "97" },
   ],
   async run(v, ctx) {
-    const [c, a] = await Promise.all([ctx.get("/alpha/curve", { beta_min: v.beta_min, beta_max: v.beta_max, n: v.n }),
-                                      ctx.get("/alpha", { beta: v.beta })]);
+    const [c, a] = await Promise.all([ctx.get("/v1/alpha/curve", { beta_min: v.beta_min, beta_max: v.beta_max, n: v.n }),
+                                      ctx.get("/v1/alpha", { beta: v.beta })]);
     const lo = Math.min(0.5, c.beta[0] - 0.2, a.beta - 0.2), hi = Math.max(3.5, c.beta[c.beta.length - 1] + 0.2, a.beta + 0.2);
     return { charts: [{
       title: "α_β and √α_β (Eq. nondimforce); chosen β marked", x: { label: "β (ε⁰ ∝ q^−β)", range: [lo, hi] },
@@ -706,7 +706,7 @@ buildPanel({
     { key: "n", label: "points", value: "200" }]),
   async run(v, ctx) {
     const rs = await Promise.all(numList(v.N).map((N) =>
-      ctx.get("/bulk", Object.assign(confinedSpectrum(v), { N, tau_min: v.tau_min, tau_max: v.tau_max, n: v.n }))));
+      ctx.get("/v1/bulk", Object.assign(confinedSpectrum(v), { N, tau_min: v.tau_min, tau_max: v.tau_max, n: v.n }))));
     const tau = rs[0].tau, last = rs[rs.length - 1].phi_over_phi1;
     const i0 = last.findIndex((y) => y > 0);
     const guide = i0 < 0 ? tau.map(() => null) : tau.map((t) => last[i0] * Math.sqrt(tau[i0] / t) * 2);
@@ -723,7 +723,7 @@ buildPanel({
   id: "modes", title: "Confined rod — the bow wave ε_n(τ), GET /modes",
   controls: confinedControls("1e6", "N").concat([{ key: "tau", label: "τ/τ₀", value: "1e-8" }]),
   async run(v, ctx) {
-    const r = await ctx.get("/modes", Object.assign(confinedSpectrum(v), { N: v.N, tau: v.tau }));
+    const r = await ctx.get("/v1/modes", Object.assign(confinedSpectrum(v), { N: v.N, tau: v.tau }));
     return { charts: [{
       title: "ε_n(τ) at τ = " + fmt(r.tau) + ", ε⁰_n dashed (normalised)", x: { label: "mode n (q_n = nπ/l)", log: true },
       y: { label: "ε_n (stored length per mode)", log: true },
@@ -744,7 +744,7 @@ buildPanel({
     { key: "n", label: "points", value: "201" },
   ],
   async run(v, ctx) {
-    const rs = await Promise.all(numList(v.alphas).map((alpha) => ctx.get("/amplification", { alpha, u_max: v.u_max, n: v.n })));
+    const rs = await Promise.all(numList(v.alphas).map((alpha) => ctx.get("/v1/amplification", { alpha, u_max: v.u_max, n: v.n })));
     return { charts: [{
       title: "A(u) = exp[2αu²(2 − u²)] (Eq. ampl-scalingform2), log scale", x: { label: "u = q/Q" },
       y: { label: "A", log: true },
