@@ -89,7 +89,7 @@ def main():
     csv = subprocess.run([os.path.join(build, "src", "cli", "buckle"), "tension",
                           "spectrum=thermal", "lp=1", "L=10", "tau=1", "n=5", "format=csv"],
                          cwd=ROOT, check=True, capture_output=True, text=True).stdout
-    m = re.search(r"(          schema: \{type: string, description: 'Columns s,Phi,phi.'\}\n"
+    m = re.search(r"(          schema: \{\$ref: '#/components/schemas/TensionCsv'\}\n"
                   r"          example: \|\n)((?:              .*\n)+)", text)
     if m:
         block = "".join("              %s\n" % line for line in csv.strip().split("\n"))

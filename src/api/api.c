@@ -481,6 +481,11 @@ void bk_api_execute(const bk_request *req, bk_response *out)
     double t0 = bkp_now();
     req->ep->compute(req->params, &o);
     out->compute_seconds = bkp_now() - t0;
+    for (const char *const *w = req->ep->wire_names; o.status != 200 && w && w[0]; w += 2)
+        if (strcmp(o.param, w[0]) == 0) {
+            snprintf(o.param, sizeof o.param, "%s", w[1]);
+            break;
+        }
     if (o.status != 200 && o.param[0] == '\0' && strcmp(o.slug, "deadline-exceeded") == 0)
         snprintf(o.param, sizeof o.param, "%s", bkp_cost_param(req->ep->path));
     if (o.status != 200) {
@@ -617,6 +622,31 @@ void bkp_set_array(bkp_out *o, json_t *obj, const char *key, const double *v, si
         json_array_append_new(arr, json_real(v[i]));
     }
     json_object_set_new(obj, key, arr);
+}
+
+void bkp_set_value(bkp_out *o, json_t *obj, const char *key, bk_value v)
+{
+    json_t *j = json_object();
+    bkp_set_real(o, j, "value", v.val);
+    bkp_set_real(o, j, "error", v.err);
+    json_object_set_new(obj, key, j);
+}
+
+void bkp_set_value_array(bkp_out *o, json_t *obj, const char *key, const double *val,
+                         const double *err, size_t n)
+{
+    json_t *j = json_object();
+    bkp_set_array(o, j, "value", val, n);
+    bkp_set_array(o, j, "error", err, n);
+    json_object_set_new(obj, key, j);
+}
+
+void bkp_set_real_or_null(bkp_out *o, json_t *obj, const char *key, double v)
+{
+    if (v == 0.0)
+        json_object_set_new(obj, key, json_null());
+    else
+        bkp_set_real(o, obj, key, v);
 }
 
 void bkp_set_accuracy(bkp_out *o, double tol, double error_estimate)

@@ -59,7 +59,7 @@ static void alpha_compute(const void *p, bkp_out *o)
 }
 
 const bkp_endpoint bkp_ep_alpha = {"alpha", sizeof(alpha_params), alpha_parse, alpha_compute,
-                                   NULL};
+                                   NULL, NULL};
 
 /* ---- /alpha/curve ------------------------------------------------------ */
 typedef struct {
@@ -121,7 +121,7 @@ static const bkp_column curve_cols[] = {
     {"sqrt_alpha", "sqrt(alpha_beta) [1]"},
     {NULL, NULL}};
 const bkp_endpoint bkp_ep_alpha_curve = {"alpha/curve", sizeof(curve_params), curve_parse,
-                                         curve_compute, curve_cols};
+                                         curve_compute, curve_cols, NULL};
 
 /* ---- /exponents -------------------------------------------------------- */
 static int exp_parse(bkp_args *a, void *p)
@@ -145,4 +145,4 @@ static void exp_compute(const void *p, bkp_out *o)
 }
 
 const bkp_endpoint bkp_ep_exponents = {"exponents", sizeof(double), exp_parse, exp_compute,
-                                       NULL};
+                                       NULL, NULL};

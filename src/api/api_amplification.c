@@ -55,4 +55,4 @@ static const bkp_column amp_cols[] = {{"u", "u = q/Q, wave number over Q = sqrt(
                                       {"log_A", "natural logarithm of A [1]"},
                                       {NULL, NULL}};
 const bkp_endpoint bkp_ep_amplification = {"amplification", sizeof(amp_params), amp_parse,
-                                           amp_compute, amp_cols};
+                                           amp_compute, amp_cols, NULL};

@@ -2,17 +2,19 @@
 /* api_bulk.c — /bulk (tension history of the confined rod) and /modes (its
  * mode spectrum at one tau), DESIGN 1.2 and 3; libbuckle: buckle/confined.h.
  *
- *   /bulk?spectrum=flat|power|peaked&N=&[beta=]|[n0=&w=]
+ *   /bulk?spectrum=flat|power|peaked&n_max=&[beta=]|[n0=&w=]
  *         &tau=a,b,c | tau_min=&tau_max=&n= &tol=
- *     -> spectrum{}, tau[], Phi[], phi[], phi_over_phi1[], Q[], alpha[], w2[],
- *        dominant_mode[], method[], accuracy{tol, error_estimate}
+ *     -> spectrum{}, tau[], Phi[], tension[], tension_over_phi1[], Q[], alpha[],
+ *        w2[], dominant_mode[], method[], accuracy{tol, error_estimate}
  *   /modes?<spectrum>&tau=&[rel_min=]&[max_rows=]&tol=
- *     -> spectrum{}, tau, Phi, phi_over_phi1, dominant_mode, carrying, stride,
- *        n[], q[], eps[], eps0[], log_A[], accuracy{}
+ *     -> spectrum{}, tau, Phi, tension_over_phi1, dominant_mode, carrying,
+ *        stride, mode_number[], q[], eps[], eps0[], log_A[], accuracy{}
+ * (docs/API.md "Names": phi is "tension", the cutoff N is "n_max", so that
+ * no two names differ by case only.)
  *
  * dominant_mode: a JSON integer up to 2^53; above, where a double cannot
  * hold every integer, the nearest double as a JSON real (JSON integers stop
- * at 2^63 anyway).  The same rule for n[] of /modes.
+ * at 2^63 anyway).  The same rule for mode_number[] of /modes.
  * accuracy.error_estimate: the largest relative error estimate over the
  * points and over Phi, phi, Q, alpha, w2. */
 #include <math.h>
@@ -26,7 +28,7 @@ static int spectrum_parse(bkp_args *a, bk_spectrum *sp)
 {
     static const char *const kinds[] = {"flat", "power", "peaked", NULL};
     int kind;
-    if (bkp_arg_enum(a, "spectrum", kinds, -1, &kind) || bkp_arg_double_req(a, "N", &sp->N))
+    if (bkp_arg_enum(a, "spectrum", kinds, -1, &kind) || bkp_arg_double_req(a, "n_max", &sp->N))
         return -1;
     sp->kind = (enum bk_spectrum_kind)kind;
     if (kind == BK_SPECTRUM_POWER) {
@@ -60,12 +62,12 @@ static void put_spectrum(bkp_out *o, const bk_confined *c)
     const bk_spectrum *sp = bk_confined_spectrum(c);
     json_t *s = json_object();
     bkp_set_str(o, s, "kind", bk_spectrum_name(sp->kind));
-    bkp_set_real(o, s, "N", sp->N);
+    bkp_set_real(o, s, "n_max", sp->N);
     double M = bk_confined_mode_count(c);
     if (M <= BK_CONFINED_EXACT_INDEX)
-        bkp_set_int(o, s, "modes", (long long)M);
+        bkp_set_int(o, s, "mode_count", (long long)M);
     else
-        bkp_set_real(o, s, "modes", M);
+        bkp_set_real(o, s, "mode_count", M);
     if (sp->kind == BK_SPECTRUM_POWER)
         bkp_set_real(o, s, "beta", sp->beta);
     if (sp->kind == BK_SPECTRUM_PEAKED) {
@@ -189,8 +191,8 @@ static void bulk_compute(const void *p, bkp_out *o)
     put_spectrum(o, c);
     bkp_set_array(o, o->body, "tau", bp->tau, n);
     bkp_set_array(o, o->body, "Phi", Phi, n);
-    bkp_set_array(o, o->body, "phi", phi, n);
-    bkp_set_array(o, o->body, "phi_over_phi1", ratio, n);
+    bkp_set_array(o, o->body, "tension", phi, n);
+    bkp_set_array(o, o->body, "tension_over_phi1", ratio, n);
     bkp_set_array(o, o->body, "Q", Q, n);
     bkp_set_array(o, o->body, "alpha", alpha, n);
     bkp_set_array(o, o->body, "w2", w2, n);
@@ -204,16 +206,17 @@ static void bulk_compute(const void *p, bkp_out *o)
 
 static const bkp_column bulk_cols[] = {
     {"tau", "reduced time tau = kappa t/zeta_perp [l^4]"},
-    {"Phi", "time-integrated tension Phi = int_0^tau phi [1/l^2 * l^4]"},
-    {"phi", "tension phi = f/kappa [1/l^2]"},
-    {"phi_over_phi1", "phi over the Euler force phi_1 = (pi/l)^2 [1]"},
+    {"Phi", "time-integrated tension Phi = int_0^tau phi dtau [l^2]"},
+    {"tension", "tension phi = f/kappa [1/l^2]"},
+    {"tension_over_phi1", "tension phi over the Euler force phi_1 = (pi/l)^2 [1]"},
     {"Q", "Q = sqrt(Phi/(2 tau)), wave number of the fastest-growing mode [1/l]"},
     {"alpha", "alpha = tau Q^4 [1]"},
     {"w2", "mean squared amplitude w^2 = 2 sum eps_n/q_n^2 [l^2]"},
     {"dominant_mode", "mode number n that carries most stored length [1]"},
     {NULL, NULL}};
-const bkp_endpoint bkp_ep_bulk = {"bulk", sizeof(bulk_params), bulk_parse, bulk_compute,
-                                  bulk_cols};
+static const char *const spectrum_names[] = {"N", "n_max", NULL};
+const bkp_endpoint bkp_ep_bulk = {"bulk",       sizeof(bulk_params), bulk_parse,
+                                  bulk_compute, bulk_cols,           spectrum_names};
 
 /* ---- /modes -------------------------------------------------------------- */
 #define MODES_MAX_ROWS 10000
@@ -270,7 +273,7 @@ static void modes_compute(const void *p, bkp_out *o)
     json_t *b = o->body;
     bkp_set_real(o, b, "tau", mp->tau);
     bkp_set_real(o, b, "Phi", info.point.Phi.val);
-    bkp_set_real(o, b, "phi_over_phi1", info.point.phi_over_phi1.val);
+    bkp_set_real(o, b, "tension_over_phi1", info.point.phi_over_phi1.val);
     json_t *dm = json_array();
     put_index(dm, info.point.dominant_mode);
     json_object_set_new(b, "dominant_mode", json_incref(json_array_get(dm, 0)));
@@ -284,7 +287,7 @@ static void modes_compute(const void *p, bkp_out *o)
     json_t *na = json_array();
     for (size_t i = 0; i < info.rows; i++)
         put_index(na, n[i]);
-    json_object_set_new(b, "n", na);
+    json_object_set_new(b, "mode_number", na);
     bkp_set_array(o, b, "q", q, info.rows);
     bkp_set_array(o, b, "eps", eps, info.rows);
     bkp_set_array(o, b, "eps0", eps0, info.rows);
@@ -295,11 +298,11 @@ static void modes_compute(const void *p, bkp_out *o)
 }
 
 static const bkp_column modes_cols[] = {
-    {"n", "mode number n [1]"},
+    {"mode_number", "mode number n [1]"},
     {"q", "wave number q_n = n pi/l [1/l]"},
     {"eps", "stored length eps_n(tau), normalised to sum eps0 = 1 [1]"},
     {"eps0", "initial stored length eps0_n, normalised to sum 1 [1]"},
     {"log_A", "natural logarithm of the amplification A(q_n, tau) [1]"},
     {NULL, NULL}};
-const bkp_endpoint bkp_ep_modes = {"modes", sizeof(modes_params), modes_parse, modes_compute,
-                                   modes_cols};
+const bkp_endpoint bkp_ep_modes = {"modes",       sizeof(modes_params), modes_parse,
+                                   modes_compute, modes_cols,           spectrum_names};

@@ -68,6 +68,13 @@ void bkp_set_int(bkp_out *o, json_t *obj, const char *key, long long v);
 void bkp_set_str(bkp_out *o, json_t *obj, const char *key, const char *s);
 void bkp_set_array(bkp_out *o, json_t *obj, const char *key, const double *v, size_t n);
 void bkp_set_accuracy(bkp_out *o, double tol, double error_estimate);
+/* The one shape of a number with its error estimate (docs/API.md "Names"):
+ * {"value": v, "error": e}, for arrays {"value": [...], "error": [...]}. */
+void bkp_set_value(bkp_out *o, json_t *obj, const char *key, bk_value v);
+void bkp_set_value_array(bkp_out *o, json_t *obj, const char *key, const double *val,
+                         const double *err, size_t n);
+/* null where the library's 0 means "none" (a cutoff that is not there). */
+void bkp_set_real_or_null(bkp_out *o, json_t *obj, const char *key, double v);
 
 /* The wire form of a body: json_dumps (compact, 17 significant digits) plus
  * a trailing newline.  malloc'd; NULL on allocation failure. */
@@ -98,6 +105,9 @@ typedef struct bkp_endpoint {
     void (*compute)(const void *params, bkp_out *o);
     /* array members written as CSV columns when format=csv (NULL: no CSV) */
     const bkp_column *csv_columns;
+    /* pairs {library name, wire name, ..., NULL}: the param of a problem
+     * from libbuckle, renamed to what the request calls it ("N" -> "n_max") */
+    const char *const *wire_names;
 } bkp_endpoint;
 
 /* Endpoint tables, one per module (api_<module>.c). */

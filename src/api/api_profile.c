@@ -116,4 +116,4 @@ static const bkp_column profile_cols[] = {
     {"sqrt_alpha_chi", "sqrt(alpha_beta) chi (type II) [1]"},
     {NULL, NULL}};
 const bkp_endpoint bkp_ep_profile = {"profile", sizeof(profile_params), profile_parse,
-                                     profile_compute, profile_cols};
+                                     profile_compute, profile_cols, NULL};

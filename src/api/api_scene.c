@@ -220,23 +220,15 @@ static int parse(scene_in *in, json_t *root)
 
 /* ---- output -------------------------------------------------------------- */
 
-static void put_value(bkp_out *o, json_t *obj, const char *key, bk_value v)
-{
-    json_t *j = json_object();
-    bkp_set_real(o, j, "value", v.val);
-    bkp_set_real(o, j, "error", v.err);
-    json_object_set_new(obj, key, j);
-}
-
 static void put_spectrum(bkp_out *o, json_t *b, const bk_eps0 *sp)
 {
     json_t *j = json_object();
     if (sp->kind == BK_EPS0_TABLE) {
-        bkp_set_str(o, j, "spectrum", "table");
+        bkp_set_str(o, j, "kind", "table");
         bkp_set_array(o, j, "q", sp->q, sp->n);
         bkp_set_array(o, j, "eps", sp->eps, sp->n);
     } else {
-        bkp_set_str(o, j, "spectrum", sp->kind == BK_EPS0_THERMAL ? "thermal" : "power");
+        bkp_set_str(o, j, "kind", sp->kind == BK_EPS0_THERMAL ? "thermal" : "power");
         bkp_set_real(o, j, "beta", sp->beta);
         bkp_set_real(o, j, "Lambda", sp->Lambda);
         if (sp->kind == BK_EPS0_THERMAL) {
@@ -244,8 +236,8 @@ static void put_spectrum(bkp_out *o, json_t *b, const bk_eps0 *sp)
             bkp_set_real(o, j, "lp", bk_thermal_lp(sp->Lambda, dims));
             json_object_set_new(j, "dims", json_integer(dims));
         }
-        bkp_set_real(o, j, "qmin", sp->qmin);
-        bkp_set_real(o, j, "qmax", sp->qmax);
+        bkp_set_real_or_null(o, j, "qmin", sp->qmin); /* 0: no cutoff */
+        bkp_set_real_or_null(o, j, "qmax", sp->qmax);
     }
     json_object_set_new(b, "spectrum", j);
 }
@@ -264,32 +256,29 @@ static json_t *check_json(bkp_out *o, const bk_scene_check *c)
     return x;
 }
 
-/* one array observable: an object of k arrays of n numbers */
-static void put_block(bkp_out *o, json_t *j, const char *name, size_t n, int k,
-                      const char *const *keys, const double *const *v)
+/* the array observables: profile, release, mode spectrum; the observable
+ * itself as {value[], error[]} next to its grid */
+static void put_block(bkp_out *o, json_t *j, const char *name, size_t n, const char *grid,
+                      const double *x, const char *key, const double *v, const double *e,
+                      const double *v0)
 {
     json_t *p = json_object();
-    for (int i = 0; i < k; i++)
-        bkp_set_array(o, p, keys[i], v[i], n);
+    bkp_set_array(o, p, grid, x, n);
+    bkp_set_value_array(o, p, key, v, e, n);
+    if (v0)
+        bkp_set_array(o, p, "eps0", v0, n);
     json_object_set_new(j, name, p);
 }
 
-/* the array observables: profile, release, mode spectrum */
 static void put_arrays(bkp_out *o, json_t *j, const bk_scene *sc, const bk_scene_time *T)
 {
-    static const char *const prof[] = {"s", "f", "f_err"};
-    static const char *const rel[] = {"s", "release", "release_err"};
-    static const char *const spec[] = {"q", "eps", "eps_err", "eps0"};
     size_t n = sc->n_profile;
     if (T->computed & BK_OBS_TENSION_PROFILE)
-        put_block(o, j, "tension_profile", n, 3, prof,
-                  (const double *const[]){T->s, T->f, T->f_err});
+        put_block(o, j, "tension_profile", n, "s", T->s, "tension", T->f, T->f_err, NULL);
     if (T->computed & BK_OBS_RELEASE)
-        put_block(o, j, "release_profile", n, 3, rel,
-                  (const double *const[]){T->s, T->deps, T->deps_err});
+        put_block(o, j, "release_profile", n, "s", T->s, "release", T->deps, T->deps_err, NULL);
     if (T->computed & BK_OBS_SPECTRUM)
-        put_block(o, j, "mode_spectrum", n, 4, spec,
-                  (const double *const[]){T->q, T->eq, T->eq_err, T->e0q});
+        put_block(o, j, "mode_spectrum", n, "q", T->q, "eps", T->eq, T->eq_err, T->e0q);
 }
 
 static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene_time *T)
@@ -305,34 +294,36 @@ static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene
         json_array_append_new(arr, j);
         return;
     }
-    bkp_set_str(o, j, "regime", bk_scene_regime_name(T->regime));
-    bkp_set_str(o, j, "type", T->type);
-    bkp_set_str(o, j, "type_criterion", T->type_criterion);
+    /* docs/API.md "Names": regime is I, II, ground (and cutoff, transient
+     * here) on every endpoint; the stage of the relaxation is "stage" */
+    bkp_set_str(o, j, "stage", bk_scene_regime_name(T->regime));
+    bkp_set_str(o, j, "regime", T->type);
+    bkp_set_str(o, j, "regime_criterion", T->type_criterion);
     bkp_set_real(o, j, "beta_eff", T->beta_eff);
     bkp_set_str(o, j, "modes", T->modes);
     bkp_set_str(o, j, "method", T->method);
     bkp_set_real(o, j, "lambda_over_L", T->lambda_over_L);
-    bkp_set_real(o, j, "tau_over_tau_f", T->tau_over_tau_f);
+    bkp_set_real_or_null(o, j, "tau_over_tau_f", T->tau_over_tau_f); /* 0: no tau_f */
     bkp_set_real(o, j, "live_modes", T->live_modes);
     bkp_set_real(o, j, "alpha_bulk", T->alpha_bulk);
     bkp_set_real(o, j, "alpha_c", T->alpha_c);
     if (T->computed & BK_OBS_LAMBDA)
-        put_value(o, j, "lambda", T->lambda);
+        bkp_set_value(o, j, "lambda", T->lambda);
     if (T->computed & BK_OBS_TENSION_MID) {
-        put_value(o, j, "tension_mid", T->tension_mid);
-        put_value(o, j, "tension_bulk", T->tension_bulk);
+        bkp_set_value(o, j, "tension_mid", T->tension_mid);
+        bkp_set_value(o, j, "tension_bulk", T->tension_bulk);
     }
     put_arrays(o, j, sc, T);
     if (T->computed & BK_OBS_DELTA_R)
-        put_value(o, j, "delta_R", T->delta_R);
+        bkp_set_value(o, j, "delta_R", T->delta_R);
     if (T->computed & BK_OBS_DELTA_RG)
-        put_value(o, j, "delta_RG", T->delta_RG);
+        bkp_set_value(o, j, "delta_RG", T->delta_RG);
     if (T->computed & BK_OBS_W2)
-        put_value(o, j, "w2", T->w2);
+        bkp_set_value(o, j, "w2", T->w2);
     if (T->computed & BK_OBS_ENERGY)
-        put_value(o, j, "bending_energy", T->energy);
+        bkp_set_value(o, j, "bending_energy", T->energy);
     if (T->computed & BK_OBS_DISSIPATION)
-        put_value(o, j, "dissipation", T->dissipation);
+        bkp_set_value(o, j, "dissipation", T->dissipation);
     json_t *inc = json_array(), *skip = json_array();
     for (int i = 0; i < T->neff; i++) {
         const bk_scene_effect *e = &T->effects[i];
@@ -379,8 +370,8 @@ static void encode(bkp_out *o, const bk_scene *sc, const bk_scene_result *r)
     put_spectrum(o, b, &r->spectrum);
     bkp_set_real(o, b, "tol", r->tol);
     if (r->tau_f_found) {
-        put_value(o, b, "tau_f", r->tau_f);
-        put_value(o, b, "t_f", r->t_f);
+        bkp_set_value(o, b, "tau_f", r->tau_f);
+        bkp_set_value(o, b, "t_f", r->t_f);
     } else {
         json_object_set_new(b, "tau_f", json_null());
         json_object_set_new(b, "t_f", json_null());

@@ -6,20 +6,21 @@
  *            | spectrum=table&q=a,b,c&eps=a,b,c
  *            [&qmin=0&qmax=0] [&modes=continuum|free|hinged] [&zeta_hat=0.5]
  *            &L=&tau=  &s=a,b,c | &n=201  [&nk=41]  [&tol=1e-10]
- *     -> spectrum{}, L, tau, zeta_hat, s[], Phi[], phi[], Phi_err[], phi_err[],
- *        release[], release_err[] (Delta eps_l = Phi''/zeta_hat),
- *        Phi_bulk, phi_bulk, Phi_mid, phi_mid, alpha_bulk, Q_bulk, lambda,
- *        lambda_def, lambda_over_L, tau_f (null if lambda(tau) = L has no
- *        root, with tau_f_detail), delta_R, delta_RG, Phi_prime_0,
- *        w2, bending_energy, dissipation, mode_spectrum{k[], eps[], eps_err[],
- *        eps0[]} (at L/2 on nk wave numbers from the lowest free mode to
- *        4 tau^(-1/4)), ends_independent, mid_deficit, regime, errors{},
- *        accuracy{}
+ *     -> spectrum{}, L, tau, zeta_hat, s[], and as {value, error} (arrays
+ *        for the profiles): Phi, tension (phi), release (Delta eps_l =
+ *        Phi''/zeta_hat), Phi_bulk, tension_bulk, Phi_mid, tension_mid,
+ *        lambda, tau_f (null if lambda(tau) = L has no root, with
+ *        tau_f_detail), delta_R, delta_RG, Phi_prime_0, w2, bending_energy,
+ *        dissipation; plain: alpha_bulk, Q_bulk, lambda_def, lambda_over_L,
+ *        mode_spectrum{k[], eps{value[], error[]}, eps0[]} (at L/2 on nk wave
+ *        numbers from the lowest free mode to 4 tau^(-1/4)),
+ *        ends_independent, mid_deficit, regime, accuracy{}
  * modes=discrete is the older name of hinged (q_n = n pi/L); free sums over
  * the free rod's eigenmodes (adiabatic.h).
  *
  * accuracy.error_estimate: the largest relative error estimate over the
- * profile (relative to the mid-rod values) and the scalars.  CSV: s, Phi, phi.
+ * profile (relative to the mid-rod values) and the scalars.  CSV: s, Phi,
+ * Phi_err, tension, tension_err, release, release_err.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -187,8 +188,8 @@ static void put_spectrum(bkp_out *o, const bk_eps0 *sp)
             bkp_set_real(o, j, "lp", bk_thermal_lp(sp->Lambda, dims));
             json_object_set_new(j, "dims", json_integer(dims));
         }
-        bkp_set_real(o, j, "qmin", sp->qmin);
-        bkp_set_real(o, j, "qmax", sp->qmax);
+        bkp_set_real_or_null(o, j, "qmin", sp->qmin); /* 0: no cutoff */
+        bkp_set_real_or_null(o, j, "qmax", sp->qmax);
     }
     bkp_set_str(o, j, "modes",
                 sp->modes == BK_EPS0_DISCRETE ? "hinged"
@@ -243,9 +244,9 @@ static enum bk_status tension_solve(const tension_params *tp, bk_adiabatic *a, t
     return st;
 }
 
-/* w2, bending_energy, dissipation (values, or errors): null, with
+/* w2, bending_energy, dissipation as {value, error}: null, with
  * energetics_detail, when they could not be had to tol */
-static void put_energetics(bkp_out *o, json_t *j, const tension_out *t, int errors)
+static void put_energetics(bkp_out *o, json_t *j, const tension_out *t)
 {
     static const char *const keys[3] = {"w2", "bending_energy", "dissipation"};
     const bk_value *v[3] = {&t->en.w2, &t->en.energy, &t->en.dissipation};
@@ -253,35 +254,37 @@ static void put_energetics(bkp_out *o, json_t *j, const tension_out *t, int erro
         if (t->enst != BK_OK)
             json_object_set_new(j, keys[i], json_null());
         else
-            bkp_set_real(o, j, keys[i], errors ? v[i]->err : v[i]->val);
+            bkp_set_value(o, j, keys[i], *v[i]);
     }
-    if (!errors && t->enst != BK_OK)
+    if (t->enst != BK_OK)
         bkp_set_str(o, j, "energetics_detail", t->enerr.msg);
 }
 
+/* the scalars: {value, error} where there is an estimate (docs/API.md
+ * "Names": phi is "tension", no name differs from another by case only) */
 static void put_scalars(bkp_out *o, const tension_params *tp, const tension_out *t)
 {
     json_t *b = o->body;
     const bk_adiabatic_result *r = &t->r;
-    bkp_set_real(o, b, "Phi_bulk", r->Phi_bulk.val);
-    bkp_set_real(o, b, "phi_bulk", r->phi_bulk.val);
-    bkp_set_real(o, b, "Phi_mid", r->Phi_mid.val);
-    bkp_set_real(o, b, "phi_mid", r->phi_mid.val);
+    bkp_set_value(o, b, "Phi_bulk", r->Phi_bulk);
+    bkp_set_value(o, b, "tension_bulk", r->phi_bulk);
+    bkp_set_value(o, b, "Phi_mid", r->Phi_mid);
+    bkp_set_value(o, b, "tension_mid", r->phi_mid);
     bkp_set_real(o, b, "alpha_bulk", r->alpha_bulk);
     bkp_set_real(o, b, "Q_bulk", r->Q_bulk);
-    bkp_set_real(o, b, "lambda", r->lambda.val);
+    bkp_set_value(o, b, "lambda", r->lambda);
     bkp_set_str(o, b, "lambda_def", bk_lambda_def_name(r->lambda_def));
     bkp_set_real(o, b, "lambda_over_L", r->lambda_over_L);
     if (t->tfst == BK_OK) {
-        bkp_set_real(o, b, "tau_f", t->tf.val);
+        bkp_set_value(o, b, "tau_f", t->tf);
     } else {
         json_object_set_new(b, "tau_f", json_null());
         bkp_set_str(o, b, "tau_f_detail", t->tferr.msg);
     }
-    bkp_set_real(o, b, "delta_R", r->delta_R.val);
-    bkp_set_real(o, b, "delta_RG", t->rg.val);
-    bkp_set_real(o, b, "Phi_prime_0", r->Phi_prime_0.val);
-    put_energetics(o, b, t, 0);
+    bkp_set_value(o, b, "delta_R", r->delta_R);
+    bkp_set_value(o, b, "delta_RG", t->rg);
+    bkp_set_value(o, b, "Phi_prime_0", r->Phi_prime_0);
+    put_energetics(o, b, t);
     json_object_set_new(b, "ends_independent", json_boolean(r->ends_independent));
     bkp_set_real(o, b, "mid_deficit", r->mid_deficit);
     if (tp->sp.kind == BK_EPS0_TABLE)
@@ -291,26 +294,6 @@ static void put_scalars(bkp_out *o, const tension_params *tp, const tension_out 
                     bk_regime_name(tp->sp.beta <= 1.0  ? BK_REGIME_I
                                    : tp->sp.beta < 3.0 ? BK_REGIME_II
                                                        : BK_REGIME_GROUND));
-}
-
-static void put_errors(bkp_out *o, const tension_out *t)
-{
-    const bk_adiabatic_result *r = &t->r;
-    json_t *e = json_object();
-    bkp_set_real(o, e, "Phi_bulk", r->Phi_bulk.err);
-    bkp_set_real(o, e, "phi_bulk", r->phi_bulk.err);
-    bkp_set_real(o, e, "Phi_mid", r->Phi_mid.err);
-    bkp_set_real(o, e, "phi_mid", r->phi_mid.err);
-    bkp_set_real(o, e, "lambda", r->lambda.err);
-    if (t->tfst == BK_OK)
-        bkp_set_real(o, e, "tau_f", t->tf.err);
-    else
-        json_object_set_new(e, "tau_f", json_null());
-    bkp_set_real(o, e, "delta_R", r->delta_R.err);
-    bkp_set_real(o, e, "delta_RG", t->rg.err);
-    bkp_set_real(o, e, "Phi_prime_0", r->Phi_prime_0.err);
-    put_energetics(o, e, t, 1);
-    json_object_set_new(o->body, "errors", e);
 }
 
 /* the largest relative error estimate over the profile and the scalars */
@@ -363,18 +346,14 @@ static void tension_compute(const void *p, bkp_out *o)
         bkp_set_real(o, b, "tau", tp->tau);
         bkp_set_real(o, b, "zeta_hat", bk_eps0_zeta(&tp->sp));
         bkp_set_array(o, b, "s", tp->s, n);
-        bkp_set_array(o, b, "Phi", v, n);
-        bkp_set_array(o, b, "phi", v + n, n);
-        bkp_set_array(o, b, "Phi_err", v + 2 * n, n);
-        bkp_set_array(o, b, "phi_err", v + 3 * n, n);
-        bkp_set_array(o, b, "release", v + 4 * n, n);
-        bkp_set_array(o, b, "release_err", v + 5 * n, n);
+        bkp_set_value_array(o, b, "Phi", v, v + 2 * n, n);
+        bkp_set_value_array(o, b, "tension", v + n, v + 3 * n, n);
+        bkp_set_value_array(o, b, "release", v + 4 * n, v + 5 * n, n);
         put_scalars(o, tp, &t);
         if (t.msst == BK_OK) {
             json_t *ms = json_object();
             bkp_set_array(o, ms, "k", kb, nk);
-            bkp_set_array(o, ms, "eps", kb + nk, nk);
-            bkp_set_array(o, ms, "eps_err", kb + 2 * nk, nk);
+            bkp_set_value_array(o, ms, "eps", kb + nk, kb + 2 * nk, nk);
             bkp_set_array(o, ms, "eps0", kb + 3 * nk, nk);
             json_object_set_new(b, "mode_spectrum", ms);
         } else {
@@ -382,7 +361,6 @@ static void tension_compute(const void *p, bkp_out *o)
             json_object_set_new(b, "mode_spectrum", json_null());
             bkp_set_str(o, b, "mode_spectrum_detail", t.mserr.msg);
         }
-        put_errors(o, &t);
         bkp_set_accuracy(o, tp->tol, worst_error(tp, &t));
     }
     bk_adiabatic_free(a);
@@ -391,10 +369,9 @@ static void tension_compute(const void *p, bkp_out *o)
 
 static const bkp_column tension_cols[] = {
     {"s", "arc length s along the rod, 0..L [reduced length]"},
-    {"Phi", "time-integrated tension Phi(s, tau) [reduced]"},
-    {"Phi_err", "error estimate of Phi [reduced]"},
-    {"phi", "tension phi(s, tau) = f/kappa [1/length^2, reduced]"},
-    {"phi_err", "error estimate of phi [reduced]"},
+    {"Phi", "time-integrated tension Phi(s, tau) = int_0^tau phi dtau [L^2]"},
+    {"tension", "tension phi(s, tau) = f/kappa [1/L^2]"},
+    {"release", "released stored length Delta eps(s) = Phi''/zeta_hat [1]"},
     {NULL, NULL}};
 const bkp_endpoint bkp_ep_tension = {"tension", sizeof(tension_params), tension_parse,
-                                     tension_compute, tension_cols};
+                                     tension_compute, tension_cols, NULL};

@@ -67,18 +67,18 @@ const PANELS = [
       const sb = [];
       for (const r of sweep) sb.push((await api(r.url)).body);
       const s = prof[0].s;
-      return [[s].concat(prof.flatMap((b) => [b.Phi, constant(s, b.Phi_bulk)])),
-              [s].concat(prof.flatMap((b) => [b.phi, constant(s, b.phi_bulk)])),
-              [sweep.map((r) => Number(param(r.url, "tau"))), positive(sb.map((b) => b.delta_R)), positive(sb.map((b) => b.delta_RG))]];
+      return [[s].concat(prof.flatMap((b) => [b.Phi.value, constant(s, b.Phi_bulk.value)])),
+              [s].concat(prof.flatMap((b) => [b.tension.value, constant(s, b.tension_bulk.value)])),
+              [sweep.map((r) => Number(param(r.url, "tau"))), positive(sb.map((b) => b.delta_R.value)), positive(sb.map((b) => b.delta_RG.value))]];
     },
     async extra(page, reqs) {
       const marks = await page.evaluate(() => buckle.panels.tension.charts.map((u) => u.spec.marks.map((m) => m.x)));
       const prof = [];
       for (const tau of ["0.5", "5"]) prof.push((await api(reqs.find((r) => param(r.url, "tau") === tau && param(r.url, "n") === "201").url)).body);
-      const lam = prof.flatMap((b) => (b.lambda < b.L / 2 ? [b.lambda, b.L - b.lambda] : []));
-      const tf = prof[0].tau_f;
+      const lam = prof.flatMap((b) => (b.lambda.value < b.L / 2 ? [b.lambda.value, b.L - b.lambda.value] : []));
+      const tf = prof[0].tau_f === null ? null : prof[0].tau_f.value;
       return [lam.length === 4 && isDeepStrictEqual(marks, [lam, lam, typeof tf === "number" ? [tf] : []]),
-              "λ and L − λ marked at the API's λ = " + prof.map((b) => b.lambda.toPrecision(4)).join(", ") + ", τ_f at " + tf];
+              "λ and L − λ marked at the API's λ = " + prof.map((b) => b.lambda.value.toPrecision(4)).join(", ") + ", τ_f at " + tf];
     } },
   { id: "scene", key: "preset", value: "microtubule", select: true, invalid: { key: "L", value: "-1" },
     want: (reqs) => reqs.length === 1 && reqs[0].method === "POST" &&
@@ -89,7 +89,7 @@ const PANELS = [
       const prof = b.times.filter((t) => t.tension_profile);
       return [[b.times.map((t) => t.t), positive(b.times.map((t) => t.tension_mid.value * 1e12)),
                positive(b.times.map((t) => t.tension_bulk.value * 1e12))],
-              [prof[0].tension_profile.s.map((x) => x * 1e6)].concat(prof.map((t) => t.tension_profile.f.map((f) => f * 1e12)))];
+              [prof[0].tension_profile.s.map((x) => x * 1e6)].concat(prof.map((t) => t.tension_profile.tension.value.map((f) => f * 1e12)))];
     },
     async extra(page) {
       const b = (await api("/v1/scene", { method: "POST", headers: { "Content-Type": "application/json" },
@@ -137,17 +137,17 @@ const PANELS = [
               "the chosen β = 1.5 is marked at α_β = " + a.alpha + " (printed) over " + spec.bands.length + " regime bands"];
     } },
   { id: "bulk", key: "N", value: "10, 1e20", invalid: { key: "N", value: "0.5" }, drop: 1,
-    want: (reqs) => reqs.length === 2 && param(reqs[0].url, "N") === "10" && param(reqs[1].url, "N") === "1e20",
+    want: (reqs) => reqs.length === 2 && param(reqs[0].url, "n_max") === "10" && param(reqs[1].url, "n_max") === "1e20",
     async expected(reqs) {
       const bs = [];
       for (const r of reqs) bs.push((await api(r.url)).body);
-      return [[bs[0].tau].concat(bs.map((b) => positive(b.phi_over_phi1)))];
+      return [[bs[0].tau].concat(bs.map((b) => positive(b.tension_over_phi1)))];
     } },
   { id: "modes", key: "tau", value: "1e-6", invalid: { key: "tau", value: "-1" },
     want: (reqs) => reqs.length === 1 && param(reqs[0].url, "tau") === "1e-6",
     async expected(reqs) {
       const b = (await api(reqs[0].url)).body;
-      return [[b.n, positive(b.eps), positive(b.eps0)]];
+      return [[b.mode_number, positive(b.eps), positive(b.eps0)]];
     } },
   { id: "ampl", key: "alphas", value: "3", invalid: { key: "alphas", value: "-1" },
     want: (reqs) => reqs.length === 1 && param(reqs[0].url, "alpha") === "3",

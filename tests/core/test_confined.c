@@ -608,11 +608,11 @@ static json_t *api(const char *ep, const char *const *words, int *status, char *
 static void test_api(void)
 {
     int st;
-    json_t *j = api("bulk", (const char *[]){"spectrum=flat", "N=1e20", "tau_min=1e-12",
+    json_t *j = api("bulk", (const char *[]){"spectrum=flat", "n_max=1e20", "tau_min=1e-12",
                                              "tau_max=1e3", "n=400", NULL},
                     &st, NULL);
     bkt_ok(st == 200 && j, "bulk N=1e20 n=400: status %d", st);
-    static const char *const arrays[] = {"tau", "Phi", "phi", "phi_over_phi1", "Q",
+    static const char *const arrays[] = {"tau", "Phi", "tension", "tension_over_phi1", "Q",
                                          "alpha", "w2", "dominant_mode", "method"};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
         bkt_ok(json_array_size(json_object_get(j, arrays[i])) == 400, "bulk: %s[] has 400 items",
@@ -630,32 +630,32 @@ static void test_api(void)
            "bulk: dominant_mode[] integers, 1 at the end");
     json_decref(j);
     /* dominant modes beyond 2^53 are reals */
-    j = api("bulk", (const char *[]){"spectrum=flat", "N=1e300", "tau=1e-300", NULL}, &st, NULL);
+    j = api("bulk", (const char *[]){"spectrum=flat", "n_max=1e300", "tau=1e-300", NULL}, &st, NULL);
     bkt_ok(st == 200 && json_is_real(json_array_get(json_object_get(j, "dominant_mode"), 0)),
            "bulk N=1e300 tau=1e-300: dominant_mode is a real (%d)", st);
     json_decref(j);
     char *body = NULL;
-    j = api("bulk", (const char *[]){"spectrum=power", "N=100", "beta=2", "tau=1e-3,1",
+    j = api("bulk", (const char *[]){"spectrum=power", "n_max=100", "beta=2", "tau=1e-3,1",
                                      "format=csv", NULL},
             &st, &body);
-    static const char hdr[] = "tau,Phi,phi,phi_over_phi1,Q,alpha,w2,dominant_mode\n";
-    bkt_ok(st == 200 && body && strncmp(body, hdr, sizeof hdr - 1) == 0,
+    static const char hdr[] = "\ntau,Phi,tension,tension_over_phi1,Q,alpha,w2,dominant_mode\n";
+    bkt_ok(st == 200 && body && strncmp(body, "# buckle ", 9) == 0 && strstr(body, hdr),
            "bulk CSV header: %.60s", body ? body : "-");
     free(body);
     json_decref(j);
-    j = api("modes", (const char *[]){"spectrum=flat", "N=100", "tau=1e-3", NULL}, &st, NULL);
+    j = api("modes", (const char *[]){"spectrum=flat", "n_max=100", "tau=1e-3", NULL}, &st, NULL);
     json_t *eps = json_object_get(j, "eps");
     double se = 0.0;
     for (size_t i = 0; i < json_array_size(eps); i++)
         se += json_real_value(json_array_get(eps, i));
-    bkt_ok(st == 200 && json_array_size(json_object_get(j, "n")) == json_array_size(eps) &&
+    bkt_ok(st == 200 && json_array_size(json_object_get(j, "mode_number")) == json_array_size(eps) &&
                fabs(se - 1.0) < 1e-12,
            "modes N=100 tau=1e-3: %zu rows, sum eps = %.17g", json_array_size(eps), se);
     json_decref(j);
-    j = api("modes", (const char *[]){"spectrum=peaked", "N=1000", "n0=300", "w=20", "tau=1e-12",
+    j = api("modes", (const char *[]){"spectrum=peaked", "n_max=1000", "n0=300", "w=20", "tau=1e-12",
                                       "max_rows=50", NULL},
             &st, NULL);
-    bkt_ok(st == 200 && json_array_size(json_object_get(j, "n")) <= 50 &&
+    bkt_ok(st == 200 && json_array_size(json_object_get(j, "mode_number")) <= 50 &&
                json_real_value(json_object_get(j, "stride")) > 1.0,
            "modes max_rows=50: capped, stride %g", json_real_value(json_object_get(j, "stride")));
     json_decref(j);
@@ -665,20 +665,20 @@ static void test_api(void)
         int want;
         const char *param;
     } bad[] = {
-        {"bulk", {"spectrum=flat", "N=1e20", "beta=2", NULL}, 400, "beta"},
-        {"bulk", {"spectrum=power", "N=100", NULL}, 400, "beta"},
-        {"bulk", {"spectrum=peaked", "N=100", "n0=3", NULL}, 400, "w"},
-        {"bulk", {"spectrum=flat", "N=100", "tau=1", "n=3", NULL}, 400, "tau"},
-        {"bulk", {"spectrum=flat", "N=100", "tau=0", NULL}, 400, "tau"},
-        {"bulk", {"spectrum=cosine", "N=100", NULL}, 400, "spectrum"},
-        {"bulk", {"spectrum=flat", NULL}, 400, "N"},
-        {"bulk", {"spectrum=flat", "N=0.5", NULL}, 400, "N"},
-        {"bulk", {"spectrum=flat", "N=1e301", NULL}, 422, "N"},
-        {"bulk", {"spectrum=flat", "N=100", "tau=1e-301", NULL}, 422, "tau"},
-        {"bulk", {"spectrum=flat", "N=100", "tau_min=1", "tau_max=0.1", NULL}, 400, "tau_max"},
-        {"bulk", {"spectrum=flat", "N=100", "n=100001", NULL}, 400, "n"},
-        {"modes", {"spectrum=flat", "N=100", NULL}, 400, "tau"},
-        {"modes", {"spectrum=flat", "N=100", "tau=1", "max_rows=10001", NULL}, 400, "max_rows"},
+        {"bulk", {"spectrum=flat", "n_max=1e20", "beta=2", NULL}, 400, "beta"},
+        {"bulk", {"spectrum=power", "n_max=100", NULL}, 400, "beta"},
+        {"bulk", {"spectrum=peaked", "n_max=100", "n0=3", NULL}, 400, "w"},
+        {"bulk", {"spectrum=flat", "n_max=100", "tau=1", "n=3", NULL}, 400, "tau"},
+        {"bulk", {"spectrum=flat", "n_max=100", "tau=0", NULL}, 400, "tau"},
+        {"bulk", {"spectrum=cosine", "n_max=100", NULL}, 400, "spectrum"},
+        {"bulk", {"spectrum=flat", NULL}, 400, "n_max"},
+        {"bulk", {"spectrum=flat", "n_max=0.5", NULL}, 400, "n_max"},
+        {"bulk", {"spectrum=flat", "n_max=1e301", NULL}, 422, "n_max"},
+        {"bulk", {"spectrum=flat", "n_max=100", "tau=1e-301", NULL}, 422, "tau"},
+        {"bulk", {"spectrum=flat", "n_max=100", "tau_min=1", "tau_max=0.1", NULL}, 400, "tau_max"},
+        {"bulk", {"spectrum=flat", "n_max=100", "n=100001", NULL}, 400, "n"},
+        {"modes", {"spectrum=flat", "n_max=100", NULL}, 400, "tau"},
+        {"modes", {"spectrum=flat", "n_max=100", "tau=1", "max_rows=10001", NULL}, 400, "max_rows"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         j = api(bad[i].ep, bad[i].w, &st, NULL);

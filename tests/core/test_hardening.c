@@ -154,7 +154,7 @@ static void test_interrupt(void)
     int hs;
     k = (counter){0, 3};
     bk_interrupt_set(count_hook, &k);
-    json_t *j = handle("bulk", (const char *[]){"spectrum=flat", "N=1e20", "tau_min=1e-9",
+    json_t *j = handle("bulk", (const char *[]){"spectrum=flat", "n_max=1e20", "tau_min=1e-9",
                                                 "tau_max=1", "n=100", NULL}, &hs);
     bk_interrupt_set(NULL, NULL);
     check_cut("bulk, 100 taus, cut after 3", j, hs, "tau");

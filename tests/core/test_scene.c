@@ -500,7 +500,7 @@ static void test_json(void)
     bkt_ok(json_is_object(json_object_get(t0, "tension_mid")) &&
                json_is_object(json_object_get(t0, "effects")) &&
                json_is_array(json_object_get(json_object_get(t0, "effects"), "included")) &&
-               json_is_array(json_object_get(json_object_get(t0, "tension_profile"), "f")) &&
+               json_is_array(json_object_get(json_object_get(json_object_get(t0, "tension_profile"), "tension"), "value")) &&
                json_is_object(json_object_get(j, "units")) &&
                json_is_object(json_object_get(j, "tau_f")),
            "scene body: units, tau_f, times[].tension_mid, profile, effects");
@@ -610,21 +610,23 @@ static void test_tension_endpoint(void)
     get((const char *[]){"spectrum=power", "beta=2", "L=10", "tau=1", "n=5", NULL}, &r);
     bkt_ok(r.status == 200, "/tension power: 200");
     json_t *j = json_loads(r.body, 0, NULL);
-    const char *keys[] = {"s",   "Phi",     "phi",   "phi_bulk", "lambda", "tau_f",
+    const char *keys[] = {"s",   "Phi",     "tension",   "tension_bulk", "lambda", "tau_f",
                           "delta_R", "delta_RG", "accuracy", NULL};
     int all = 1;
     for (int i = 0; keys[i]; i++)
         all &= json_object_get(j, keys[i]) != NULL;
-    bkt_ok(all && json_array_size(json_object_get(j, "phi")) == 5, "/tension keys present");
-    double pb = json_real_value(json_object_get(j, "phi_bulk"));
+    bkt_ok(all && json_array_size(json_object_get(json_object_get(j, "tension"), "value")) == 5,
+           "/tension keys present");
+    double pb = json_real_value(json_object_get(json_object_get(j, "tension_bulk"), "value"));
     bkt_ok(fabs(pb - sqrt(0.1462874573800864)) < 1e-14, "/tension phi_bulk = sqrt(alpha_2)");
     json_decref(j);
     bk_response_clear(&r);
     get((const char *[]){"spectrum=thermal", "lp=2", "L=10", "tau=1", "s=0,5", "format=csv",
                          NULL},
         &r);
-    bkt_ok(r.status == 200 && strncmp(r.body, "s,Phi,phi\n", 10) == 0, "/tension CSV: %.20s",
-           r.body);
+    bkt_ok(r.status == 200 && strncmp(r.body, "# buckle ", 9) == 0 &&
+               strstr(r.body, "\ns,Phi,Phi_err,tension,tension_err,release,release_err\n"),
+           "/tension CSV: %.20s", r.body);
     bk_response_clear(&r);
     get((const char *[]){"spectrum=table", "q=0.5,1,2", "eps=1,0.5,0.1", "L=3", "tau=0.5",
                          "n=3", NULL},

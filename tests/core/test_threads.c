@@ -30,10 +30,10 @@ static void make_queries(void)
     for (int k = 0; k < NREQ; k++) {
         if (k % 3 == 0)
             snprintf(query[k], sizeof query[k],
-                     "bulk spectrum=flat N=%de12 tau_min=1e-12 tau_max=1e3 n=300", k + 1);
+                     "bulk spectrum=flat n_max=%de12 tau_min=1e-12 tau_max=1e3 n=300", k + 1);
         else if (k % 3 == 1)
             snprintf(query[k], sizeof query[k],
-                     "bulk spectrum=power beta=%.2f N=1e%d tau_min=1e-9 tau_max=1e2 n=200",
+                     "bulk spectrum=power beta=%.2f n_max=1e%d tau_min=1e-9 tau_max=1e2 n=200",
                      0.5 + 0.1 * k, 4 + k % 7);
         else
             snprintf(query[k], sizeof query[k], "profile type=II beta=%.3f xi_max=8 n=100",

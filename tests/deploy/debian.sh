@@ -52,7 +52,7 @@ get() { # PATH -> body (HTTP/1.0 over bash's /dev/tcp: minbase has no curl)
   sed '1,/^\r$/d' <&3; exec 3<&-
 }
 [ "$(get /healthz)" = '{"status":"ok","version":"'"$ver"'"}' ] || fail "/healthz: $(get /healthz)"
-[ "$(get '/alpha?beta=2')" = "$cli" ] || fail "/alpha body differs from the CLI's"
+[ "$(get '/v1/alpha?beta=2')" = "$cli" ] || fail "/alpha body differs from the CLI's"
 get /openapi.yaml | cmp -s - /usr/share/buckle/openapi.yaml || fail "/openapi.yaml is not /usr/share/buckle/openapi.yaml"
 echo "debian: buckled on port $port: /healthz, /alpha == CLI, /openapi.yaml from /usr/share/buckle"
 kill -TERM "$pid"; wait "$pid" || fail "buckled exited $? on SIGTERM"

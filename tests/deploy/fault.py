@@ -54,7 +54,7 @@ def targets(src):
         ("alpha", "alpha?beta=2"), ("alpha", "alpha?beta=1.5"),
         ("profile", "profile?type=II&beta=2&xi=0.5,1,2"),
         ("profile", "profile?type=I&beta=0&alpha_inf=1&xi_max=5&n=11&format=csv"),
-        ("bulk", "bulk?spectrum=flat&N=1e20&tau_min=1e-12&tau_max=1e3&n=50"),
+        ("bulk", "bulk?spectrum=flat&n_max=1e20&tau_min=1e-12&tau_max=1e3&n=50"),
         ("tension", "tension?spectrum=thermal&lp=1&L=10&tau=1&n=5"),
         ("exponents", "exponents?beta=0.5"),
         ("amplification", "amplification?alpha=2&n=5"),
@@ -70,7 +70,7 @@ def targets(src):
     for k in range(120):
         uniq.append(("alpha", "alpha?beta=%.6f" % (1.01 + 0.0163 * k)))
         uniq.append(("profile", "profile?type=II&beta=%.5f&xi_max=8&n=200" % (1.05 + 0.015 * k)))
-        uniq.append(("bulk", "bulk?spectrum=flat&N=%de12&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1)))
+        uniq.append(("bulk", "bulk?spectrum=flat&n_max=%de12&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1)))
         uniq.append(("tension", "tension?spectrum=thermal&lp=1&L=%d&tau=0.1&n=51" % (5 + k)))
     out += [(n, "GET", "/v1/" + t, None, True) for n, t in uniq]
     return out  # last field: unique (True) or repeated (False)
@@ -79,7 +79,7 @@ def targets(src):
 def heavy_targets():
     """Unique requests of ~0.2 s each (confined rod, N ~ 1e298): sent at
     SIGTERM time, so that the replica has work in flight when it comes."""
-    return [("bulk", "GET", "/v1/bulk?spectrum=flat&N=%de298&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1),
+    return [("bulk", "GET", "/v1/bulk?spectrum=flat&n_max=%de298&tau_min=1e-12&tau_max=1e3&n=1000" % (k + 1),
              None, True) for k in range(HEAVY)]
 
 

@@ -59,12 +59,13 @@ pid=$(pgrep -P "$spid" -x buckled || true)
 [ -n "$pid" ] || pid=$(pgrep -P "$spid" | head -1)
 base=http://127.0.0.1:$port
 for t in 'alpha?beta=2' 'alpha?beta=2' 'profile?type=II&beta=2&xi=0.5,1,2' \
-         'tension?spectrum=thermal&lp=1&L=10&tau=1&n=5' 'bulk?spectrum=flat&N=1e20&n=5' \
+         'tension?spectrum=thermal&lp=1&L=10&tau=1&n=5' 'bulk?spectrum=flat&n_max=1e20&n=5' \
          'alpha?beta=7' healthz metrics openapi.yaml ''; do
+  case $t in alpha*|profile*|tension*|bulk*) t=v1/$t ;; esac
   curl -s -o /dev/null --max-time 30 "$base/$t" || fail "curl $t"
 done
 curl -s -o /dev/null --max-time 30 -H 'Content-Type: application/json' \
-     --data-binary @"$src/docs/scene-actin.json" "$base/scene" || fail "curl POST /scene"
+     --data-binary @"$src/docs/scene-actin.json" "$base/v1/scene" || fail "curl POST /v1/scene"
 kill -TERM "$pid"
 wait "$spid" || true
 pid=

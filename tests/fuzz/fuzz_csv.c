@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fuzz_csv — the CSV writer: /profile and /tension with format=csv and
- * parameters taken from the input's doubles; a 200 must be CSV with a
- * header line and rows of the same number of fields, each a number. */
+ * parameters taken from the input's doubles; a 200 must be CSV with '#'
+ * comment lines first (docs/API.md "CSV"), then a header line and rows of
+ * the same number of fields, each a number. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,6 +23,12 @@ static double take(const uint8_t **p, size_t *n)
 static void check_csv(const char *s)
 {
     size_t fields = 0, line = 0;
+    while (*s == '#') {
+        const char *e = strchr(s, '\n');
+        if (e == NULL)
+            __builtin_trap();
+        s = e + 1;
+    }
     while (*s) {
         const char *e = strchr(s, '\n');
         if (e == NULL)

@@ -313,9 +313,9 @@ def matrix_rows():
                    "1e-320", "4.9e-324", "%2", "1..2", "2e3e4", "0b1"]
     for v in bad_numbers:
         rows.append((f"/alpha?beta={v}", request("GET", f"/alpha?beta={v}"), 400, P, "beta"))
-    for key in ["N", "tau", "tol", "beta", "n0", "w"]:
+    for key in ["n_max", "tau", "tol", "beta", "n0", "w"]:
         for v in ["NaN", "inf", "1e309", "0x1p3", "4.9e-324"]:
-            base = {"spectrum": "peaked", "N": "1e6", "n0": "100", "w": "10", "tau": "1e-3"}
+            base = {"spectrum": "peaked", "n_max": "1e6", "n0": "100", "w": "10", "tau": "1e-3"}
             base[key] = v
             q = "&".join(f"{k}={x}" for k, x in base.items())
             rows.append((f"/bulk {key}={v}", request("GET", "/bulk?" + q), 400, P, key))
@@ -350,21 +350,21 @@ def matrix_rows():
     # expensive requests per endpoint: each is answered (result, tolerance, or deadline)
     grid = "tau_min=1e-10&tau_max=1&n=100000"
     rows += [
-        ("bulk flat N=1e300 tol=1e-15", request("GET", "/bulk?spectrum=flat&N=1e300&tau=1e-300,1e300&tol=1e-15"), 422, "tolerance-not-met", "tol"),
-        ("bulk power -10 N=1e300 tol=1e-15", request("GET", "/bulk?spectrum=power&beta=-10&N=1e300&tau=1e-12,1&tol=1e-15"), 422, "tolerance-not-met", "tol"),
-        ("bulk power 10 N=1e300 tol=1e-15", request("GET", "/bulk?spectrum=power&beta=10&N=1e300&tau=1e-12,1&tol=1e-15"), 422, "tolerance-not-met", "tol"),
-        ("bulk peaked n0=w=2^53+1 tol=1e-15", request("GET", "/bulk?spectrum=peaked&N=1e300&n0=9007199254740993&w=9007199254740993&tau=1e-12,1&tol=1e-15"), 422, "tolerance-not-met", "tol"),
-        ("bulk peaked 1e20/1e16/1e16 (froze)", request("GET", "/bulk?spectrum=peaked&N=1e20&n0=1e16&w=1e16&tau=1e-12,1"), 200, None, None),
-        ("bulk peaked 1e300/1e15/1e15 (froze)", request("GET", "/bulk?spectrum=peaked&N=1e300&n0=1e15&w=1e15&tau=1e-65"), 200, None, None),
-        ("modes peaked 1e20/1e16/1e16 (froze)", request("GET", "/modes?spectrum=peaked&N=1e20&n0=1e16&w=1e16&tau=1e-12"), 200, None, None),
-        ("modes peaked n0=1e300", request("GET", "/modes?spectrum=peaked&N=1e300&n0=1e300&w=1e299&tau=1e-12"), 422, "out-of-range", "tau"),
-        ("modes peaked n0=2^53 w=0.5", request("GET", "/modes?spectrum=peaked&N=1e300&n0=9007199254740992&w=0.5&tau=1e-3"), 200, None, None),
+        ("bulk flat N=1e300 tol=1e-15", request("GET", "/bulk?spectrum=flat&n_max=1e300&tau=1e-300,1e300&tol=1e-15"), 422, "tolerance-not-met", "tol"),
+        ("bulk power -10 N=1e300 tol=1e-15", request("GET", "/bulk?spectrum=power&beta=-10&n_max=1e300&tau=1e-12,1&tol=1e-15"), 422, "tolerance-not-met", "tol"),
+        ("bulk power 10 N=1e300 tol=1e-15", request("GET", "/bulk?spectrum=power&beta=10&n_max=1e300&tau=1e-12,1&tol=1e-15"), 422, "tolerance-not-met", "tol"),
+        ("bulk peaked n0=w=2^53+1 tol=1e-15", request("GET", "/bulk?spectrum=peaked&n_max=1e300&n0=9007199254740993&w=9007199254740993&tau=1e-12,1&tol=1e-15"), 422, "tolerance-not-met", "tol"),
+        ("bulk peaked 1e20/1e16/1e16 (froze)", request("GET", "/bulk?spectrum=peaked&n_max=1e20&n0=1e16&w=1e16&tau=1e-12,1"), 200, None, None),
+        ("bulk peaked 1e300/1e15/1e15 (froze)", request("GET", "/bulk?spectrum=peaked&n_max=1e300&n0=1e15&w=1e15&tau=1e-65"), 200, None, None),
+        ("modes peaked 1e20/1e16/1e16 (froze)", request("GET", "/modes?spectrum=peaked&n_max=1e20&n0=1e16&w=1e16&tau=1e-12"), 200, None, None),
+        ("modes peaked n0=1e300", request("GET", "/modes?spectrum=peaked&n_max=1e300&n0=1e300&w=1e299&tau=1e-12"), 422, "out-of-range", "tau"),
+        ("modes peaked n0=2^53 w=0.5", request("GET", "/modes?spectrum=peaked&n_max=1e300&n0=9007199254740992&w=0.5&tau=1e-3"), 200, None, None),
         # the largest legal grids take 0.7-1.6 s on an idle 2-core machine and
         # longer under load or a sanitizer: a result or the deadline, either
         # within it (+ 1 s), depending on the machine
-        ("bulk flat 100000 taus", request("GET", "/bulk?spectrum=flat&N=1e20&tol=1e-12&" + grid), [(200, None, None), (422, "deadline-exceeded", "tau")], None, None),
-        ("bulk power 100000 taus", request("GET", "/bulk?spectrum=power&beta=0.5&N=1e300&tol=1e-12&" + grid), [(422, "tolerance-not-met", "tol"), (422, "deadline-exceeded", "tau")], None, None),
-        ("bulk peaked 100000 taus", request("GET", "/bulk?spectrum=peaked&N=1e300&n0=1e15&w=1e15&tol=1e-12&" + grid), [(200, None, None), (422, "deadline-exceeded", "tau")], None, None),
+        ("bulk flat 100000 taus", request("GET", "/bulk?spectrum=flat&n_max=1e20&tol=1e-12&" + grid), [(200, None, None), (422, "deadline-exceeded", "tau")], None, None),
+        ("bulk power 100000 taus", request("GET", "/bulk?spectrum=power&beta=0.5&n_max=1e300&tol=1e-12&" + grid), [(422, "tolerance-not-met", "tol"), (422, "deadline-exceeded", "tau")], None, None),
+        ("bulk peaked 100000 taus", request("GET", "/bulk?spectrum=peaked&n_max=1e300&n0=1e15&w=1e15&tol=1e-12&" + grid), [(200, None, None), (422, "deadline-exceeded", "tau")], None, None),
         ("profile n=100000 tol=1e-15", request("GET", "/profile?type=II&beta=2&n=100000&xi_max=10&tol=1e-15"), 422, "tolerance-not-met", "tol"),
         ("profile n=100001", request("GET", "/profile?type=II&beta=2&n=100001&xi_max=10"), 400, P, "n"),
         ("alpha/curve n=10000 tol=1e-15", request("GET", "/alpha/curve?n=10000&tol=1e-15"), 422, "tolerance-not-met", "tol"),
@@ -589,7 +589,7 @@ def group_dos(exe):
         ok(d.stop() == 0, "dos: SIGTERM -> exit 0")
 
 
-HEAVY = "/v1/bulk?spectrum=power&beta=0.5&N=1e300&tol=1e-12&tau_min=1e-10&tau_max=1&n="
+HEAVY = "/v1/bulk?spectrum=power&beta=0.5&n_max=1e300&tol=1e-12&tau_min=1e-10&tau_max=1&n="
 
 
 def group_saturate(exe):

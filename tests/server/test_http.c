@@ -353,10 +353,10 @@ static const example examples[] = {
     {"profile", "type=II&beta=2&xi=0.5,1,2", 1},
     {"profile", "type=I&beta=0&alpha_inf=1&xi_max=5&n=11", 1},
     {"amplification", "alpha=2&n=5", 1},
-    {"bulk", "spectrum=flat&N=100&tau_min=1e-8&tau_max=1&n=5", 1},
-    {"bulk", "spectrum=power&N=1e6&beta=2&tau=1e-6,1e-3", 0},
-    {"modes", "spectrum=flat&N=20&tau=1e-3", 1},
-    {"modes", "spectrum=peaked&N=100&n0=20&w=3&tau=1e-4&rel_min=1e-6&max_rows=50", 0},
+    {"bulk", "spectrum=flat&n_max=100&tau_min=1e-8&tau_max=1&n=5", 1},
+    {"bulk", "spectrum=power&n_max=1e6&beta=2&tau=1e-6,1e-3", 0},
+    {"modes", "spectrum=flat&n_max=20&tau=1e-3", 1},
+    {"modes", "spectrum=peaked&n_max=100&n0=20&w=3&tau=1e-4&rel_min=1e-6&max_rows=50", 0},
     {"tension", "spectrum=power&beta=2&L=10&tau=1&n=5", 1},
     {"tension", "spectrum=thermal&lp=100&L=10&tau=1e-3&s=0,5,10", 0},
     {"tension", "spectrum=table&q=1,2,3&eps=1,0.5,0.2&L=5&tau=0.1&n=3", 0},
@@ -464,10 +464,10 @@ static void check_v1(void)
     resp_free(&r0);
     static const struct {
         const char *target, *param;
-    } lists[] = {{"/bulk?spectrum=flat&N=100&tau=1e-3&tau=1,2", NULL},
+    } lists[] = {{"/bulk?spectrum=flat&n_max=100&tau=1e-3&tau=1,2", NULL},
                  {"/tension?spectrum=table&q=1&q=2&eps=0.1&eps=0.1&L=10&tau=1&s=0&s=5", NULL},
                  {"/alpha?beta=2&beta=2", "beta"},
-                 {"/bulk?spectrum=flat&N=100&tau_min=1e-3&tau_max=1&n=3&n=3", "n"},
+                 {"/bulk?spectrum=flat&n_max=100&tau_min=1e-3&tau_max=1&n=3&n=3", "n"},
                  {"/profile?type=II&type=II&beta=2&xi=1", "type"}};
     for (size_t i = 0; i < sizeof lists / sizeof lists[0]; i++) {
         resp r = get(lists[i].target);

@@ -95,8 +95,23 @@ for (const g of groups) {
       if (v(doc)) passed++;
       else fail(`${where}: ${ajv.errorsText(v.errors)}\n  body: ${body.toString("utf8").slice(0, 300)}`);
     } else {
-      if (schema.type === "string" && body.length > 0) passed++;
-      else fail(`${where}: empty body or non-string schema`);
+      let sch = schema;
+      while (sch && sch.$ref) sch = get(sch.$ref.slice(1));
+      const text = body.toString("utf8");
+      if (!(sch && sch.type === "string" && body.length > 0)) { fail(`${where}: empty body or non-string schema`); continue; }
+      if (sch["x-columns"]) {
+        // CSV (docs/API.md "CSV"): '#' lines (the request, one per column), the header, rows
+        const lines = text.split("\n").filter((l) => l !== "");
+        const comments = lines.filter((l) => l.startsWith("#"));
+        const head = lines[comments.length].split(",");
+        let k = 0;
+        const inOrder = head.every((c) => { while (k < sch["x-columns"].length && sch["x-columns"][k] !== c) k++; return k++ < sch["x-columns"].length; });
+        const rows = lines.slice(comments.length + 1);
+        if (inOrder && comments.length === head.length + 1 && comments[0].startsWith("# buckle ") &&
+            rows.every((r) => r.split(",").length === head.length && r.split(",").every((x) => x === "" || isFinite(Number(x)))))
+          passed++;
+        else fail(`${where}: CSV header ${head} (x-columns ${sch["x-columns"]}), ${comments.length} comment lines`);
+      } else passed++;
     }
   }
 }

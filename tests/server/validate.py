@@ -110,7 +110,10 @@ def validate(spec_path, rdir):
                 else:
                     passed += 1
             else:
-                if get(spec, ptr).get("type") == "string" and body:
+                sch = get(spec, ptr)
+                while "$ref" in sch:
+                    sch = get(spec, sch["$ref"][1:])
+                if sch.get("type") == "string" and body:
                     passed += 1
                 else:
                     failed += 1

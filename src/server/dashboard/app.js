@@ -426,26 +426,30 @@ function tensionSpectrum(v) {
   return q;
 }
 
-function constant(x, v) { return x.map(() => (typeof v === "number" ? v : null)); }
+/* a number of the wire, or the value of a {value, error} pair (docs/API.md "Names") */
+const V = (x) => (x !== null && typeof x === "object" && "value" in x ? x.value : x);
+
+function constant(x, v) { return x.map(() => (typeof V(v) === "number" ? V(v) : null)); }
 
 function tensionProfiles(v, profiles) {
   const L = profiles[0].L, s = profiles[0].s;
   const marks = [];
   profiles.forEach((r, i) => {
-    if (typeof r.lambda === "number" && r.lambda < L / 2) {
-      marks.push({ x: r.lambda, color: COLORS[i % 8], label: "λ" });
-      marks.push({ x: L - r.lambda, color: COLORS[i % 8] });
+    const lam = V(r.lambda);
+    if (typeof lam === "number" && lam < L / 2) {
+      marks.push({ x: lam, color: COLORS[i % 8], label: "λ" });
+      marks.push({ x: L - lam, color: COLORS[i % 8] });
     }
   });
-  const sym = { Phi: "Φ", phi: "φ" };
+  const sym = { Phi: "Φ", tension: "φ" };
   const one = (key, title, ylabel) => ({
     title, x: { label: "s (reduced length)" }, y: { label: ylabel }, marks,
     series: profiles.flatMap((r, i) => [
       { label: sym[key] + " at τ = " + fmt(r.tau), color: COLORS[i % 8] },
       { label: sym[key] + "_bulk at τ = " + fmt(r.tau), color: COLORS[i % 8], dash: [6, 4], width: 1 }]),
-    data: [s].concat(profiles.flatMap((r) => [r[key], constant(s, r[key + "_bulk"])])) });
+    data: [s].concat(profiles.flatMap((r) => [V(r[key]), constant(s, r[key + "_bulk"])])) });
   return [one("Phi", "Φ(s) = ∫φ dτ along the rod, bulk dashed, λ marked", "Φ (reduced)"),
-          one("phi", "φ(s) = ∂Φ/∂τ, tension (compressive > 0), bulk dashed", "φ = f/κ (reduced)")];
+          one("tension", "φ(s) = ∂Φ/∂τ, tension (compressive > 0), bulk dashed", "φ = f/κ (reduced)")];
 }
 
 function tensionSweep(taus, sweep, tau_f) {
@@ -455,15 +459,15 @@ function tensionSweep(taus, sweep, tau_f) {
     title: "δR∥(τ) and δR_G∥(τ), log–log, τ_f marked", x: { label: "τ (reduced time)", log: true },
     y: { label: "δR∥, δR_G∥ (reduced length)", log: true }, marks,
     series: [{ label: "δR∥", color: COLORS[0], points: true }, { label: "δR_G∥", color: COLORS[1], points: true }],
-    data: [taus, positive(sweep.map((r) => r.delta_R)), positive(sweep.map((r) => r.delta_RG))] } };
+    data: [taus, positive(sweep.map((r) => V(r.delta_R))), positive(sweep.map((r) => V(r.delta_RG)))] } };
 }
 
 function tensionTable(rows) {
   const t = el("table", {}, el("tr", {}, ...["τ", "regime", "Φ_bulk", "φ_bulk", "φ(L/2)", "λ", "λ/L", "τ_f",
                                              "δR∥", "δR_G∥"].map((h) => el("th", { text: h, class: h === "regime" ? "" : "num" }))));
   for (const r of rows)
-    t.append(el("tr", {}, ...[r.tau, r.regime, r.Phi_bulk, r.phi_bulk, r.phi_mid, r.lambda, r.lambda_over_L,
-                                r.tau_f === null ? (r.tau_f_detail || "none") : r.tau_f, r.delta_R, r.delta_RG]
+    t.append(el("tr", {}, ...[r.tau, r.regime, V(r.Phi_bulk), V(r.tension_bulk), V(r.tension_mid), V(r.lambda), r.lambda_over_L,
+                                r.tau_f === null ? (r.tau_f_detail || "none") : V(r.tau_f), V(r.delta_R), V(r.delta_RG)]
       .map((x) => el("td", { class: typeof x === "number" ? "num" : "", text: fmt(x, 5) }))));
   return t;
 }
@@ -495,14 +499,14 @@ buildPanel({
       throw new ApiError({ detail: "the sweep needs 0 < τ_min < τ_max and 2 to 200 points", param: "sweep" }, "");
     const stau = logspace(a, b, k);
     const sweep = await Promise.all(stau.map((tau) => ctx.tryGet("/v1/tension", Object.assign({}, base, { tau, n: 2 }))));
-    const tau_f = profiles[0].tau_f;
+    const tau_f = V(profiles[0].tau_f);
     const sw = tensionSweep(stau, sweep, tau_f);
     const miss = sweep.find((r) => r.problem);
     const fails = profiles.flatMap((r) => (Array.isArray(r.checks) ? r.checks : []).filter((c) => c && c.holds === false)
       .map((c) => "τ = " + fmt(r.tau) + ": " + c.assumption + " fails (" + c.criterion + ")"));
     return { charts: tensionProfiles(v, profiles).concat([sw.spec]), table: tensionTable(profiles),
              profiles, sweep, note: "τ_f = " + (tau_f === null ? "none (" + profiles[0].tau_f_detail + ")" : fmt(tau_f, 5)) +
-             " (λ(τ_f) = L); λ = " + profiles.map((r) => fmt(r.lambda)).join(", ") + " (" + profiles[0].lambda_def + "); " +
+             " (λ(τ_f) = L); λ = " + profiles.map((r) => fmt(V(r.lambda))).join(", ") + " (" + profiles[0].lambda_def + "); " +
              "sweep: " + sw.ok + " of " + stau.length + " τ solved" + (miss ? "; the others: " + miss.problem.detail : "") +
              (fails.length ? "; " + fails.join("; ") : "") };
   },
@@ -552,7 +556,7 @@ function effectsCell(t) {
 }
 
 function sceneTable(res) {
-  const t = el("table", {}, el("tr", {}, ...["t (s)", "regime (type, modes)", "f(L/2) (pN)", "f_bulk (pN)",
+  const t = el("table", {}, el("tr", {}, ...["t (s)", "stage (regime, modes)", "f(L/2) (pN)", "f_bulk (pN)",
     "λ (µm)", "δR∥ (nm)", "τ/τ_f", "effects included ✓ / skipped – (criteria), failed checks ✗"].map((h) => el("th", { text: h }))));
   for (const r of res.times) {
     if (r.error) {
@@ -560,7 +564,7 @@ function sceneTable(res) {
                   el("td", { colspan: "7", class: "fails", text: r.error.type + ": " + r.error.detail })));
       continue;
     }
-    const cells = [r.t, r.regime + " (" + r.type + ", " + r.modes + ")", val(r.tension_mid, PN), val(r.tension_bulk, PN),
+    const cells = [r.t, r.stage + " (" + r.regime + ", " + r.modes + ")", val(r.tension_mid, PN), val(r.tension_bulk, PN),
                    val(r.lambda, UM), val(r.delta_R, NM), r.tau_over_tau_f];
     t.append(el("tr", {}, ...cells.map((x) => el("td", { class: typeof x === "number" ? "num" : "", text: fmt(x, 4) })),
                 effectsCell(r)));
@@ -595,7 +599,7 @@ buildPanel({
     if (withProfile.length) charts.push({
       title: "tension profile f(s) (pN) along the rod, one curve per time", x: { label: "s (µm)" }, y: { label: "f (pN)" },
       series: withProfile.map((r, i) => ({ label: "t = " + fmt(r.t) + " s", color: COLORS[i % 8] })),
-      data: [withProfile[0].tension_profile.s.map((x) => x * UM)].concat(withProfile.map((r) => r.tension_profile.f.map((f) => f * PN))) });
+      data: [withProfile[0].tension_profile.s.map((x) => x * UM)].concat(withProfile.map((r) => r.tension_profile.tension.value.map((f) => f * PN))) });
     return { charts, table: sceneTable(res), scene: res,
              note: "κ = " + fmt(u.kappa) + " J·m, ζ⊥ = " + fmt(u.zeta_perp) + " Pa·s, t_f = " + (tf === null ? "none" : fmt(tf) + " s") +
                    ", stored length " + fmt(res.stored_length) + " m; errors per value in the JSON ({value, error})" };
@@ -686,7 +690,7 @@ buildPanel({
 
 const confinedControls = (nvalue, nlabel) => [
   { key: "spectrum", label: "spectrum ε⁰_n", value: "flat", options: ["flat", "power", "peaked"] },
-  { key: "N", label: nlabel, value: nvalue, list: true, params: ["N"] },
+  { key: "N", label: nlabel, value: nvalue, list: true, params: ["n_max"] },
   { key: "beta", label: "β", value: "1", when: (v) => v.spectrum === "power" },
   { key: "n0", label: "n0", value: "10", when: (v) => v.spectrum === "peaked" },
   { key: "w", label: "w", value: "2", when: (v) => v.spectrum === "peaked" },
@@ -706,16 +710,16 @@ buildPanel({
     { key: "n", label: "points", value: "200" }]),
   async run(v, ctx) {
     const rs = await Promise.all(numList(v.N).map((N) =>
-      ctx.get("/v1/bulk", Object.assign(confinedSpectrum(v), { N, tau_min: v.tau_min, tau_max: v.tau_max, n: v.n }))));
-    const tau = rs[0].tau, last = rs[rs.length - 1].phi_over_phi1;
+      ctx.get("/v1/bulk", Object.assign(confinedSpectrum(v), { n_max: N, tau_min: v.tau_min, tau_max: v.tau_max, n: v.n }))));
+    const tau = rs[0].tau, last = rs[rs.length - 1].tension_over_phi1;
     const i0 = last.findIndex((y) => y > 0);
     const guide = i0 < 0 ? tau.map(() => null) : tau.map((t) => last[i0] * Math.sqrt(tau[i0] / t) * 2);
     return { charts: [{
       title: "φ/φ₁ (τ₀ = l⁴, φ₁ = (π/l)²), log–log: the −1/2 slope and the staircase", x: { label: "τ/τ₀", log: true },
       y: { label: "φ/φ₁", log: true },
-      series: rs.map((r, i) => ({ label: "N = " + fmt(r.spectrum.N), color: COLORS[i % 8] }))
+      series: rs.map((r, i) => ({ label: "N = " + fmt(r.spectrum.n_max), color: COLORS[i % 8] }))
         .concat([{ label: "guide ∝ τ^−1/2 (not from the API)", color: "#888", dash: [3, 3], width: 1 }]),
-      data: [tau].concat(rs.map((r) => positive(r.phi_over_phi1)), [guide]) }] };
+      data: [tau].concat(rs.map((r) => positive(r.tension_over_phi1)), [guide]) }] };
   },
 });
 
@@ -723,14 +727,14 @@ buildPanel({
   id: "modes", title: "Confined rod — the bow wave ε_n(τ), GET /modes",
   controls: confinedControls("1e6", "N").concat([{ key: "tau", label: "τ/τ₀", value: "1e-8" }]),
   async run(v, ctx) {
-    const r = await ctx.get("/v1/modes", Object.assign(confinedSpectrum(v), { N: v.N, tau: v.tau }));
+    const r = await ctx.get("/v1/modes", Object.assign(confinedSpectrum(v), { n_max: v.N, tau: v.tau }));
     return { charts: [{
       title: "ε_n(τ) at τ = " + fmt(r.tau) + ", ε⁰_n dashed (normalised)", x: { label: "mode n (q_n = nπ/l)", log: true },
       y: { label: "ε_n (stored length per mode)", log: true },
       series: [{ label: "ε_n(τ)", color: COLORS[0] }, { label: "ε⁰_n", color: COLORS[1], dash: [6, 4], width: 1 }],
-      data: [r.n, positive(r.eps), positive(r.eps0)] }],
-      note: r.n.length + " rows (" + r.rows_rule + "); stride " + fmt(r.stride) + ", dominant mode " + r.dominant_mode +
-            ", φ/φ₁ = " + fmt(r.phi_over_phi1, 6) };
+      data: [r.mode_number, positive(r.eps), positive(r.eps0)] }],
+      note: r.mode_number.length + " rows (" + r.rows_rule + "); stride " + fmt(r.stride) + ", dominant mode " + r.dominant_mode +
+            ", φ/φ₁ = " + fmt(r.tension_over_phi1, 6) };
   },
 });
 
