@@ -24,6 +24,7 @@ EXAMPLES = [
     ("            thermal:\n", ("cli", ["tension", "spectrum=thermal", "lp=1", "L=10", "tau=1", "n=5"]), 16),
     ("            actin:\n", ("cli", ["scene", "docs/scene-actin.json"]), 16),
     ("            microtubule:\n", ("cli", ["scene", "docs/scene-microtubule.json"]), 16),
+    ("            hinged:\n", ("cli", ["simulate", "docs/simulate-hinged.json"]), 16),
 ]
 
 

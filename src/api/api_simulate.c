@@ -618,6 +618,8 @@ static void simulate(const char *body, size_t len, const bk_api_options *opt, bk
         memset(&o, 0, sizeof o);
         o.status = 200;
         o.body = json_object();
+        if (o.body)
+            json_object_set_new(o.body, "meta", bkp_meta("POST " BK_API_PREFIX "/simulate"));
         double t0 = bkp_now();
         if (o.body == NULL)
             bkp_out_fail(&o, BK_ENOMEM, NULL);

@@ -132,7 +132,7 @@ def raw(port, data, timeout=10.0, src="127.0.0.1"):
 
 
 API_EPS = {"alpha", "alpha/curve", "exponents", "profile", "amplification", "bulk", "modes",
-           "tension", "scene"}
+           "tension", "scene", "simulate"}
 
 
 def v1(target):

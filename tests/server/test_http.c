@@ -177,7 +177,8 @@ static const char *v1_target(const char *target, char *out, size_t len)
     if (target[0] == '!')
         return target + 1;
     size_t pl = strcspn(target, "?");
-    int api = pl == 6 && strncmp(target, "/scene", 6) == 0;
+    int api = (pl == 6 && strncmp(target, "/scene", 6) == 0) ||
+              (pl == 9 && strncmp(target, "/simulate", 9) == 0);
     for (const char *const *e = bk_api_endpoints(); *e && !api; e++)
         api = pl == strlen(*e) + 1 && strncmp(target + 1, *e, pl - 1) == 0;
     if (!api || strlen(target) + sizeof BK_API_PREFIX > len)
@@ -864,7 +865,7 @@ static void group_errors(void)
     resp_free(&r);
     r = req("POST", "/simulate", NULL, "{}");
     check_problem("POST /simulate, form-encoded", &r, 415, "unsupported-media-type");
-    bkt_ok(r.body.data && strstr(r.body.data, "POST /simulate takes"), "415 names /simulate");
+    bkt_ok(r.body.data && strstr(r.body.data, "POST /v1/simulate takes"), "415 names /v1/simulate");
     resp_free(&r);
     r = get("/scene");
     check_problem("GET /scene", &r, 405, "method-not-allowed");
