@@ -49,15 +49,13 @@
  * for hinged ends the conservation law replaces one row, see sim_model.c),
  * O(M) per evaluation.
  *
- * Time integration: linearly implicit (IMEX) Euler, bending implicit (the
- * constant pentadiagonal matrix W + h K, GSL gsl_linalg_cholesky_band_*),
- * tension force explicit, extrapolated (Aitken-Neville over 1, 2, 3, 4
- * substeps: order 4, the embedded order-3 value gives the error estimate,
- * as in Deuflhard's linearly implicit extrapolation).  The step is adapted
- * so that the estimated local error per step, measured as the larger of the
- * RMS relative changes of r, Phi = int phi dtau and phi, stays below tol; the
- * steps hit the requested times exactly.  Unconditionally stable for the
- * bending (a mode grows only where phi > q^2, as it must).
+ * Time integration (enum bk_sim_method): order 4, adaptive, with an
+ * embedded error estimate of the time-integrated tension Phi and of the
+ * tension phi; the step is adapted so that the estimated local error per
+ * step stays below tol (the measured global error of phi is a small
+ * multiple of tol, docs/SIMULATION.md), and the steps hit the requested
+ * times exactly.  Both are stable for the bending (a mode grows only where
+ * phi > q^2, as it must).
  *
  * Initial states (a seed makes a run reproducible bit for bit, GSL's
  * gsl_rng_mt19937 seeded per realisation from (seed, realisation)):
@@ -107,6 +105,19 @@ extern "C" {
 #define BK_SIM_STEPS_DEFAULT 1000000
 
 enum bk_sim_ends { BK_SIM_FREE = 0, BK_SIM_HINGED = 1 };
+/* Time integrators (both order 4 with an embedded error estimate):
+ *   BK_SIM_EXTRAPOLATION  linearly implicit Euler, bending implicit, tension
+ *                         explicit, extrapolated over 1..4 substeps: stable
+ *                         whatever the tension's response to the grid modes
+ *                         (the default; every check of the paper uses it);
+ *   BK_SIM_ARK            the additive Runge-Kutta pair ARK4(3)6L[2]SA
+ *                         (Kennedy & Carpenter 2003), bending and the
+ *                         tension force at the step's tension implicit:
+ *                         about a third of the steps on a few smooth modes
+ *                         (the confined rod's spectra), but its explicit
+ *                         part limits the step on rods whose stored length
+ *                         sits in many short modes (see docs/SIMULATION.md). */
+enum bk_sim_method { BK_SIM_EXTRAPOLATION = 0, BK_SIM_ARK = 1 };
 enum bk_sim_init { BK_SIM_INIT_MODES = 0, BK_SIM_INIT_EPS0, BK_SIM_INIT_CONTOUR };
 
 /* Called after every accepted step with the fraction of the run done
@@ -135,6 +146,7 @@ typedef struct bk_sim_params {
                               tol is then not used), 0: adaptive              */
     bk_sim_progress_fn progress;
     void *progress_ctx;
+    enum bk_sim_method method; /* time integrator, default BK_SIM_EXTRAPOLATION */
 } bk_sim_params;
 
 /* Free rod, L = 1, M = 256, one component, zeta = BK_ZETA_HAT, flat N = 8

@@ -40,7 +40,8 @@ bk_core_module(units         units.c)
 bk_core_module(scene         scene.c)
 bk_core_module(confined      confined.c confined_window.c confined_sum.c confined_tail.c
                              confined_continuum.c)
-bk_core_module(sim           sim.c sim_model.c sim_step.c sim_init.c sim_observe.c sim_theory.c)
+bk_core_module(sim           sim.c sim_model.c sim_step.c sim_extrap.c sim_ark.c sim_init.c
+                             sim_observe.c sim_theory.c)
 
 set(BK_CORE_OBJECTS "")
 foreach(m IN LISTS BK_CORE_MODULES)

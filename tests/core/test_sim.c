@@ -97,6 +97,7 @@ MUT(m_eps0n, p->eps0 = -1.0)
 MUT(m_contour, { p->init = BK_SIM_INIT_CONTOUR; p->contour = NULL; })
 MUT(m_init, p->init = (enum bk_sim_init)9)
 MUT(m_h, p->h_fixed = -1.0)
+MUT(m_meth, p->method = (enum bk_sim_method)5)
 MUT(m_ok, (void)p)
 #undef MUT
 
@@ -111,6 +112,7 @@ static void test_statuses(void)
         {"N >= M", m_N, BK_EDOM},            {"eps0 = 0.2", m_eps0, BK_EDOM},
         {"eps0 < 0", m_eps0n, BK_EINVAL},    {"no contour", m_contour, BK_EINVAL},
         {"bad init", m_init, BK_EINVAL},     {"h_fixed < 0", m_h, BK_EINVAL},
+        {"bad method", m_meth, BK_EINVAL},
         {"defaults", m_ok, BK_OK},
     };
     size_t n = sizeof rows / sizeof rows[0];
@@ -126,7 +128,7 @@ static void test_statuses(void)
         bkt_ok(got == BK_OK || e.msg[0] != '\0', "alloc with %s says why", rows[i].what);
         bk_sim_free(s);
     }
-    bkt_ok(n == 15, "status rows: %zu", n);
+    bkt_ok(n == 16, "status rows: %zu", n);
     /* times and realisations */
     bk_sim_params p = bk_sim_params_default();
     p.M = 32;
@@ -235,13 +237,21 @@ static void test_eps0(void)
     }
 }
 
+static const char *method_name(enum bk_sim_method k)
+{
+    return k == BK_SIM_ARK ? "ARK4(3)6L" : "extrapolation";
+}
+
 /* tol: the global error of phi against a tight run on the same grid */
-static void test_tol(void)
+static void test_tol(enum bk_sim_method method)
 {
     double ref[NTAU], v[NTAU];
     bk_sim_params p = hinged(8, BKT_SANITIZED ? 64 : 128, 1e-8, BKT_SANITIZED ? 1e-9 : 1e-11);
+    p.method = BK_SIM_EXTRAPOLATION; /* the reference is the other method's for ARK */
     bkt_ok(run_phi(&p, taus, NTAU, ref, NULL) == BK_OK, "tol 1e-11 reference");
-    printf("  tol (N=8, M=128, eps0 = 1e-8; against tol = 1e-11):\n");
+    p.method = method;
+    printf("  tol, %s (N=8, M=128, eps0 = 1e-8; against extrapolation at tol = 1e-11):\n",
+           method_name(method));
     double prev = 0.0;
     for (double tol = 1e-5; tol >= (BKT_SANITIZED ? 0.99e-7 : 0.99e-9); tol /= 10.0) {
         p.tol = tol;
@@ -256,14 +266,15 @@ static void test_tol(void)
     }
 }
 
-/* fixed steps h: order 4 of the extrapolated IMEX Euler */
-static void test_time_order(void)
+/* fixed steps h: order 4 of both integrators */
+static void test_time_order(enum bk_sim_method method)
 {
     double tau[1] = {2e-3}, ref, v[3];
     bk_sim_params p = hinged(4, 64, 1e-8, 1e-12);
     bkt_ok(run_phi(&p, tau, 1, &ref, NULL) == BK_OK, "tol 1e-12 reference");
+    p.method = method;
     double h[3] = {1e-5, 5e-6, 2.5e-6};
-    printf("  fixed-step order (N=4, M=64, tau=2e-3):");
+    printf("  fixed-step order, %s (N=4, M=64, tau=2e-3):", method_name(method));
     for (int k = 0; k < 3; k++) {
         p.h_fixed = h[k];
         bkt_ok(run_phi(&p, tau, 1, &v[k], NULL) == BK_OK, "h = %g runs", h[k]);
@@ -272,7 +283,8 @@ static void test_time_order(void)
     }
     double o1 = log2(v[0] / v[1]), o2 = log2(v[1] / v[2]);
     printf("  orders %.2f %.2f\n", o1, o2);
-    bkt_ok(o2 > 3.5 && o2 < 4.6, "integrator order in h: %.2f (4 expected)", o2);
+    bkt_ok(o2 > 3.5 && o2 < 4.6, "%s: integrator order in h: %.2f (4 expected)",
+           method_name(method), o2);
 }
 
 /* interrupt hook that fires on its n-th poll */
@@ -340,13 +352,15 @@ static void test_cancel(void)
 /* bk_sim_cost_estimate: within a factor 2 of the steps taken, fits that fit */
 static void test_cost(void)
 {
-    struct { double N; size_t M; double tol; double h; int free_rod; } rows[] = {
-        {8, 128, 1e-5, 0, 0}, {8, 128, 1e-9, 0, 0}, {32, 512, 1e-7, 0, 0},
-        {4, 64, 1e-6, 1e-6, 0}, {8, 256, 1e-6, 0, 1},
+    struct { double N; size_t M; double tol; double h; int free_rod; int ark; } rows[] = {
+        {8, 128, 1e-5, 0, 0, 0}, {8, 128, 1e-9, 0, 0, 0}, {32, 512, 1e-7, 0, 0, 0},
+        {4, 64, 1e-6, 1e-6, 0, 0}, {8, 256, 1e-6, 0, 1, 0}, {8, 128, 1e-5, 0, 0, 1},
+        {8, 128, 1e-9, 0, 0, 1}, {32, 512, 1e-7, 0, 0, 1},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         bk_sim_params p = hinged(rows[i].N, rows[i].M, 1e-6, rows[i].tol);
         p.h_fixed = rows[i].h;
+        p.method = rows[i].ark ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
         if (rows[i].free_rod) {
             p.ends = BK_SIM_FREE;
             p.random = 1;
@@ -364,8 +378,9 @@ static void test_cost(void)
         double got = (double)(ss.steps + ss.rejected) / 2.0, ratio = c.steps / got;
         printf("  cost row %zu: estimated %.0f steps, took %.0f (ratio %.2f)\n", i, c.steps, got,
                ratio);
-        bkt_ok(ratio > 0.5 && ratio < 2.0, "row %zu: step estimate %.0f within 2x of %.0f", i,
-               c.steps, got);
+        double hi = rows[i].ark ? 4.0 : 2.0; /* ARK: the extrapolation's law, an upper bound */
+        bkt_ok(ratio > 0.5 && ratio < hi, "row %zu: step estimate %.0f within [0.5, %g] x %.0f",
+               i, c.steps, hi, got);
         bkt_ok(c.point_steps == c.steps * (double)(p.M + 1) * 2.0 && c.seconds > 0.0,
                "row %zu: point-steps = steps x grid x realisations", i);
     }
@@ -404,6 +419,43 @@ static void test_cost(void)
     bkt_ok(bk_sim_cost_estimate(NULL, taus, NTAU, 1, 0, &c, NULL) == BK_EINVAL, "NULL: BK_EINVAL");
 }
 
+/* the two integrators on a free rod with random modes: the same phi, Phi
+ * and width within a few tol (their step sequences differ) */
+static void test_methods_agree(void)
+{
+    bk_sim_params p = bk_sim_params_default();
+    p.L = 60.0;
+    p.M = 120;
+    p.init = BK_SIM_INIT_EPS0;
+    p.spectrum = bk_eps0_power(2.0, 2000.0);
+    p.spectrum.qmin = 0.2;
+    p.tol = 1e-7;
+    p.seed = 11;
+    double tau[3] = {1e-2, 1.0, 10.0};
+    enum bk_sim_scalar ks[3] = {BK_SIM_PHI_MEAN, BK_SIM_PHI_INT_MID, BK_SIM_WIDTH};
+    double v[2][3][3];
+    for (int k = 0; k < 2; k++) {
+        p.method = k ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
+        bk_error e;
+        bk_sim *s = bk_sim_alloc(&p, &e);
+        bkt_ok(s && bk_sim_run(s, tau, 3, 2, &e) == BK_OK, "free rod, %s (%s)",
+               method_name(p.method), e.msg);
+        for (int i = 0; i < 3; i++)
+            for (int q = 0; q < 3; q++) {
+                bk_value x = {NAN, 0};
+                (void)bk_sim_scalar(s, (size_t)i, ks[q], &x, NULL);
+                v[k][i][q] = x.val;
+            }
+        bk_sim_free(s);
+    }
+    for (int i = 0; i < 3; i++)
+        for (int q = 0; q < 3; q++) {
+            double d = fabs(v[1][i][q] / v[0][i][q] - 1.0);
+            bkt_ok(d < 100.0 * p.tol, "free rod tau=%g %s: ARK and extrapolation agree (%.2e)",
+                   tau[i], bk_sim_scalar_name(ks[q]), d);
+        }
+}
+
 int main(void)
 {
     bk_library_init();
@@ -420,7 +472,10 @@ int main(void)
     if (!BKT_SANITIZED)
         test_exactness(32, 512, raw, &rich);
     test_eps0();
-    test_tol();
-    test_time_order();
+    test_tol(BK_SIM_EXTRAPOLATION);
+    test_tol(BK_SIM_ARK);
+    test_time_order(BK_SIM_EXTRAPOLATION);
+    test_time_order(BK_SIM_ARK);
+    test_methods_agree();
     return bkt_done("test_sim");
 }

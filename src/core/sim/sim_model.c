@@ -47,6 +47,7 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->iw = calloc(M + 1, sizeof *m->iw);
     m->t = calloc(ne, sizeof *m->t);
     m->Kr = calloc(nn, sizeof *m->Kr);
+    m->c = calloc(nn, sizeof *m->c);
     m->u0 = calloc(nn, sizeof *m->u0);
     m->force = calloc(nn, sizeof *m->force);
     m->dg = gsl_vector_alloc(M);
@@ -60,7 +61,7 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->brhs = gsl_vector_alloc(M - 1);
     m->by = gsl_vector_alloc(M - 1);
     m->bz = gsl_vector_alloc(M - 1);
-    if (!m->w || !m->iw || !m->t || !m->Kr || !m->u0 || !m->force || !m->dg || !m->up ||
+    if (!m->w || !m->iw || !m->t || !m->c || !m->Kr || !m->u0 || !m->force || !m->dg || !m->up ||
         !m->lo || !m->rhs || !m->x || !m->bdg || !m->bup || !m->blo || !m->brhs || !m->by ||
         !m->bz)
         return BK_ENOMEM;
@@ -83,6 +84,7 @@ void bkp_sim_model_free(bkp_sim_model *m)
     free(m->iw);
     free(m->t);
     free(m->Kr);
+    free(m->c);
     free(m->u0);
     free(m->force);
     gsl_vector *v[] = {m->dg, m->up, m->lo, m->rhs, m->x, m->bdg, m->bup, m->blo, m->brhs,
@@ -95,114 +97,93 @@ void bkp_sim_model_free(bkp_sim_model *m)
 
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
 {
-    size_t d = m->d;
-    for (size_t e = 0; e < m->M; e++)
-        for (size_t c = 0; c < d; c++)
-            t[e * d + c] = (r[(e + 1) * d + c] - r[e * d + c]) / m->ds;
+    size_t n = m->M * m->d, d = m->d;
+    double ids = 1.0 / m->ds;
+    for (size_t i = 0; i < n; i++)
+        t[i] = (r[i + d] - r[i]) * ids;
 }
 
-/* curvature c_j at an interior node (0 outside 1..M-1), component c */
-static double curv(const bkp_sim_model *m, const double *t, size_t j, size_t c)
+/* curvatures c_j = (t_j - t_{j-1})/ds at the interior nodes, 0 at the end
+ * nodes, from m->t into m->c */
+void bkp_sim_curvatures(bkp_sim_model *m)
 {
-    if (j == 0 || j >= m->M)
-        return 0.0;
-    return (t[j * m->d + c] - t[(j - 1) * m->d + c]) / m->ds;
+    size_t d = m->d, M = m->M;
+    double ids = 1.0 / m->ds;
+    for (size_t c = 0; c < d; c++)
+        m->c[c] = m->c[M * d + c] = 0.0;
+    for (size_t i = d; i < M * d; i++)
+        m->c[i] = (m->t[i] - m->t[i - d]) * ids;
 }
 
 void bkp_sim_bend(const bkp_sim_model *m, const double *r, double *Kr)
 {
-    (void)r; /* from the slopes m->t of r, which the caller has set */
-    size_t d = m->d;
-    for (size_t j = 0; j <= m->M; j++)
+    (void)r; /* from the curvatures m->c of r, which the caller has set */
+    size_t d = m->d, M = m->M;
+    double k = 1.0 / (m->ds * m->ds);
+    for (size_t j = 0; j <= M; j++)
         for (size_t c = 0; c < d; c++) {
-            double cm = j > 0 ? curv(m, m->t, j - 1, c) : 0.0;
-            double cp = curv(m, m->t, j + 1, c);
-            Kr[j * d + c] = m->iw[j] == 0.0 ? 0.0
-                                            : (cm - 2.0 * curv(m, m->t, j, c) + cp) / (m->ds * m->ds);
+            double cm = j > 0 ? m->c[(j - 1) * d + c] : 0.0;
+            double cp = j < M ? m->c[(j + 1) * d + c] : 0.0;
+            Kr[j * d + c] = m->iw[j] == 0.0 ? 0.0 : (cm - 2.0 * m->c[j * d + c] + cp) * k;
         }
 }
 
 static double dot(const double *a, const double *b, size_t d)
 {
-    double s = 0.0;
-    for (size_t c = 0; c < d; c++)
-        s += a[c] * b[c];
-    return s;
+    return d == 1 ? a[0] * b[0] : a[0] * b[0] + a[1] * b[1];
 }
 
-/* mean slope at node j (one edge at an end) into tb[d] */
-static void tbar(const bkp_sim_model *m, size_t j, double *tb)
+/* The weights a+ (on u_{e+1}) and a- (on u_e) of row e of (C):
+ * zeta t_e -/+ (1 - zeta) tbar_j with the anisotropy term, tbar_j the mean
+ * slope at node j (the one edge's at an end). */
+static void row_weights(const bkp_sim_model *m, size_t e, double *ap, double *am)
 {
-    size_t d = m->d;
+    size_t d = m->d, M = m->M;
+    double al = m->aniso ? 1.0 - m->zeta : 0.0;
     for (size_t c = 0; c < d; c++) {
-        double a = j > 0 ? m->t[(j - 1) * d + c] : NAN;
-        double b = j < m->M ? m->t[j * d + c] : NAN;
-        tb[c] = j == 0 ? b : (j == m->M ? a : 0.5 * (a + b));
+        double te = m->t[e * d + c];
+        double tn = e + 1 < M ? 0.5 * (te + m->t[(e + 1) * d + c]) : te; /* tbar_{e+1} */
+        double tp = e > 0 ? 0.5 * (te + m->t[(e - 1) * d + c]) : te;     /* tbar_e */
+        ap[c] = m->zeta * te - al * tn;
+        am[c] = -m->zeta * te + al * tp;
     }
 }
 
-/* Add coef * (a . u_j) to row e (times ds): its constant part goes to the
- * right-hand side with the opposite sign, its phi parts to the matrix. */
-static void add_u(bkp_sim_model *m, size_t e, size_t j, const double *a, double coef)
-{
-    size_t d = m->d, M = m->M;
-    if (m->iw[j] == 0.0)
-        return;
-    double k = coef * m->iw[j];
-    *gsl_vector_ptr(m->rhs, e) -= coef * m->ds * dot(a, m->u0 + j * d, d);
-    if (j >= 1) { /* phi_{j-1} t_{j-1} */
-        double v = k * dot(a, m->t + (j - 1) * d, d);
-        size_t col = j - 1;
-        if (col == e) *gsl_vector_ptr(m->dg, e) += v;
-        else if (col + 1 == e) *gsl_vector_ptr(m->lo, col) += v;
-        else *gsl_vector_ptr(m->up, e) += v;
-    }
-    if (j <= M - 1) { /* -phi_j t_j */
-        double v = -k * dot(a, m->t + j * d, d);
-        size_t col = j;
-        if (col == e) *gsl_vector_ptr(m->dg, e) += v;
-        else if (col + 1 == e) *gsl_vector_ptr(m->lo, col) += v;
-        else *gsl_vector_ptr(m->up, e) += v;
-    }
-}
-
-/* Add sign * V_j to row e (V_j: longitudinal balance of node j, 0 at a wall). */
-static void add_V(bkp_sim_model *m, size_t e, size_t j, double sign)
-{
-    size_t d = m->d, M = m->M;
-    if (m->hinged && (j == 0 || j == M))
-        return;
-    double k = sign / m->w[j];
-    if (j <= M - 1) { /* +phi_j */
-        if (j == e) *gsl_vector_ptr(m->dg, e) += k;
-        else *gsl_vector_ptr(m->up, e) += k;
-    }
-    if (j >= 1) { /* -phi_{j-1} */
-        if (j - 1 == e) *gsl_vector_ptr(m->dg, e) -= k;
-        else *gsl_vector_ptr(m->lo, j - 1) -= k;
-    }
-    if (m->aniso) {
-        double tb[2];
-        tbar(m, j, tb);
-        add_u(m, e, j, tb, sign * (1.0 - m->zeta));
-    }
-    (void)d;
-}
-
-/* Assemble (C) for every edge: matrix (dg, up, lo) and rhs, times ds. */
+/* Assemble (C) for every edge (times ds): sub-diagonal lo[e-1] (phi_{e-1}),
+ * diagonal dg[e], super-diagonal up[e] (phi_{e+1}) and rhs[e]. */
 static void assemble(bkp_sim_model *m)
 {
-    size_t d = m->d;
-    gsl_vector_set_zero(m->dg);
-    gsl_vector_set_zero(m->up);
-    gsl_vector_set_zero(m->lo);
-    gsl_vector_set_zero(m->rhs);
-    for (size_t e = 0; e < m->M; e++) {
-        const double *te = m->t + e * d;
-        add_u(m, e, e + 1, te, m->zeta);
-        add_u(m, e, e, te, -m->zeta);
-        add_V(m, e, e + 1, -1.0);
-        add_V(m, e, e, 1.0);
+    size_t d = m->d, M = m->M;
+    double *dg = m->dg->data, *up = m->up->data, *lo = m->lo->data, *rhs = m->rhs->data;
+    const double *t = m->t, *u0 = m->u0;
+    for (size_t e = 0; e < M; e++) {
+        double ap[2], am[2], diag = 0.0, sup = 0.0, sub = 0.0, b = 0.0;
+        row_weights(m, e, ap, am);
+        double iwn = m->iw[e + 1], iwe = m->iw[e];
+        if (iwn != 0.0) { /* u_{e+1} = u0 + iw (phi_e t_e - phi_{e+1} t_{e+1})/ds */
+            diag += iwn * dot(ap, t + e * d, d);
+            if (e + 1 < M)
+                sup -= iwn * dot(ap, t + (e + 1) * d, d);
+            b -= m->ds * dot(ap, u0 + (e + 1) * d, d);
+            diag += 1.0 / m->w[e + 1]; /* -V_{e+1}: phi_e - phi_{e+1} over w */
+            if (e + 1 < M)
+                sup -= 1.0 / m->w[e + 1];
+        }
+        if (iwe != 0.0) { /* u_e = u0 + iw (phi_{e-1} t_{e-1} - phi_e t_e)/ds */
+            if (e > 0)
+                sub += iwe * dot(am, t + (e - 1) * d, d);
+            diag -= iwe * dot(am, t + e * d, d);
+            b -= m->ds * dot(am, u0 + e * d, d);
+            diag += 1.0 / m->w[e]; /* +V_e: phi_e - phi_{e-1} over w */
+            if (e > 0)
+                sub -= 1.0 / m->w[e];
+        }
+        dg[e] = diag;
+        rhs[e] = b;
+        if (e + 1 < M)
+            up[e] = sup;
+        if (e > 0)
+            lo[e - 1] = sub;
     }
 }
 
@@ -218,14 +199,10 @@ static int finite_vec(const gsl_vector *v)
 static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
 {
     size_t M = m->M, d = m->d;
-    for (size_t i = 0; i + 1 < M; i++) {
-        gsl_vector_set(m->bdg, i, gsl_vector_get(m->dg, i + 1));
-        gsl_vector_set(m->brhs, i, gsl_vector_get(m->rhs, i + 1));
-        if (i + 2 < M) {
-            gsl_vector_set(m->bup, i, gsl_vector_get(m->up, i + 1));
-            gsl_vector_set(m->blo, i, gsl_vector_get(m->lo, i + 1));
-        }
-    }
+    memcpy(m->bdg->data, m->dg->data + 1, (M - 1) * sizeof(double));
+    memcpy(m->brhs->data, m->rhs->data + 1, (M - 1) * sizeof(double));
+    memcpy(m->bup->data, m->up->data + 1, (M - 2) * sizeof(double));
+    memcpy(m->blo->data, m->lo->data + 1, (M - 2) * sizeof(double));
     if (gsl_linalg_solve_tridiag(m->bdg, m->bup, m->blo, m->brhs, m->by) != GSL_SUCCESS)
         return BK_ETOL;
     gsl_vector_set_zero(m->brhs);
@@ -234,26 +211,26 @@ static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
         return BK_ETOL;
     /* the sum row: S_k = -zeta ds t_k.(iw_{k+1} c_{k+1} - iw_k c_k), and
      * sum rhs = zeta ds^2 sum_j c_j.u0_j */
-    double num = 0.0, den = 0.0;
+    const double *by = m->by->data, *bz = m->bz->data, *c = m->c, *t = m->t;
+    double num = 0.0, den = 0.0, zd = m->zeta * m->ds;
     for (size_t k = 0; k < M; k++) {
         double S = 0.0;
-        for (size_t c = 0; c < d; c++)
-            S -= m->zeta * m->ds * m->t[k * d + c] *
-                 (m->iw[k + 1] * curv(m, m->t, k + 1, c) - m->iw[k] * curv(m, m->t, k, c));
+        for (size_t q = 0; q < d; q++)
+            S -= zd * t[k * d + q] *
+                 (m->iw[k + 1] * c[(k + 1) * d + q] - m->iw[k] * c[k * d + q]);
         if (k == 0)
             den += S;
         else {
-            num -= S * gsl_vector_get(m->by, k - 1);
-            den -= S * gsl_vector_get(m->bz, k - 1);
+            num -= S * by[k - 1];
+            den -= S * bz[k - 1];
         }
-        for (size_t c = 0; c < d; c++)
-            num += m->zeta * m->ds * m->ds * curv(m, m->t, k, c) * m->u0[k * d + c];
+        num += zd * m->ds * dot(c + k * d, m->u0 + k * d, d);
     }
     if (!(den != 0.0) || !isfinite(num / den))
         return BK_ETOL;
     phi[0] = num / den;
     for (size_t k = 1; k < M; k++)
-        phi[k] = gsl_vector_get(m->by, k - 1) - phi[0] * gsl_vector_get(m->bz, k - 1);
+        phi[k] = by[k - 1] - phi[0] * bz[k - 1];
     return BK_OK;
 }
 
@@ -261,6 +238,7 @@ enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
 {
     size_t nn = (m->M + 1) * m->d;
     bkp_sim_slopes(m, r, m->t);
+    bkp_sim_curvatures(m);
     bkp_sim_bend(m, r, m->Kr);
     for (size_t i = 0; i < nn; i++)
         m->u0[i] = -m->iw[i / m->d] * m->Kr[i];

@@ -22,7 +22,7 @@ typedef struct bkp_sim_model {
     size_t j0, nmov;  /* first movable node, movable nodes             */
     double *w, *iw;   /* friction weight per node and its inverse (0: fixed) */
     /* work: (M+1) d for node vectors, M d for edge vectors, M scalars */
-    double *t, *Kr, *u0, *force;
+    double *t, *c, *Kr, *u0, *force; /* slopes, curvatures, K r, -W^-1 K r, force */
     gsl_vector *dg, *up, *lo, *rhs, *x;       /* tridiagonal system, size M   */
     gsl_vector *bdg, *bup, *blo, *brhs, *by, *bz; /* hinged: rows 1..M-1   */
 } bkp_sim_model;
@@ -32,7 +32,10 @@ void bkp_sim_model_free(bkp_sim_model *m);
 
 /* Slopes t_e of r (nodes, (M+1) d values). */
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t);
-/* Bending force K r per node (zero at fixed nodes): (c_{j-1} - 2 c_j + c_{j+1})/ds^2. */
+/* Curvatures m->c from the slopes m->t (0 at the end nodes). */
+void bkp_sim_curvatures(bkp_sim_model *m);
+/* Bending force K r per node (zero at fixed nodes): (c_{j-1} - 2 c_j + c_{j+1})/ds^2,
+ * from the curvatures m->c (bkp_sim_curvatures). */
 void bkp_sim_bend(const bkp_sim_model *m, const double *r, double *Kr);
 /* The tension phi[M] of state r: the constraint's tridiagonal system.
  * Also leaves m->t and m->Kr for r.  BK_ETOL if the solve is not finite. */
@@ -40,23 +43,35 @@ enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi);
 /* Tension force per node, (phi_{j-1} t_{j-1} - phi_j t_j)/ds, from m->t. */
 void bkp_sim_tension_force(const bkp_sim_model *m, const double *phi, double *force);
 
-/* The extrapolated IMEX Euler stepper. */
-#define BKP_SIM_ORDER 4
+/* The stepper (sim_step.c) and its two integrators: the extrapolated
+ * IMEX Euler (sim_extrap.c) and ARK4(3)6L[2]SA (sim_ark.c). */
+#define BKP_SIM_ORDER 4  /* of both: local error ~ h^4 of the embedded method */
+#define BKP_SIM_STAGES 6 /* ARK stages */
 typedef struct bkp_sim_stepper {
     bkp_sim_model *m;
+    int ark;             /* BK_SIM_ARK, else extrapolation                 */
     size_t ny;           /* (M+1) d + M: r then Phi                        */
-    double *T[BKP_SIM_ORDER]; /* extrapolation tableau, ny each            */
-    double *y, *phi0, *phi1, *phi2;
-    gsl_matrix *band[BKP_SIM_ORDER]; /* W + (H/n) K, Cholesky factors      */
+    double *work;        /* the tableau (extrapolation) or the stage rates  */
+    double *T;           /* extrapolation tableau, ORDER (ORDER+1)/2 x ny  */
+    double *FE[BKP_SIM_STAGES], *FI[BKP_SIM_STAGES]; /* ARK stage rates    */
+    double *y, *z, *ynew; /* state, scratch, the attempt's end             */
+    double *phi0, *phin, *phi1, *phi2; /* tension of y, of ynew; scratch  */
+    gsl_matrix *band[BKP_SIM_ORDER]; /* implicit matrices, Cholesky factors */
     gsl_vector *b;       /* one component's right-hand side, nmov        */
     double h;            /* next step to try                              */
-    int have_phi0;
     size_t steps, rejected, evals;
     double h_min, h_max;
 } bkp_sim_stepper;
 
-enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m);
+enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m, int ark);
 void bkp_sim_stepper_free(bkp_sim_stepper *st);
+/* W + g (K - B(phi)) (phi NULL: W + g K) in band storage, factorised. */
+enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi,
+                              gsl_matrix *AB);
+/* One attempt of step h from st->y (tension st->phi0): the end into
+ * st->ynew, its tension into st->phin, the error estimate over tol into *e. */
+enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e);
+enum bk_status bkp_sim_attempt_extrap(bkp_sim_stepper *st, double h, double tol, double *e);
 /* Advance y (= st->y) from tau to tau_end with adaptive steps, local
  * relative error tol per step; at most *steps_left steps (decremented). */
 enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end, double tau_final,
