@@ -24,6 +24,23 @@ add_test(NAME function_lengths_server
           ${PROJECT_SOURCE_DIR}/src/server --limit 80)
 set_tests_properties(function_lengths_server PROPERTIES TIMEOUT 60)
 
+# Module boundaries (issue 12, docs/ARCHITECTURE.md): the include rules,
+# the link graph from nm against the documented one (acyclic), and every
+# module's own include path refusing the other modules' private headers.
+get_property(bk_core_modules GLOBAL PROPERTY BK_CORE_MODULES)
+set(bk_objects_args "")
+set(bk_compile_args "")
+foreach(m IN LISTS bk_core_modules)
+  list(APPEND bk_objects_args --objects "${m}=$<JOIN:$<TARGET_OBJECTS:buckle_${m}>,,>")
+  list(APPEND bk_compile_args --compile ${CMAKE_C_COMPILER}
+       "${m}=$<JOIN:$<TARGET_PROPERTY:buckle_${m},INCLUDE_DIRECTORIES>,,>")
+endforeach()
+set(bk_module_graph /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/module_graph.py
+    ${PROJECT_SOURCE_DIR}/src/core ${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md --selftest)
+add_test(NAME module_graph COMMAND ${bk_module_graph} ${bk_objects_args})
+add_test(NAME module_private_headers COMMAND ${bk_module_graph} ${bk_compile_args})
+set_tests_properties(module_graph module_private_headers PROPERTIES TIMEOUT 120)
+
 find_package(Threads REQUIRED)
 add_subdirectory(core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)

@@ -43,6 +43,9 @@ bk_core_module(confined      confined.c confined_window.c confined_sum.c confine
 bk_core_module(sim           sim.c sim_model.c sim_step.c sim_extrap.c sim_ark.c sim_init.c
                              sim_observe.c sim_theory.c)
 
+# for the module tests (tests/CMakeLists.txt: module_graph, module_private_headers)
+set_property(GLOBAL PROPERTY BK_CORE_MODULES ${BK_CORE_MODULES})
+
 set(BK_CORE_OBJECTS "")
 foreach(m IN LISTS BK_CORE_MODULES)
   list(APPEND BK_CORE_OBJECTS $<TARGET_OBJECTS:buckle_${m}>)
