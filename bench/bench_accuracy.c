@@ -260,12 +260,13 @@ int main(int argc, char **argv)
             one.p[0] = m[i].beta;
             for (int d = 0; d < 13; d++) {
                 bk_value a;
-                (void)bk_similarity_alpha(m[i].beta, o[d].tol, &a, NULL);
+                enum bk_status ast = bk_similarity_alpha(m[i].beta, o[d].tol, &a, NULL);
                 double ref = NAN;
                 for (int r = 0; r < bka_alpha.nrow; r++)
                     if (BKT_AT(bka_alpha, r, 0) == m[i].beta)
                         ref = BKT_AT(bka_alpha, r, 1);
-                o[d].err = fabs(a.val - ref) / ref;
+                /* a refused tolerance has no error to show */
+                o[d].err = ast == BK_OK || ast == BK_ETOL ? fabs(a.val - ref) / ref : NAN;
                 o[d].t = median_time(&one, o[d].tol);
             }
         }

@@ -77,7 +77,7 @@ int main(int argc, char **argv)
             if (st == BK_OK)
                 st = bk_adiabatic_spectrum(a, 0.5 * bc->L, k, 41, ek, NULL, &err);
             if (st == BK_OK)
-                (void)bk_adiabatic_energetics_get(a, &en, NULL);
+                st = bk_adiabatic_energetics_get(a, &en, &err);
             to[r] = bkb_now() - t0;
         }
         if (st != BK_OK) {
@@ -86,7 +86,7 @@ int main(int argc, char **argv)
             continue;
         }
         bk_adiabatic_result res;
-        bk_adiabatic_get(a, &res, &err);
+        bkb_check(bk_adiabatic_get(a, &res, &err), BK_OK, "bk_adiabatic_get");
         double worst = 0.0;
         for (int i = 0; i < 201; i++)
             worst = fmax(worst, fmax(Pe[i] / res.Phi_mid.val, fe[i] / res.phi_mid.val));

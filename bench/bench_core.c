@@ -70,7 +70,9 @@ static void bench_alpha(void)
            "rel.err", "ratio");
     for (size_t i = 0; i < sizeof betas / sizeof betas[0]; i++) {
         bk_value a;
-        double tm = BKB_MEDIAN_TIME(31, 200, (void)bk_similarity_alpha(betas[i], 1e-13, &a, NULL));
+        enum bk_status st = BK_OK;
+        double tm = BKB_MEDIAN_TIME(31, 200, st = bk_similarity_alpha(betas[i], 1e-13, &a, NULL));
+        bkb_check(st, BK_OK, "alpha");
         double ref = ref_alpha(&t, betas[i]);
         double e = fabs(a.val - ref) / ref;
         char args[128];
@@ -102,11 +104,14 @@ static void bench_profiles(void)
     for (size_t i = 0; i < sizeof b2 / sizeof b2[0]; i++) {
         for (int k = 0; k < 201; k++)
             xi[k] = 8.0 * k / 200.0;
+        enum bk_status st = BK_OK;
         double tm = BKB_MEDIAN_TIME(21, 5,
-                                (void)bk_boundary_type2(b2[i], xi, 201, 1e-10, psi, NULL, chi,
-                                                        NULL, NULL));
+                                st = bk_boundary_type2(b2[i], xi, 201, 1e-10, psi, NULL, chi,
+                                                       NULL, NULL));
+        bkb_check(st, BK_OK, "type II profile");
         double c3[3], err = 0.0;
-        (void)bk_boundary_type2(b2[i], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL);
+        bkb_check(bk_boundary_type2(b2[i], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL), BK_OK,
+                  "type II profile");
         for (int k = 0; k < 3; k++)
             err = fmax(err, fabs(c3[k] - ref_chi(&t2, 1, &b2[i], at[k], 4)));
         char args[128];
@@ -121,11 +126,14 @@ static void bench_profiles(void)
     for (size_t i = 0; i < sizeof c1 / sizeof c1[0]; i++) {
         for (int k = 0; k < 201; k++)
             xi[k] = 12.0 * k / 200.0;
+        enum bk_status st = BK_OK;
         double tm = BKB_MEDIAN_TIME(21, 5,
-                                (void)bk_boundary_type1(c1[i][0], c1[i][1], xi, 201, 1e-10, psi,
-                                                        NULL, chi, NULL, NULL));
+                                st = bk_boundary_type1(c1[i][0], c1[i][1], xi, 201, 1e-10, psi,
+                                                       NULL, chi, NULL, NULL));
+        bkb_check(st, BK_OK, "type I profile");
         double c3[3], err = 0.0;
-        (void)bk_boundary_type1(c1[i][0], c1[i][1], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL);
+        bkb_check(bk_boundary_type1(c1[i][0], c1[i][1], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL),
+                  BK_OK, "type I profile");
         for (int k = 0; k < 3; k++)
             err = fmax(err, fabs(c3[k] - ref_chi(&t1, 2, c1[i], at[k], 5)));
         char args[128];

@@ -295,12 +295,12 @@ static void dump_free(const char *dir)
                         sqrt(tt[i]) * sem[k], sqrt(tt[i]) * pa[k]);
         }
         bk_adiabatic_result r;
-        (void)bk_adiabatic_get(a, &r, NULL);
+        bkb_check(bk_adiabatic_get(a, &r, NULL), BK_OK, "bk_adiabatic_get");
         bk_value w, dr, rg, th_rg;
         (void)bk_sim_scalar(s, (size_t)i, BK_SIM_WIDTH, &w, NULL);
         (void)bk_sim_scalar(s, (size_t)i, BK_SIM_DELTA_R, &dr, NULL);
         (void)bk_sim_scalar(s, (size_t)i, BK_SIM_DELTA_RG, &rg, NULL);
-        (void)bk_adiabatic_delta_RG(a, &th_rg, NULL);
+        bkb_check(bk_adiabatic_delta_RG(a, &th_rg, NULL), BK_OK, "bk_adiabatic_delta_RG");
         fprintf(g, "%g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", tt[i], w.val, w.err, dr.val,
                 dr.err, r.delta_R.val, rg.val, rg.err, th_rg.val);
     }

@@ -9,11 +9,24 @@
 #include <string.h>
 #include <time.h>
 
+#include "buckle/status.h"
+
 static double bkb_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A timing is only printed for calls that worked: exits naming the call
+ * unless st is BK_OK or also_ok (pass BK_OK for none). */
+__attribute__((unused)) static void bkb_check(enum bk_status st, enum bk_status also_ok,
+                                              const char *what)
+{
+    if (st != BK_OK && st != also_ok) {
+        fprintf(stderr, "benchmark call failed: %s: %s\n", what, bk_strerror(st));
+        exit(1);
+    }
 }
 
 static int bkb_cmpd(const void *a, const void *b)

@@ -182,12 +182,12 @@ BK_API double bk_eps0_eval(const bk_eps0 *sp, double q);
  * needed then), or 0 when it diverges (no lower cutoff with beta >= 1 or no
  * upper one with beta <= 1 ... reported in *finite).  Statuses: BK_EINVAL. */
 BK_API enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_total,
-                                                int *finite, bk_error *err);
+                                                int *finite, bk_error *err) BK_WUR;
 
 /* Check a spectrum (and L > 0 finite when its modes are discrete).
  * Statuses: BK_EINVAL (malformed), BK_EDOM (no adiabatic solution exists:
  * beta <= 1 without qmax, beta >= 3 without qmin, beta >= 5). */
-BK_API enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err);
+BK_API enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err) BK_WUR;
 
 /* ---- bulk (L -> infinity, or mid-rod when the ends are independent) ------ */
 
@@ -196,10 +196,11 @@ BK_API enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err);
  * and alpha_b = Phi_b^2/(4 tau).  L is used for discrete modes only (pass
  * any positive number otherwise).  Statuses: BK_EINVAL, BK_EDOM (also when
  * alpha_b would exceed 150: the lowest mode has relaxed, or a type I bulk so
- * peaked that chi = min(xi, 1) holds), BK_ETOL, BK_ERANGE. */
+ * peaked that chi = min(xi, 1) holds), BK_ETOL, BK_ERANGE, BK_EMAXITER (the
+ * bulk root did not converge), BK_ENOMEM. */
 BK_API enum bk_status bk_adiabatic_bulk(const bk_eps0 *sp, double L, double tau, double tol,
                                         bk_value *Phi_b, bk_value *phi_b, double *alpha_b,
-                                        bk_error *err);
+                                        bk_error *err) BK_WUR;
 
 /* Which formula the boundary-layer width lambda uses. */
 enum bk_lambda_def {
@@ -218,14 +219,14 @@ BK_API const char *bk_lambda_def_name(enum bk_lambda_def def); /* "lambda-beta",
 /* lambda(tau) (relative error in ->err), and which definition was used.
  * Statuses as bk_adiabatic_bulk. */
 BK_API enum bk_status bk_adiabatic_lambda(const bk_eps0 *sp, double L, double tau, double tol,
-                                          bk_value *lambda, enum bk_lambda_def *def, bk_error *err);
+                                          bk_value *lambda, enum bk_lambda_def *def, bk_error *err) BK_WUR;
 
 /* Crossover time tau_f: lambda(tau_f) = L (Eq. tension-rel-time).  Closed
  * form for lambda-beta; otherwise a root in ln tau (GSL Brent) of the bulk
  * solution.  Statuses as bk_adiabatic_bulk; BK_ENOSOL if lambda(tau) = L
  * has no root in 1e-300 <= tau <= 1e300. */
 BK_API enum bk_status bk_adiabatic_tau_f(const bk_eps0 *sp, double L, double tol, bk_value *tau_f,
-                                         bk_error *err);
+                                         bk_error *err) BK_WUR;
 
 /* ---- the whole rod --------------------------------------------------------- */
 
@@ -262,22 +263,22 @@ typedef struct bk_adiabatic_end {
  * BK_ERANGE, BK_EMAXITER, BK_ENOMEM. */
 BK_API enum bk_status bk_adiabatic_end_solve(bk_adiabatic *a, const bk_eps0 *sp, double L,
                                              double tau, double tol, int with_end,
-                                             bk_adiabatic_end *out, bk_error *err);
+                                             bk_adiabatic_end *out, bk_error *err) BK_WUR;
 
 
 /* Solve at time tau > 0 on a rod of length L > 0 (finite).  The spectrum is
  * copied (tables: the interpolant is built here, the arrays are not kept).
  * Statuses: BK_EINVAL, BK_EDOM, BK_ETOL, BK_ERANGE, BK_EMAXITER, BK_ENOMEM. */
 BK_API enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_eps0 *sp, double L, double tau,
-                                         double tol, bk_error *err);
+                                         double tol, bk_error *err) BK_WUR;
 
 /* The profile at n arc lengths s[i] in [0, L] (any order): Phi(s) and
  * phi(s) = dPhi/dtau, each with an absolute error estimate.  Any output
  * pointer may be NULL (phi costs two more quadratures, done once per solve).
- * Statuses: BK_EINVAL (s outside [0, L], no solve yet), BK_ETOL, BK_ENOMEM. */
+ * Statuses: BK_EINVAL (s outside [0, L], no solve yet), BK_ETOL. */
 BK_API enum bk_status bk_adiabatic_profile(bk_adiabatic *a, const double *s, size_t n, double *Phi,
                                            double *phi, double *Phi_err, double *phi_err,
-                                           bk_error *err);
+                                           bk_error *err) BK_WUR;
 
 /* Scalars of a solved rod.  All values finite; errors absolute. */
 typedef struct bk_adiabatic_result {
@@ -305,15 +306,16 @@ typedef struct bk_adiabatic_result {
 
 /* Statuses: BK_EINVAL (no solve yet). */
 BK_API enum bk_status bk_adiabatic_get(const bk_adiabatic *a, bk_adiabatic_result *out,
-                                       bk_error *err);
+                                       bk_error *err) BK_WUR;
 
 /* delta R_G_par(tau) (Eq. dtrg2, taken to leading order in r_par, with
  * R_G(0) = L/(2 sqrt 3)): d(R_G^2)/dtau = (2/(zeta L)) int_0^L phi ds, hence
  *     delta R_G = sqrt(3)/(zeta L^2) * 2 int_0^L Phi(s, tau) ds,
  * which is 2 sqrt(3) Phi_b/(zeta L) ~ tau^(1/2) while lambda << L (the
  * paper's R_G dR_G/dtau = phi_inf, with the factor 1/zeta it drops).  One more
- * quadrature, done once per solve.  Statuses: BK_EINVAL, BK_ETOL, BK_ENOMEM. */
-BK_API enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG, bk_error *err);
+ * quadrature, done once per solve.  Statuses: BK_EINVAL, BK_ETOL, BK_ERANGE,
+ * BK_ENOMEM. */
+BK_API enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG, bk_error *err) BK_WUR;
 
 /* ---- further observables of a solved rod (paper Secs. adiabatic_approximation
  * and simulation) ------------------------------------------------------------ */
@@ -325,7 +327,7 @@ BK_API enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG,
  * with absolute errors (deps_err may be NULL).  Statuses: BK_EINVAL (s outside
  * [0, L], no solve yet), BK_ETOL, BK_ERANGE. */
 BK_API enum bk_status bk_adiabatic_release(bk_adiabatic *a, const double *s, size_t n, double *deps,
-                                           double *deps_err, bk_error *err);
+                                           double *deps_err, bk_error *err) BK_WUR;
 
 /* The local mode spectrum eps(q, tau; s) = eps0(q) exp[2 q^2 (Phi(s) - q^2 tau)]
  * (Eq. amplific-fac with the local Phi, Fig. terminal-relaxation) at arc length
@@ -333,7 +335,7 @@ BK_API enum bk_status bk_adiabatic_release(bk_adiabatic *a, const double *s, siz
  * (eps_err may be NULL).  For discrete modes it is the continuum density at
  * those q.  Statuses: BK_EINVAL, BK_ERANGE. */
 BK_API enum bk_status bk_adiabatic_spectrum(bk_adiabatic *a, double s, const double *q, size_t n,
-                                            double *eps, double *eps_err, bk_error *err);
+                                            double *eps, double *eps_err, bk_error *err) BK_WUR;
 
 /* The wave numbers at which /tension and scenes show the mode spectrum: n >= 2
  * points, logarithmic, from the lowest free-rod mode k_1 = 4.730/L (or the
@@ -353,12 +355,13 @@ BK_API void bk_adiabatic_spectrum_grid(const bk_eps0 *sp, double L, double tau, 
  *                it): the free ends do no work, so it is what the friction
  *                dissipates, > 0.
  * Errors absolute.  Statuses: BK_EINVAL (no solve), BK_ETOL (w2 needs more
- * than 2e5 modes), BK_ERANGE, BK_ENOMEM. */
+ * than BK_ADIABATIC_MODES_MAX modes), BK_ERANGE, BK_ENOMEM, BK_ECANCELED
+ * (bk_interrupted() during the sum over modes). */
 typedef struct bk_adiabatic_energetics {
     bk_value w2, energy, dissipation;
 } bk_adiabatic_energetics;
 BK_API enum bk_status bk_adiabatic_energetics_get(bk_adiabatic *a, bk_adiabatic_energetics *out,
-                                                  bk_error *err);
+                                                  bk_error *err) BK_WUR;
 
 #ifdef __cplusplus
 }

@@ -30,7 +30,7 @@ BK_API double bk_amplification_log_scaled(double alpha, double u);
  * Statuses: BK_EINVAL for alpha < 0, non-finite alpha or n < 2; BK_ERANGE if
  * the peak value exp(2 alpha) overflows double (alpha > 354): use logA. */
 BK_API enum bk_status bk_amplification_curve(double alpha, double u_max, size_t n, double *u,
-                                             double *A, double *logA, bk_error *err);
+                                             double *A, double *logA, bk_error *err) BK_WUR;
 
 #ifdef __cplusplus
 }

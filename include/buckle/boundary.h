@@ -57,7 +57,7 @@ typedef struct bk_profile_info {
 BK_API enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double tol,
                                         double *psi, double *dpsi, double *chi,
                                         bk_profile_info *info,
-                                        bk_error *err);
+                                        bk_error *err) BK_WUR;
 
 /* Type I (Sec. ass, corrected form of Eqs. eq-giving-b-of-t and chi-equation;
  * DESIGN 1.5), beta < 1, alpha_inf > 0, p = (1+beta)/2, c = 2 alpha_inf:
@@ -79,7 +79,7 @@ BK_API enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n,
  * energy integrand not finite). */
 BK_API enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi, size_t n,
                                         double tol, double *psi, double *dpsi, double *chi,
-                                        bk_profile_info *info, bk_error *err);
+                                        bk_profile_info *info, bk_error *err) BK_WUR;
 
 /* Existence bound alpha_c(beta) of the type I profile: the alpha_inf at which
  * K(0) = 0, i.e. int_0^1 v^-p e^{2 alpha (v^2-1)} dv = 1 (GSL Brent root).
@@ -87,7 +87,7 @@ BK_API enum bk_status bk_boundary_type1(double beta, double alpha_inf, const dou
  * Domain: beta < 1.  tol: relative.  Statuses: BK_EINVAL, BK_EDOM, BK_ETOL,
  * BK_ERANGE and BK_ENOMEM (the integral), BK_EMAXITER (the root). */
 BK_API enum bk_status bk_boundary_type1_bound(double beta, double tol, bk_value *alpha_c,
-                                              bk_error *err);
+                                              bk_error *err) BK_WUR;
 
 #ifdef __cplusplus
 }

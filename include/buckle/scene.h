@@ -171,7 +171,8 @@ typedef struct bk_scene_result {
  * (computed = 0); the run fails only if no time can be solved (then with
  * the first time's status and message).  Statuses: BK_EINVAL (malformed
  * scene: the parameter is named), BK_EDOM, BK_ENOSOL, BK_ETOL, BK_ERANGE,
- * BK_ENOMEM. */
+ * BK_EMAXITER (from the solvers, when no time is solved), BK_ENOMEM,
+ * BK_ECANCELED (bk_interrupted()). */
 BK_API enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error *err) BK_WUR;
 BK_API void bk_scene_result_free(bk_scene_result *r);
 

@@ -34,7 +34,7 @@ extern "C" {
  * BK_ERANGE (within about 1e-15 of beta = 1 or 3 the Gamma factors overflow,
  * or the series did not converge). */
 BK_API enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value *F,
-                                          bk_value *dF, bk_value *H, bk_error *err);
+                                          bk_value *dF, bk_value *H, bk_error *err) BK_WUR;
 
 /* alpha_beta: the root of F_beta(2 sqrt(alpha)) = 0, with its absolute error
  * estimate.  Domain: 1 < beta < 3 (type II).  tol: relative.
@@ -49,12 +49,12 @@ BK_API enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, b
  * psi = 9, or the Gamma factors overflow; the message says what to ask);
  * BK_EMAXITER (Newton did not converge); BK_ENOMEM. */
 BK_API enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alpha,
-                                          bk_error *err);
+                                          bk_error *err) BK_WUR;
 
 /* The same, also counting the evaluations of the F_beta series (may be NULL). */
 BK_API enum bk_status bk_similarity_alpha_ex(double beta, double tol, bk_value *alpha,
                                              size_t *evals,
-                                             bk_error *err);
+                                             bk_error *err) BK_WUR;
 
 /* Regime of a roughness exponent beta (DESIGN 1.3, Fig. critical-alphas). */
 enum bk_regime {
@@ -87,7 +87,7 @@ typedef struct bk_exponents {
 } bk_exponents;
 
 /* Exponent table of any finite beta.  Statuses: BK_EINVAL for non-finite beta. */
-BK_API enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err);
+BK_API enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err) BK_WUR;
 
 #ifdef __cplusplus
 }

@@ -21,7 +21,7 @@ extern "C" {
 
 /* BK_API marks what libbuckle exports.  The library is built with hidden
  * visibility (src/core/CMakeLists.txt), so a public function is declared
- *     BK_API enum bk_status bk_thing(...);
+ *     BK_API enum bk_status bk_thing(...) BK_WUR;
  * in include/buckle/; without BK_API it is not exported, and the symbol
  * test (tests/install/symbols.sh, ctest install_symbols) fails. */
 #if defined(__GNUC__)
@@ -69,7 +69,8 @@ typedef struct bk_value {
 BK_API const char *bk_strerror(enum bk_status status);
 
 /* Fill *err (if not NULL) and return status.  The message is formatted
- * printf-style.  Used by the library and by its front ends alike. */
+ * printf-style.  Used by the library and by its front ends alike.  The one
+ * status-returning function without BK_WUR: it returns its own argument. */
 BK_API enum bk_status bk_error_set(bk_error *err, enum bk_status status, const char *param,
                                    const char *fmt, ...) BK_PRINTF(4, 5);
 

@@ -97,7 +97,7 @@ typedef struct bk_units {
  * finite; zeta_perp >= 0, 0 <= zeta_hat <= 1, d >= 0 with L/d >= 10 when
  * given, rho >= 0).  Statuses: BK_EINVAL naming the parameter. */
 BK_API enum bk_status bk_units_init(bk_units *u, const bk_rod *rod, const bk_solvent *solvent,
-                                    bk_error *err);
+                                    bk_error *err) BK_WUR;
 
 BK_API double bk_units_tau(const bk_units *u, double t_seconds);   /* kappa t / zeta_perp, m^4 */
 BK_API double bk_units_seconds(const bk_units *u, double tau);     /* tau zeta_perp / kappa, s */
@@ -108,7 +108,7 @@ BK_API double bk_units_phi(const bk_units *u, double f_newtons);   /* f / kappa,
  * d in a solvent of viscosity eta (the formulas above; L/d >= 10).  Any
  * output may be NULL.  Statuses: BK_EINVAL naming L, d or eta. */
 BK_API enum bk_status bk_slender_body_friction(double L, double d, double eta, double *zeta_perp,
-                                               double *zeta_par, bk_error *err);
+                                               double *zeta_par, bk_error *err) BK_WUR;
 
 /* Lambda of the thermal spectrum eps0(q) = 1/(Lambda q^2) of a rod of
  * persistence length lp = kappa/(kB T) with dims = 3 (two transverse

@@ -85,10 +85,14 @@ static void run_alpha(const bka_case *c, double tol, bka_result *r)
         r->evals /= (size_t)bka_alpha.nrow;
 }
 
+/* The timed calls' statuses: the run_* functions judge them; here they are
+ * only kept from being dropped (BK_WUR). */
+static volatile enum bk_status bka_timed_status;
+
 static void time_alpha(const bka_case *c, double tol)
 {
     bk_value a;
-    (void)bk_similarity_alpha(c->p[0], tol, &a, NULL);
+    bka_timed_status = bk_similarity_alpha(c->p[0], tol, &a, NULL);
 }
 
 /* a profile at the table's xi values of one (beta[, alpha_inf]) */
@@ -134,9 +138,10 @@ static void time_profile(const bka_case *c, double tol)
     for (int i = 0; i < 201; i++)
         xi[i] = 10.0 * i / 200.0;
     if (strcmp(c->solver, "type I") == 0)
-        (void)bk_boundary_type1(c->p[0], c->p[1], xi, 201, tol, NULL, NULL, chi, NULL, NULL);
+        bka_timed_status =
+            bk_boundary_type1(c->p[0], c->p[1], xi, 201, tol, NULL, NULL, chi, NULL, NULL);
     else
-        (void)bk_boundary_type2(c->p[0], xi, 201, tol, NULL, NULL, chi, NULL, NULL);
+        bka_timed_status = bk_boundary_type2(c->p[0], xi, 201, tol, NULL, NULL, chi, NULL, NULL);
 }
 
 /* The confined rod (issue 3): every field of a solved point -- Phi,

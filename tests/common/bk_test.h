@@ -13,6 +13,8 @@
 
 #include <gsl/gsl_test.h>
 
+#include "buckle/status.h"
+
 static int bkt_pass, bkt_fail;
 
 /* check a condition; the message says what was checked */
@@ -35,6 +37,22 @@ static void bkt_ok(int cond, const char *fmt, ...)
         printf("\n");
     }
     va_end(ap);
+}
+
+/* A library call's status is never dropped (every one is BK_WUR): the call
+ * must give `expect` or `also` (pass the same status twice for one).
+ * Returns the status.  BKT_OK(call) expects BK_OK; BKT_STATUS(call, a, b)
+ * accepts a or b, e.g. BK_ETOL where the values are filled all the same. */
+#define BKT_OK(call) bkt_status((call), BK_OK, BK_OK, #call, __LINE__)
+#define BKT_STATUS(call, a, b) bkt_status((call), (a), (b), #call, __LINE__)
+__attribute__((unused)) static enum bk_status bkt_status(enum bk_status st, enum bk_status expect,
+                                                         enum bk_status also, const char *call,
+                                                         int line)
+{
+    bkt_ok(st == expect || st == also, "line %d: %s gives %s (expected %s%s%s)", line, call,
+           bk_strerror(st), bk_strerror(expect), also != expect ? " or " : "",
+           also != expect ? bk_strerror(also) : "");
+    return st;
 }
 
 __attribute__((unused)) static int bkt_done(const char *name)

@@ -51,7 +51,7 @@ static void test_refs(void)
         bk_adiabatic_result res;
         bk_value rg = {0, 0};
         if (st == BK_OK) {
-            bk_adiabatic_get(A, &res, &err);
+            BKT_OK(bk_adiabatic_get(A, &res, &err));
             st = bk_adiabatic_delta_RG(A, &rg, &err);
             bkt_ok(st == BK_OK, "case %d: delta_RG status %d %s", c, st, err.msg);
         }
@@ -62,7 +62,7 @@ static void test_refs(void)
             const char *what;
             if (q == 3 || q == 4) {
                 double P, f, Pe, fe;
-                bk_adiabatic_profile(A, &s, 1, &P, &f, &Pe, &fe, &err);
+                BKT_OK(bk_adiabatic_profile(A, &s, 1, &P, &f, &Pe, &fe, &err));
                 v = q == 3 ? P : f;
                 e = q == 3 ? Pe : fe;
                 scale = q == 3 ? res.Phi_mid.val : res.phi_mid.val;
@@ -111,13 +111,13 @@ static void test_paths(void)
     double s[5] = {0.0, 0.5, 2.5, 5.0, 7.5}, Pt[5], ft[5], Pp[5], fp[5];
     enum bk_status st = bk_adiabatic_solve(A, &tab, 10.0, 0.3, 1e-11, &err);
     bkt_ok(st == BK_OK, "table solve: %d %s", st, err.msg);
-    bk_adiabatic_profile(A, s, 5, Pt, ft, NULL, NULL, &err);
+    BKT_OK(bk_adiabatic_profile(A, s, 5, Pt, ft, NULL, NULL, &err));
     bk_adiabatic_result rt, rp;
-    bk_adiabatic_get(A, &rt, &err);
+    BKT_OK(bk_adiabatic_get(A, &rt, &err));
     st = bk_adiabatic_solve(A, &pw, 10.0, 0.3, 1e-11, &err);
     bkt_ok(st == BK_OK, "power with cutoffs solve: %d %s", st, err.msg);
-    bk_adiabatic_profile(A, s, 5, Pp, fp, NULL, NULL, &err);
-    bk_adiabatic_get(A, &rp, &err);
+    BKT_OK(bk_adiabatic_profile(A, s, 5, Pp, fp, NULL, NULL, &err));
+    BKT_OK(bk_adiabatic_get(A, &rp, &err));
     double w = 0.0;
     for (int i = 0; i < 5; i++) {
         w = fmax(w, fabs(Pt[i] - Pp[i]) / rp.Phi_mid.val);
@@ -139,7 +139,7 @@ static void test_paths(void)
         bk_eps0 c = bk_eps0_power(2.0, 1.0), d = c;
         d.modes = BK_EPS0_DISCRETE;
         bk_value Pc, Pd;
-        bk_adiabatic_bulk(&c, L, 1.0, 1e-12, &Pc, NULL, NULL, &err);
+        BKT_OK(bk_adiabatic_bulk(&c, L, 1.0, 1e-12, &Pc, NULL, NULL, &err));
         st = bk_adiabatic_bulk(&d, L, 1.0, 1e-12, &Pd, NULL, NULL, &err);
         double rel = fabs(Pd.val - Pc.val) / Pc.val;
         double Dt = 3.14159265358979323846 / L;
@@ -162,8 +162,8 @@ static double thickness(const bk_eps0 *sp, double L, double tau)
         return NAN;
     bk_adiabatic_result r;
     bk_value rg;
-    bk_adiabatic_get(A, &r, &err);
-    bk_adiabatic_delta_RG(A, &rg, &err);
+    BKT_OK(bk_adiabatic_get(A, &r, &err));
+    BKT_OK(bk_adiabatic_delta_RG(A, &rg, &err));
     double area = rg.val * BK_ZETA_HAT * L * L / (2.0 * sqrt(3.0)); /* int_0^L Phi ds */
     return 0.5 * (L - area / r.Phi_bulk.val);
 }
@@ -172,18 +172,18 @@ static void test_type2_limits(void)
 {
     bk_value al;
     bk_error err;
-    bk_similarity_alpha(2.0, 1e-14, &al, &err);
+    BKT_OK(bk_similarity_alpha(2.0, 1e-13, &al, &err));
     double sa = sqrt(al.val);
     bk_eps0 sp = bk_eps0_thermal(0.7);
     double worst_mid = 0.0, worst_chi = 0.0;
     for (double tau = 1e-12; tau <= 1e12; tau *= 1e4) {
         bk_value lam;
-        bk_adiabatic_lambda(&sp, 1.0, tau, 1e-12, &lam, NULL, &err);
+        BKT_OK(bk_adiabatic_lambda(&sp, 1.0, tau, 1e-12, &lam, NULL, &err));
         double L = 300.0 * lam.val;
         enum bk_status st = bk_adiabatic_solve(A, &sp, L, tau, 1e-10, &err);
         bkt_ok(st == BK_OK, "beta=2 L=300 lambda tau=%g: %d %s", tau, st, err.msg);
         bk_adiabatic_result r;
-        bk_adiabatic_get(A, &r, &err);
+        BKT_OK(bk_adiabatic_get(A, &r, &err));
         double pb = sa / sqrt(tau);
         double dm = fabs(r.phi_mid.val - pb) / pb;
         worst_mid = fmax(worst_mid, dm);
@@ -195,9 +195,9 @@ static void test_type2_limits(void)
             xi[i] = 0.5 * i;
             s[i] = xi[i] * lam.val;
         }
-        bk_adiabatic_profile(A, s, 25, NULL, phi, NULL, NULL, &err);
+        BKT_OK(bk_adiabatic_profile(A, s, 25, NULL, phi, NULL, NULL, &err));
         bk_profile_info info;
-        bk_boundary_type2(2.0, xi, 25, 1e-12, NULL, NULL, chi, &info, &err);
+        BKT_OK(bk_boundary_type2(2.0, xi, 25, 1e-12, NULL, NULL, chi, &info, &err));
         double w = 0.0;
         for (int i = 0; i < 25; i++)
             w = fmax(w, fabs(phi[i] / pb - chi[i]));
@@ -229,8 +229,8 @@ static void test_type1_growth(void)
         d[i] = thickness(&sp, L, taus[i]);
         bk_value lv;
         enum bk_lambda_def def;
-        bk_adiabatic_lambda(&sp, L, taus[i], 1e-12, &lv, &def, &err);
-        bk_adiabatic_bulk(&sp, L, taus[i], 1e-12, NULL, NULL, &al[i], &err);
+        BKT_OK(bk_adiabatic_lambda(&sp, L, taus[i], 1e-12, &lv, &def, &err));
+        BKT_OK(bk_adiabatic_bulk(&sp, L, taus[i], 1e-12, NULL, NULL, &al[i], &err));
         lam[i] = lv.val;
         bkt_ok(def == BK_LAMBDA_B_OF_T, "type I lambda from Eq. b-of-t");
     }
@@ -256,7 +256,7 @@ static void test_observables(void)
     enum bk_status st = bk_adiabatic_tau_f(&sp, L, 1e-12, &tf, &err);
     bkt_ok(st == BK_OK, "tau_f: %d", st);
     bk_value lam;
-    bk_adiabatic_lambda(&sp, L, tf.val, 1e-12, &lam, NULL, &err);
+    BKT_OK(bk_adiabatic_lambda(&sp, L, tf.val, 1e-12, &lam, NULL, &err));
     bkt_ok(fabs(lam.val - L) <= 1e-12 * L, "lambda(tau_f) = L (Eq. tension-rel-time): %.17g",
            lam.val);
     /* delta R: local exponents and the crossover */
@@ -271,8 +271,8 @@ static void test_observables(void)
         }
         bk_adiabatic_result res;
         bk_value g;
-        bk_adiabatic_get(A, &res, &err);
-        bk_adiabatic_delta_RG(A, &g, &err);
+        BKT_OK(bk_adiabatic_get(A, &res, &err));
+        BKT_OK(bk_adiabatic_delta_RG(A, &g, &err));
         lt[n] = log(tau);
         r[n] = log(res.delta_R.val);
         rg[n] = log(g.val);
@@ -300,7 +300,7 @@ static void test_observables(void)
      * O(1) lambda/L, in tau (lambda ~ tau^(1/8)) a factor 0.665^8 = 0.038 earlier. */
     bk_profile_info info;
     double x0 = 0.0, chi0;
-    bk_boundary_type2(2.0, &x0, 1, 1e-12, NULL, NULL, &chi0, &info, &err);
+    BKT_OK(bk_boundary_type2(2.0, &x0, 1, 1e-12, NULL, NULL, &chi0, &info, &err));
     double c0 = 0.25 * pow(2.0, 0.25) * tgamma(-0.25); /* F_2(0) */
     double lx = fabs(c0) / (2.0 * info.psi_prime_0);
     double lam_x = pow(tx / tf.val, 0.125);
@@ -318,9 +318,9 @@ static void test_observables(void)
     /* the long-time asymptote exactly: delta R -> |I(0, tau)| L */
     {
         double tau = tf.val * 1e10;
-        bk_adiabatic_solve(A, &sp, L, tau, 1e-10, &err);
+        BKT_OK(bk_adiabatic_solve(A, &sp, L, tau, 1e-10, &err));
         bk_adiabatic_result rr;
-        bk_adiabatic_get(A, &rr, &err);
+        BKT_OK(bk_adiabatic_get(A, &rr, &err));
         double want = fabs(c0) * pow(tau, 0.25) * L; /* Lambda = 1: eps_s = tau^(1/4) */
         bkt_ok(fabs(rr.delta_R.val - want) <= 1e-3 * want,
                "tau = 1e10 tau_f: delta R = |I(0,tau)| L = %.6g (got %.6g)", want, rr.delta_R.val);
@@ -329,11 +329,11 @@ static void test_observables(void)
     st = bk_adiabatic_solve(A, &sp, L, tf.val * 1e-24, 1e-10, &err);
     bk_adiabatic_result res;
     bk_value g1, g2;
-    bk_adiabatic_get(A, &res, &err);
-    bk_adiabatic_delta_RG(A, &g1, &err);
+    BKT_OK(bk_adiabatic_get(A, &res, &err));
+    BKT_OK(bk_adiabatic_delta_RG(A, &g1, &err));
     double lead = 2.0 * sqrt(3.0) * res.Phi_bulk.val / (BK_ZETA_HAT * L);
     st = bk_adiabatic_solve(A, &sp, L, tf.val * 1e-24 * 16.0, 1e-10, &err);
-    bk_adiabatic_delta_RG(A, &g2, &err);
+    BKT_OK(bk_adiabatic_delta_RG(A, &g2, &err));
     double pg = log(g2.val / g1.val) / log(16.0);
     bkt_ok(fabs(pg - 0.5) <= 1e-3, "delta R_G ~ tau^%.5f at tau = 1e-24 tau_f (1/2)", pg);
     bkt_ok(fabs(g1.val - lead) <= 5e-3 * lead,
@@ -350,7 +350,7 @@ static void test_observables(void)
             double tau = taus[i];
             st = bk_adiabatic_solve(A, &sp, L, tau, 1e-10, &err);
             double sq[3] = {0.1 * L, 0.3 * L, 0.5 * L}, P[3], f[3];
-            bk_adiabatic_profile(A, sq, 3, P, f, NULL, NULL, &err);
+            BKT_OK(bk_adiabatic_profile(A, sq, 3, P, f, NULL, NULL, &err));
             double w = 0.0;
             for (int k = 0; k < 3; k++) {
                 double g = 0.5 * BK_ZETA_HAT * sq[k] * (L - sq[k]);
@@ -363,7 +363,7 @@ static void test_observables(void)
     }
     /* delta R = -int I ds = 2 Phi'(0)/zeta */
     st = bk_adiabatic_solve(A, &sp, L, tf.val, 1e-10, &err);
-    bk_adiabatic_get(A, &res, &err);
+    BKT_OK(bk_adiabatic_get(A, &res, &err));
     bkt_ok(fabs(res.delta_R.val - 2.0 * res.Phi_prime_0.val / BK_ZETA_HAT) <=
                1e-14 * res.delta_R.val,
            "delta R = 2 Phi'(0)/zeta");
@@ -386,7 +386,7 @@ static void test_tau_f_root(void)
     st = bk_adiabatic_tau_f(&tab, 3.0, 1e-10, &tf, &err);
     bkt_ok(st == BK_OK, "table tau_f: %d %s", st, err.msg);
     if (st == BK_OK) {
-        bk_adiabatic_lambda(&tab, 3.0, tf.val, 1e-12, &lam, NULL, &err);
+        BKT_OK(bk_adiabatic_lambda(&tab, 3.0, tf.val, 1e-12, &lam, NULL, &err));
         bkt_ok(fabs(lam.val - 3.0) <= 1e-8 * 3.0, "table: lambda(tau_f) = L (%.15g)", lam.val);
     }
 }
@@ -457,12 +457,12 @@ static void test_extremes(void)
     double taus[] = {1e-300, 1e-150, 1e150, 1e300};
     for (int i = 0; i < 4; i++) {
         bk_value lam;
-        bk_adiabatic_lambda(&sp, 1.0, taus[i], 1e-10, &lam, NULL, &err);
+        BKT_OK(bk_adiabatic_lambda(&sp, 1.0, taus[i], 1e-10, &lam, NULL, &err));
         double Ls[3] = {0.1 * lam.val, 3.0 * lam.val, 1e3 * lam.val};
         for (int j = 0; j < 3; j++) {
             enum bk_status st = bk_adiabatic_solve(A, &sp, Ls[j], taus[i], 1e-10, &err);
             bk_adiabatic_result r;
-            bk_adiabatic_get(A, &r, &err);
+            BKT_OK(bk_adiabatic_get(A, &r, &err));
             int fin = isfinite(r.Phi_mid.val) && isfinite(r.phi_mid.val) &&
                       isfinite(r.delta_R.val) && r.phi_mid.val > 0.0;
             bkt_ok(st == BK_OK && fin, "tau = %g, L = %g lambda: status %d, finite values", taus[i],
@@ -472,10 +472,9 @@ static void test_extremes(void)
     /* tolerances 1e-2 .. 1e-14: met or refused with BK_ETOL, never worse */
     for (double tol = 1e-2; tol >= 1e-14; tol /= 100.0) {
         enum bk_status st = bk_adiabatic_solve(A, &sp, 5.0, 1.0, tol, &err);
-        bk_adiabatic_result r;
-        bk_adiabatic_get(A, &r, &err);
         bkt_ok(st == BK_OK || st == BK_ETOL, "tol = %g: status %d", tol, st);
-        if (st == BK_OK)
+        bk_adiabatic_result r;
+        if (st == BK_OK && BKT_OK(bk_adiabatic_get(A, &r, &err)) == BK_OK)
             bkt_ok(r.phi_mid.err <= tol * r.phi_mid.val && r.Phi_mid.err <= tol * r.Phi_mid.val,
                    "tol = %g: mid-rod estimates within tol", tol);
     }
@@ -508,9 +507,9 @@ static void test_random(void)
         if (st == BK_OK) {
             ok++;
             bk_adiabatic_result r;
-            bk_adiabatic_get(A, &r, &err);
+            BKT_OK(bk_adiabatic_get(A, &r, &err));
             double s[3] = {0.0, 0.1 * L, 0.5 * L}, P[3], f[3], Pe[3], fe[3];
-            bk_adiabatic_profile(A, s, 3, P, f, Pe, fe, &err);
+            BKT_OK(bk_adiabatic_profile(A, s, 3, P, f, Pe, fe, &err));
             for (int k = 0; k < 3; k++)
                 if (!isfinite(P[k]) || !isfinite(f[k]) || !isfinite(Pe[k]) || !isfinite(fe[k]))
                     nan_seen = 1;

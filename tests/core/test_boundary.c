@@ -189,7 +189,7 @@ static void test_type1_limit(void)
         double beta = b ? 0.5 : -1.0, prev = INFINITY;
         for (double a = 1.0; a <= 1000.0; a *= 10.0) {
             bk_profile_info info;
-            (void)bk_boundary_type1(beta, a, xi, 41, 1e-10, psi, NULL, chi, &info, NULL);
+            BKT_OK(bk_boundary_type1(beta, a, xi, 41, 1e-10, psi, NULL, chi, &info, NULL));
             double dev = 0.0;
             int below = 1;
             for (int i = 0; i < 41; i++) {
@@ -312,18 +312,18 @@ static void test_hard_cases(void)
      * compare with the profile of a slightly different beta: continuity */
     bk_profile_info i1, i2;
     double x1[] = {1e-4}, c1, c2;
-    (void)bk_boundary_type2(3.0 - 1e-6, x1, 1, 1e-10, NULL, NULL, &c1, &i1, NULL);
-    (void)bk_boundary_type2(3.0 - 1.001e-6, x1, 1, 1e-10, NULL, NULL, &c2, &i2, NULL);
+    BKT_OK(bk_boundary_type2(3.0 - 1e-6, x1, 1, 1e-10, NULL, NULL, &c1, &i1, NULL));
+    BKT_OK(bk_boundary_type2(3.0 - 1.001e-6, x1, 1, 1e-10, NULL, NULL, &c2, &i2, NULL));
     bkt_ok(fabs(c1 - c2) < 1e-3, "type II continuous near beta = 3 (%g vs %g)", c1, c2);
 
     /* the near-bound profile against an independent check: psi'(0) = 2 sqrt(K0)
      * with K0 ~ (dK0/dalpha) 1e-6 alpha_c > 0, vanishing at the bound */
     bk_value ac;
-    (void)bk_boundary_type1_bound(0.0, 1e-13, &ac, NULL);
+    BKT_OK(bk_boundary_type1_bound(0.0, 1e-13, &ac, NULL));
     bk_profile_info a, b;
     double x0[] = {0.0};
-    (void)bk_boundary_type1(0.0, ac.val * (1 + 1e-6), x0, 1, 1e-8, NULL, NULL, NULL, &a, NULL);
-    (void)bk_boundary_type1(0.0, ac.val * (1 + 4e-6), x0, 1, 1e-8, NULL, NULL, NULL, &b, NULL);
+    BKT_OK(bk_boundary_type1(0.0, ac.val * (1 + 1e-6), x0, 1, 1e-8, NULL, NULL, NULL, &a, NULL));
+    BKT_OK(bk_boundary_type1(0.0, ac.val * (1 + 4e-6), x0, 1, 1e-8, NULL, NULL, NULL, &b, NULL));
     bkt_ok(fabs(b.psi_prime_0 / a.psi_prime_0 - 2.0) < 1e-3,
            "psi'(0) ~ sqrt(alpha_inf - alpha_c): ratio %.6g", b.psi_prime_0 / a.psi_prime_0);
 }

@@ -63,7 +63,7 @@ static void test_thermal_stored_length(void)
         sp.modes = BK_EPS0_DISCRETE;
         double L = 1e-6, e;
         int fin;
-        bk_eps0_stored_length(&sp, L, &e, &fin, NULL);
+        BKT_OK(bk_eps0_stored_length(&sp, L, &e, &fin, NULL));
         double want = L / ((dims == 3 ? 6.0 : 12.0) * 2.5e-6);
         bkt_ok(relerr(e, want) <= 1e-14, "%dD: <L - R>/L = L/(%d lp) = %.17g (got %.17g)", dims,
                dims == 3 ? 6 : 12, want, e);
@@ -94,7 +94,7 @@ static void test_friction(void)
     n = 0;
     for (int r = 0; r < D.nrow; r++) {
         double p = BKT_AT(D, r, 0), L = 10e-6, zp, zl;
-        bk_slender_body_friction(L, L / p, 1e-3, &zp, &zl, NULL);
+        BKT_OK(bk_slender_body_friction(L, L / p, 1e-3, &zp, &zl, NULL));
         double Dsum = BK_BOLTZMANN * 293.0 * (1.0 / zl + 2.0 / zp) / (3.0 * L);
         double nu = 0.312 + 0.565 / p - 0.100 / (p * p);
         double Dt = BK_BOLTZMANN * 293.0 * (log(p) + nu) / (3.0 * PI * 1e-3 * L);
@@ -111,7 +111,7 @@ static void test_friction(void)
     bk_solvent sol = {.eta = 1e-3, .T = 293.0};
     bk_units u;
     double zp, zl;
-    bk_slender_body_friction(10e-6, 7e-9, 1e-3, &zp, &zl, NULL);
+    BKT_OK(bk_slender_body_friction(10e-6, 7e-9, 1e-3, &zp, &zl, NULL));
     bkt_ok(bk_units_init(&u, &rod, &sol, NULL) == BK_OK &&
                u.friction == BK_FRICTION_SLENDER_BODY && u.zeta_perp == zp &&
                u.zeta_par == zl / zp * zp && fabs(u.zeta_hat - 0.57405968221364182) < 1e-15,
@@ -161,7 +161,7 @@ static void test_actin_time(void)
     bk_rod rod = {.L = 10e-6, .lp = 17e-6, .d = 7e-9};
     bk_solvent sol = {.eta = 1e-3, .T = 293.0};
     bk_units u;
-    bk_units_init(&u, &rod, &sol, NULL);
+    BKT_OK(bk_units_init(&u, &rod, &sol, NULL));
     double x1 = bk_free_mode_x(1.0);
     /* tau_1 = zeta_perp L^4/(kappa (k_1 L)^4): one reduced time L^4/x1^4 in seconds */
     double t1 = bk_units_seconds(&u, pow(rod.L / x1, 4.0) * 1.0);
@@ -190,7 +190,7 @@ static void test_tau_f_clamp(void)
     sp.qmin = PI;
     st = bk_adiabatic_tau_f(&sp, 1.0, 1e-10, &tf, &err);
     bk_value lam;
-    bk_adiabatic_lambda(&sp, 1.0, tf.val, 1e-10, &lam, NULL, &err);
+    BKT_OK(bk_adiabatic_lambda(&sp, 1.0, tf.val, 1e-10, &lam, NULL, &err));
     bkt_ok(st == BK_OK && tf.val > 1e-290 && fabs(lam.val - 1.0) < 1e-9,
            "beta = 3.5, Lambda = 0.1: tau_f = %g with lambda(tau_f) = %.12g L (%d)", tf.val,
            lam.val, st);
@@ -203,7 +203,7 @@ static void test_type1_saturation(void)
     sp.qmax = 1000.0;
     double L = 100.0, eps0 = 0.0;
     int fin;
-    bk_eps0_stored_length(&sp, L, &eps0, &fin, NULL);
+    BKT_OK(bk_eps0_stored_length(&sp, L, &eps0, &fin, NULL));
     bk_adiabatic *a = bk_adiabatic_alloc();
     double prev = 0.0, ptau = 0.0, slope = 1.0, frac = 0.0;
     int ok = 1;
@@ -222,7 +222,7 @@ static void test_type1_saturation(void)
         frac = r.delta_R.val / (eps0 * L);
     }
     bk_exponents ex;
-    bk_similarity_exponents(0.0, &ex, NULL);
+    BKT_OK(bk_similarity_exponents(0.0, &ex, NULL));
     bkt_ok(ok && frac > 0.9999 && frac < 1.0 && fabs(slope - ex.end_to_end_long) < 1e-4,
            "type I: delta R -> eps0 L (%.6f of it at tau = 1e6), local exponent %.2g = "
            "/exponents' end_to_end_long %g",
@@ -388,7 +388,7 @@ static double w2_f(double s, void *p)
 {
     const w2_ctx *c = p;
     double Phi;
-    bk_adiabatic_profile(c->a, &s, 1, &Phi, NULL, NULL, NULL, NULL);
+    BKT_OK(bk_adiabatic_profile(c->a, &s, 1, &Phi, NULL, NULL, NULL, NULL));
     double sum = 0.0;
     for (int n = 4000; n >= 1; n--) {
         double k = bk_free_mode_x(n) / c->L, k2 = k * k;

@@ -211,7 +211,7 @@ static void test_alpha_c_boundary(void)
     bk_scene sc = scene(L, lp, 0.0, sp, nt, 1e-6);
     bk_scene_result *r = run(&sc, "alpha_c sweep");
     bk_value ac;
-    bk_boundary_type1_bound(0.5, 1e-12, &ac, NULL);
+    BKT_OK(bk_boundary_type1_bound(0.5, 1e-12, &ac, NULL));
     int n1 = 0, ntr = 0, agree = 0, n = 0;
     for (size_t i = 0; i < nt; i++) {
         const bk_scene_time *T = at(r, i);
@@ -267,7 +267,7 @@ static void test_check_boundaries(void)
     bk_units u;
     bk_rod rod = {.L = L, .lp = lp, .d = d};
     bk_solvent sol = {.eta = 1e-3, .T = 293.15};
-    bk_units_init(&u, &rod, &sol, NULL);
+    BKT_OK(bk_units_init(&u, &rod, &sol, NULL));
     for (int side = 0; side < 2; side++) {
         double c = side ? 11.0 : 9.0, Q = 1.0 / (c * d), tau = ALPHA2 / pow(Q, 4.0);
         times[0] = tau / u.tau_per_s;

@@ -76,7 +76,7 @@ static int full_answer(const bk_scene *sc, const bk_units *u, double tau, int di
     if (st == BK_OK) {
         bk_adiabatic_result r;
         bk_value g;
-        bk_adiabatic_get(a, &r, &err);
+        BKT_OK(bk_adiabatic_get(a, &r, &err));
         st = bk_adiabatic_delta_RG(a, &g, &err);
         out->f_mid = u->kappa * r.phi_mid.val;
         out->dR = r.delta_R.val;
@@ -382,10 +382,10 @@ static void test_estimates(void)
         bk_eps0 sp = bk_eps0_thermal(1e-4);
         bk_adiabatic *a = bk_adiabatic_alloc();
         bk_value Pb, pb;
-        bk_adiabatic_bulk(&sp, L, T->tau, 1e-12, &Pb, &pb, NULL, &err);
+        BKT_OK(bk_adiabatic_bulk(&sp, L, T->tau, 1e-12, &Pb, &pb, NULL, &err));
         if (bk_adiabatic_solve(a, &sp, L, T->tau, 1e-10, &err) == BK_OK) {
             bk_adiabatic_result res;
-            bk_adiabatic_get(a, &res, &err);
+            BKT_OK(bk_adiabatic_get(a, &res, &err));
             double truth = fabs(res.phi_mid.val - pb.val) / pb.val;
             if (truth > 1e-13) {
                 double ratio = truth / e->size;

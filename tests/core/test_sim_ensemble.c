@@ -77,9 +77,9 @@ static void predict(const bk_eps0 *sp, double L, theory *th)
         enum bk_status st = bk_adiabatic_solve(a, sp, L, taus[i], 1e-7, &e);
         bkt_ok(st == BK_OK, "adiabatic solve tau=%g (%s)", taus[i], st ? e.msg : "");
         bk_adiabatic_result r;
-        (void)bk_adiabatic_get(a, &r, NULL);
+        BKT_OK(bk_adiabatic_get(a, &r, NULL));
         bk_value rg = {0, 0};
-        (void)bk_adiabatic_delta_RG(a, &rg, NULL);
+        BKT_OK(bk_adiabatic_delta_RG(a, &rg, NULL));
         th[i].phi_mid = r.phi_mid.val;
         th[i].phi_bulk = r.phi_bulk.val;
         th[i].width = adi_width(a, L);

@@ -54,7 +54,7 @@ static void test_alpha_checks(void)
     }
     /* sqrt(alpha_2) = 0.3824754...: the paper's 0.386 is a misprint */
     bk_value a;
-    (void)bk_similarity_alpha(2.0, 1e-12, &a, NULL);
+    BKT_OK(bk_similarity_alpha(2.0, 1e-12, &a, NULL));
     bkt_ok(fabs(sqrt(a.val) - 0.3824754) < 1e-7, "sqrt(alpha_2) = %.10g", sqrt(a.val));
 }
 
@@ -89,8 +89,8 @@ static void test_fbeta_quadrature(void)
         /* F' and H by central differences of the series */
         double h = 1e-5;
         bk_value Fp, Fm, Hp, Hm;
-        (void)bk_similarity_fbeta(p.beta, p.psi + h, 1e-12, &Fp, NULL, &Hp, NULL);
-        (void)bk_similarity_fbeta(p.beta, p.psi - h, 1e-12, &Fm, NULL, &Hm, NULL);
+        BKT_OK(bk_similarity_fbeta(p.beta, p.psi + h, 1e-12, &Fp, NULL, &Hp, NULL));
+        BKT_OK(bk_similarity_fbeta(p.beta, p.psi - h, 1e-12, &Fm, NULL, &Hm, NULL));
         double dnum = (Fp.val - Fm.val) / (2 * h), hnum = (Hp.val - Hm.val) / (2 * h);
         bkt_ok(fabs(dnum - dF.val) <= 1e-8 * fmax(1.0, fabs(dF.val)),
                "F'_%g(%g) = %.12g vs difference %.12g", p.beta, p.psi, dF.val, dnum);
@@ -109,8 +109,8 @@ static void test_root_residual(void)
 {
     for (double beta = 1.05; beta < 3.0; beta += 0.1) {
         bk_value a, F;
-        (void)bk_similarity_alpha(beta, 1e-13, &a, NULL);
-        (void)bk_similarity_fbeta(beta, 2.0 * sqrt(a.val), 1e-12, &F, NULL, NULL, NULL);
+        BKT_OK(bk_similarity_alpha(beta, 1e-13, &a, NULL));
+        BKT_OK(bk_similarity_fbeta(beta, 2.0 * sqrt(a.val), 1e-12, &F, NULL, NULL, NULL));
         bkt_ok(fabs(F.val) <= 4.0 * F.err + 1e-300, "F_%g(psi_inf) = %.3g within %.3g", beta,
                F.val, F.err);
     }
@@ -175,12 +175,12 @@ static void test_hard_cases(void)
     /* the two ends behave as the theory says: alpha ~ (3-beta)^2 c and
      * grows without bound (like log 1/(beta-1)) towards beta = 1 */
     bk_value a1, a2, b1, b2;
-    (void)bk_similarity_alpha(3.0 - 1e-6, 1e-12, &a1, NULL);
-    (void)bk_similarity_alpha(3.0 - 2e-6, 1e-12, &a2, NULL);
+    BKT_OK(bk_similarity_alpha(3.0 - 1e-6, 1e-12, &a1, NULL));
+    BKT_OK(bk_similarity_alpha(3.0 - 2e-6, 1e-12, &a2, NULL));
     bkt_ok(fabs(a2.val / a1.val - 4.0) < 1e-4, "alpha ~ (3-beta)^2 near 3: ratio %.8g",
            a2.val / a1.val);
-    (void)bk_similarity_alpha(1.0 + 1e-6, 1e-12, &b1, NULL);
-    (void)bk_similarity_alpha(1.0 + 1e-3, 1e-12, &b2, NULL);
+    BKT_OK(bk_similarity_alpha(1.0 + 1e-6, 1e-12, &b1, NULL));
+    BKT_OK(bk_similarity_alpha(1.0 + 1e-3, 1e-12, &b2, NULL));
     bkt_ok(b1.val > b2.val && b2.val > 2.7, "alpha grows towards beta = 1 (%g > %g)", b1.val,
            b2.val);
 }

@@ -355,7 +355,8 @@ static enum bk_status time_solve(ctx_t *c, bk_scene_time *T, step_t *P, bk_error
     if (P->need_gen) {
         if ((st = bk_adiabatic_solve(c->a, &P->se, L, tau, c->tol, err)) != BK_OK)
             return st;
-        bk_adiabatic_get(c->a, &P->ar, NULL);
+        if ((st = bk_adiabatic_get(c->a, &P->ar, err)) != BK_OK)
+            return st;
         T->method = P->se.modes == BK_EPS0_FREE
                         ? "general adiabatic solver (energy integral) over the free rod's modes"
                         : "general adiabatic solver (energy integral)";
