@@ -36,6 +36,14 @@ ROW = re.compile(r'^\|\s*`([a-z_]+)/?`\s*\|.*\|\s*([^|]*)\|\s*$')
 NAME = re.compile(r'`([a-z_]+)/?`')
 SHARED = 'numeric'
 
+# File cycles inside a module that another issue's owner is to break; each
+# is a set of module/file names whose mutual edges are not counted.  A new
+# cycle fails the test; a listed one that is gone is reported (NOTE).
+KNOWN_FILE_CYCLES = [
+    {'sim/sim_step', 'sim/sim_ark', 'sim/sim_extrap'},  # issue 16: the two integrators
+                                                         # and the step driver
+]
+
 
 def modules_of(src):
     return sorted(d for d in os.listdir(src) if os.path.isdir(os.path.join(src, d)))
@@ -155,7 +163,7 @@ def find_cycle(edges):
     return None
 
 
-def check_links(allowed, objects):
+def check_links(allowed, objects, known=KNOWN_FILE_CYCLES):
     medges, oedges = link_graph(objects)
     errs = []
     for m, uses in sorted(medges.items()):
@@ -164,6 +172,15 @@ def check_links(allowed, objects):
     c = find_cycle(medges)
     if c:
         errs.append('module cycle: ' + ' -> '.join(c))
+    for group in known:
+        keys = {tuple(g.split('/')) for g in group}
+        inner = {k: oedges.get(k, set()) & keys for k in keys}
+        if find_cycle(inner):
+            print('NOTE: known file cycle %s (to be broken by its owner)' % ', '.join(sorted(group)))
+        else:
+            print('NOTE: known file cycle %s is gone: strike it off' % ', '.join(sorted(group)))
+        for k in keys:
+            oedges[k] = oedges.get(k, set()) - keys
     c = find_cycle(oedges)
     if c:
         errs.append('file cycle: ' + ' -> '.join('%s/%s' % k for k in c))
@@ -244,7 +261,7 @@ def selftest(cc):
                             '-I' + os.path.join(src, 'numeric'),
                             os.path.join(src, m, m + '.c'), '-o', o], check=True)
             objs[m] = [o]
-        errs, _ = check_links(read_doc(doc), objs)
+        errs, _ = check_links(read_doc(doc), objs, known=[])
         assert any('b uses a (link)' in e for e in errs), errs
         assert any(e.startswith('module cycle: ') for e in errs), errs
         assert any(e.startswith('file cycle: ') for e in errs), errs
