@@ -17,7 +17,11 @@ endfunction()
 add_test(NAME function_lengths
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths.py
           ${PROJECT_SOURCE_DIR}/src --limit 100 --selftest)
-set_tests_properties(function_lengths PROPERTIES TIMEOUT 60)
+# and none in the library over 80 (its own exceptions: none)
+add_test(NAME function_lengths_core
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths.py
+          ${PROJECT_SOURCE_DIR}/src/core --limit 80 --selftest)
+set_tests_properties(function_lengths function_lengths_core PROPERTIES TIMEOUT 60)
 # the daemon: no function over 80 lines (issue 12)
 add_test(NAME function_lengths_server
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths.py

@@ -26,7 +26,6 @@ LIMIT = 100
 # (Issue 12 splits them once their owners' work of today has landed.)
 KNOWN = {
     # (path relative to SRC_DIR, function name): issue that splits it
-    ('core/adiabatic/adiabatic_energy.c', 'bkp_adia_half_solve'): 12,   # file of #10
     ('api/api_scene.c', 'parse'): 12,                         # file of #10
 }
 

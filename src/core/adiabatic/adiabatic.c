@@ -151,6 +151,68 @@ static double tf_fn(double theta, void *p)
     return log(lam) - log(c->L);
 }
 
+/* Eq. lambda-beta solved for tau: tau_f = (L zeta^1/2 Lambda^((1-beta)/2))^(8/(3-beta)) */
+static enum bk_status tau_f_closed(const bk_eps0 *sp, double L, bk_value *tau_f, bk_error *err)
+{
+    double dl = 0.125 * (3.0 - sp->beta);
+    double lt =
+        (log(L) + 0.5 * log(bk_eps0_zeta(sp)) - 0.5 * (sp->beta - 1.0) * log(sp->Lambda)) / dl;
+    if (!(lt >= log(1e-300) && lt <= log(1e300)))
+        return bk_error_set(err, BK_ENOSOL, "L",
+                            "lambda(tau) = L at tau = exp(%.6g), outside [1e-300, 1e300]", lt);
+    tau_f->val = exp(lt);
+    tau_f->err = tau_f->val * 8.0 * DBL_EPSILON * (1.0 + fabs(lt));
+    return BK_OK;
+}
+
+/* The secant iteration on f(theta) = ln(lambda/L) in theta = ln tau: its
+ * bracket [a, b] (infinite ends until a sign change), the last two points
+ * and the steps taken. */
+typedef struct {
+    double a, b, th, f, thp, fp;
+    int it;
+} tf_iter;
+
+/* secant in theta from tau = L^4 with the type I slope 1/4, bracketed and
+ * clamped to [1e-300, 1e300], at most 100 steps */
+static void tf_secant(tf_ctx *c, double L, tf_iter *I)
+{
+    double th0 = fmax(fmin(4.0 * log(L), 680.0), -680.0);
+    double f0 = tf_fn(th0, c);
+    I->a = -INFINITY;
+    I->b = INFINITY;
+    I->th = I->thp = th0;
+    I->f = I->fp = f0;
+    for (I->it = 0; I->it < 100 && c->st == BK_OK; I->it++) {
+        double th = I->th, f = I->f;
+        if (f < 0.0)
+            I->a = th;
+        else
+            I->b = th;
+        double tn;
+        if (I->it == 0)
+            tn = th - f / 0.25;
+        else
+            tn = th - f * (th - I->thp) / (f - I->fp);
+        if (isfinite(I->a) && isfinite(I->b) && !(tn > I->a && tn < I->b))
+            tn = 0.5 * (I->a + I->b);
+        if (!isfinite(tn))
+            tn = th - f / 0.25;
+        tn = fmax(fmin(tn, log(1e300)), log(1e-300));
+        double step = fabs(tn - th);
+        I->thp = th;
+        I->fp = f;
+        I->th = tn;
+        if (step <= 1e-13 * fmax(1.0, fabs(tn)))
+            break;
+        I->f = tf_fn(tn, c);
+        if (c->st == BK_OK && fabs(I->f) <= 2.0 * DBL_EPSILON)
+            break;
+        if (isfinite(I->a) && isfinite(I->b) && I->b - I->a <= 1e-13 * fmax(1.0, fabs(tn)))
+            break;
+    }
+}
+
 enum bk_status bk_adiabatic_tau_f(const bk_eps0 *sp, double L, double tol, bk_value *tau_f,
                                   bk_error *err)
 {
@@ -161,73 +223,26 @@ enum bk_status bk_adiabatic_tau_f(const bk_eps0 *sp, double L, double tol, bk_va
         return bk_error_set(err, BK_EINVAL, "L", "L must be a finite number > 0");
     if ((st = bk_eps0_check(sp, L, err)) != BK_OK)
         return st;
-    if (sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II) {
-        /* Eq. lambda-beta: tau_f = (L zeta^1/2 Lambda^((1-beta)/2))^(8/(3-beta)) */
-        double dl = 0.125 * (3.0 - sp->beta);
-        double lt =
-            (log(L) + 0.5 * log(bk_eps0_zeta(sp)) - 0.5 * (sp->beta - 1.0) * log(sp->Lambda)) /
-            dl;
-        if (!(lt >= log(1e-300) && lt <= log(1e300)))
-            return bk_error_set(err, BK_ENOSOL, "L",
-                                "lambda(tau) = L at tau = exp(%.6g), outside [1e-300, 1e300]",
-                                lt);
-        tau_f->val = exp(lt);
-        tau_f->err = tau_f->val * 8.0 * DBL_EPSILON * (1.0 + fabs(lt));
-        return BK_OK;
-    }
+    if (sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II)
+        return tau_f_closed(sp, L, tau_f, err);
     bkp_adia_model *m = model_new();
     if (m == NULL)
         return bk_error_set(err, BK_ENOMEM, "", "out of memory");
     tf_ctx c = {m, sp, L, fmin(tol, 1e-10), BK_OK, err, 0.0};
-    /* secant in theta from tau = L^4 with the type I slope 1/4, bracketed */
-    double th0 = fmax(fmin(4.0 * log(L), 680.0), -680.0);
-    double f0 = tf_fn(th0, &c);
-    double a = -INFINITY, b = INFINITY, fa = 0.0, fb = 0.0, th = th0, f = f0;
-    double thp = th0, fp = f0;
-    int it;
-    for (it = 0; it < 100 && c.st == BK_OK; it++) {
-        if (f < 0.0) {
-            a = th;
-            fa = f;
-        } else {
-            b = th;
-            fb = f;
-        }
-        double tn;
-        if (it == 0)
-            tn = th - f / 0.25;
-        else
-            tn = th - f * (th - thp) / (f - fp);
-        if (isfinite(a) && isfinite(b) && !(tn > a && tn < b))
-            tn = 0.5 * (a + b);
-        if (!isfinite(tn))
-            tn = th - f / 0.25;
-        tn = fmax(fmin(tn, log(1e300)), log(1e-300));
-        double step = fabs(tn - th);
-        thp = th;
-        fp = f;
-        th = tn;
-        if (step <= 1e-13 * fmax(1.0, fabs(th)))
-            break;
-        f = tf_fn(th, &c);
-        if (c.st == BK_OK && fabs(f) <= 2.0 * DBL_EPSILON)
-            break;
-        if (isfinite(a) && isfinite(b) && b - a <= 1e-13 * fmax(1.0, fabs(th)))
-            break;
-    }
-    (void)fa;
-    (void)fb;
+    tf_iter I;
+    tf_secant(&c, L, &I);
+    double th = I.th, f = I.f, thp = I.thp, fp = I.fp;
     double slope = fp != f && thp != th ? fabs((f - fp) / (th - thp)) : 0.25;
     double rel = c.rel;
     model_delete(m);
     if (c.st != BK_OK)
         return c.st;
-    if (it >= 100)
+    if (I.it >= 100)
         return bk_error_set(err, BK_ENOSOL, "L",
                             "no crossover time tau_f with lambda(tau_f) = L was found");
     /* a clamp of the range is no root: without a sign change the secant has
      * only walked to the edge (lambda > L, or < L, at every tau) */
-    if (!(isfinite(a) && isfinite(b)) && !(fabs(f) <= 1e-6))
+    if (!(isfinite(I.a) && isfinite(I.b)) && !(fabs(f) <= 1e-6))
         return bk_error_set(err, BK_ENOSOL, "L",
                             "lambda(tau) %s L at every tau in [1e-300, 1e300] (lambda/L = "
                             "%.3g at tau = %.3g): no crossover time tau_f exists",

@@ -214,6 +214,134 @@ void bkp_adia_half_free(bkp_adia_half *h)
     h->haveA = h->haveB = h->haveC = h->haveD = 0;
 }
 
+/* Terminal limit: if F and G are constant over [0, psi_m] of the parabola
+ * psi_m = |F(0)| Xh^2/2 to double precision (every live mode has relaxed:
+ * F'(psi) underflows), the tension-free release Phi'' = zeta I(0, tau) is
+ * exact and the energy substitution (tc^2 = 2g/F' -> inf) is not needed.
+ * Returns 1 (and fills h) when it holds. */
+static int solve_parabolic(bkp_adia_half *h)
+{
+    const bkp_adia_model *m = h->m;
+    double Xh = h->Xh;
+    double c0 = fabs(m->C[0]), pm = 0.5 * c0 * Xh * Xh;
+    if (!(isfinite(pm) && pm < 0.5 * m->psi_b))
+        return 0;
+    double F1, G0 = bkp_adia_G(m, 0.0), Gm = bkp_adia_G(m, pm), Fm;
+    bkp_adia_F(m, pm, &Fm, &F1, NULL, NULL);
+    double rel = fmax(F1 * pm / c0, fabs(Gm - G0) / fabs(G0));
+    if (!(rel <= 1e-17 && fabs(Fm + c0) <= 1e-17 * c0))
+        return 0;
+    h->parabolic = 1;
+    h->par_err = rel + 4.0 * DBL_EPSILON;
+    h->psi_m = pm;
+    h->y = m->psi_b - pm;
+    h->T = sqrt(pm);
+    h->ST = c0 * Xh / h->T;
+    h->g = c0;
+    h->W0 = F1;
+    h->Wsub = F1;
+    h->dW = 0.0;
+    h->A0 = Xh;
+    h->A0_err = 0.0;
+    h->y_err = 4.0 * DBL_EPSILON * pm;
+    h->Gm = G0;
+    h->PA.err = h->PB.err = h->PC.err = h->PD.err = 0.0;
+    return 1;
+}
+
+/* The root in w of f(w) = ln(A0(w)/Xh) (decreasing): its bracket [a, b]
+ * with f(a) > 0 > f(b), the previous point (wp, fp) and the next wc. */
+typedef struct {
+    double a, fa, b, fb;
+    double wp, fp, wc;
+} mid_root;
+
+/* The bracket from W_LO (f(W_LO) = ln(A_lo/Xh) > 0) and w = 0, and an
+ * asymptotic guess for the second point: separated ends, y ~ e^(-k dx); or
+ * overlapping, psi_m ~ Xh^2 (the parabola of a tension-free release).
+ * *A0 = A0(0). */
+static enum bk_status mid_bracket(bkp_adia_half *h, double A_lo, mid_root *R, double *A0,
+                                  bk_error *err)
+{
+    const bkp_adia_model *m = h->m;
+    double Xh = h->Xh;
+    R->a = W_LO;
+    R->fa = log(A_lo / Xh);
+    R->b = W_HI;
+    R->fb = -INFINITY;
+    double w0 = 0.0;
+    enum bk_status st = eval_A(h, w0, A0, err);
+    if (st != BK_OK)
+        return st;
+    double f0 = log(*A0 / Xh);
+    if (f0 > 0.0) {
+        R->a = w0;
+        R->fa = f0;
+    } else {
+        R->b = w0;
+        R->fb = f0;
+    }
+    double w1;
+    if (Xh > *A0) {
+        double k = sqrt(m->dF_b), dx = Xh - *A0;
+        w1 = -k * dx - log(2.0 - exp(-k * dx));
+    } else {
+        double r = Xh / *A0;
+        double pm = 0.5 * m->psi_b * r * r;
+        w1 = log((m->psi_b - pm) / pm);
+    }
+    if (!(w1 > R->a && w1 < R->b))
+        w1 = 0.5 * (R->a + R->b);
+    R->wp = w0;
+    R->fp = f0;
+    R->wc = w1;
+    return BK_OK;
+}
+
+/* Secant from the last two points, safeguarded into (a, b) (regula falsi,
+ * then bisection), at most 80 steps; *A1 and *slope at the last point. */
+static enum bk_status mid_secant(bkp_adia_half *h, mid_root *R, double *A1, double *slope,
+                                 bk_error *err)
+{
+    double Xh = h->Xh, fc = 0.0;
+    enum bk_status st;
+    int it;
+    for (it = 0; it < 80; it++) {
+        double wc = R->wc;
+        if ((st = eval_A(h, wc, A1, err)) != BK_OK)
+            return st;
+        fc = log(*A1 / Xh);
+        if (wc != R->wp)
+            *slope = (fc - R->fp) / (wc - R->wp);
+        if (fc == 0.0)
+            break;
+        if (fc > 0.0) {
+            R->a = wc;
+            R->fa = fc;
+        } else {
+            R->b = wc;
+            R->fb = fc;
+        }
+        double wn = *slope != 0.0 ? wc - fc / *slope : NAN;
+        if (!(wn > R->a && wn < R->b) || !isfinite(wn)) {
+            if (isfinite(R->fb) && isfinite(R->fa))
+                wn = R->a - R->fa * (R->b - R->a) / (R->fb - R->fa); /* regula falsi */
+            if (!(wn > R->a && wn < R->b))
+                wn = 0.5 * (R->a + R->b);
+        }
+        double step = fabs(wn - wc);
+        R->wp = wc;
+        R->fp = fc;
+        if (step <= 1e-14 * fmax(1.0, fabs(wc)) || fabs(fc) <= 4.0 * DBL_EPSILON)
+            break;
+        R->wc = wn;
+    }
+    if (it >= 80)
+        return bk_error_set(err, BK_EMAXITER, "L",
+                            "the midpoint of the rod (s(Phi_m) = L/2) did not converge");
+    return BK_OK;
+}
+
 enum bk_status bkp_adia_half_solve(bkp_adia_half *h, const bkp_adia_model *m, double Xh,
                                    double tol, bk_error *err)
 {
@@ -225,37 +353,9 @@ enum bk_status bkp_adia_half_solve(bkp_adia_half *h, const bkp_adia_model *m, do
     h->plateau = 0;
     h->pp = h->pp_err = 0.0;
     h->parabolic = 0;
+    if (solve_parabolic(h))
+        return BK_OK;
     enum bk_status st;
-    /* Terminal limit: if F and G are constant over [0, psi_m] of the parabola
-     * psi_m = |F(0)| Xh^2/2 to double precision (every live mode has relaxed:
-     * F'(psi) underflows), the tension-free release Phi'' = zeta I(0, tau) is
-     * exact and the energy substitution (tc^2 = 2g/F' -> inf) is not needed. */
-    {
-        double c0 = fabs(m->C[0]), pm = 0.5 * c0 * Xh * Xh;
-        if (isfinite(pm) && pm < 0.5 * m->psi_b) {
-            double F1, G0 = bkp_adia_G(m, 0.0), Gm = bkp_adia_G(m, pm), Fm;
-            bkp_adia_F(m, pm, &Fm, &F1, NULL, NULL);
-            double rel = fmax(F1 * pm / c0, fabs(Gm - G0) / fabs(G0));
-            if (rel <= 1e-17 && fabs(Fm + c0) <= 1e-17 * c0) {
-                h->parabolic = 1;
-                h->par_err = rel + 4.0 * DBL_EPSILON;
-                h->psi_m = pm;
-                h->y = m->psi_b - pm;
-                h->T = sqrt(pm);
-                h->ST = c0 * Xh / h->T;
-                h->g = c0;
-                h->W0 = F1;
-                h->Wsub = F1;
-                h->dW = 0.0;
-                h->A0 = Xh;
-                h->A0_err = 0.0;
-                h->y_err = 4.0 * DBL_EPSILON * pm;
-                h->Gm = G0;
-                h->PA.err = h->PB.err = h->PC.err = h->PD.err = 0.0;
-                return BK_OK;
-            }
-        }
-    }
     double A_lo;
     if ((st = eval_A(h, W_LO, &A_lo, err)) != BK_OK)
         return st;
@@ -267,67 +367,11 @@ enum bk_status bkp_adia_half_solve(bkp_adia_half *h, const bkp_adia_model *m, do
         h->y_err = h->y;
         return BK_OK;
     }
-    /* bracket [a, b] in w with f(a) > 0 > f(b), f = ln(A0/Xh) decreasing */
-    double a = W_LO, fa = log(A_lo / Xh), b = W_HI, fb = -INFINITY;
-    double w0 = 0.0, A0;
-    if ((st = eval_A(h, w0, &A0, err)) != BK_OK)
+    mid_root R;
+    double A1, slope = 0.0;
+    if ((st = mid_bracket(h, A_lo, &R, &A1, err)) != BK_OK ||
+        (st = mid_secant(h, &R, &A1, &slope, err)) != BK_OK)
         return st;
-    double f0 = log(A0 / Xh);
-    if (f0 > 0.0) {
-        a = w0;
-        fa = f0;
-    } else {
-        b = w0;
-        fb = f0;
-    }
-    /* asymptotic guess for the second point: separated, y ~ e^(-k dx); or
-     * overlapping, psi_m ~ Xh^2 (the parabola of a tension-free release) */
-    double w1;
-    if (Xh > A0) {
-        double k = sqrt(m->dF_b), dx = Xh - A0;
-        w1 = -k * dx - log(2.0 - exp(-k * dx));
-    } else {
-        double r = Xh / A0;
-        double pm = 0.5 * m->psi_b * r * r;
-        w1 = log((m->psi_b - pm) / pm);
-    }
-    if (!(w1 > a && w1 < b))
-        w1 = 0.5 * (a + b);
-    double wp = w0, fp = f0, wc = w1, fc = 0.0, slope = 0.0, A1 = A0;
-    int it;
-    for (it = 0; it < 80; it++) {
-        if ((st = eval_A(h, wc, &A1, err)) != BK_OK)
-            return st;
-        fc = log(A1 / Xh);
-        if (wc != wp)
-            slope = (fc - fp) / (wc - wp);
-        if (fc == 0.0)
-            break;
-        if (fc > 0.0) {
-            a = wc;
-            fa = fc;
-        } else {
-            b = wc;
-            fb = fc;
-        }
-        /* secant from the last two points, safeguarded into (a, b) */
-        double wn = slope != 0.0 ? wc - fc / slope : NAN;
-        if (!(wn > a && wn < b) || !isfinite(wn)) {
-            if (isfinite(fb) && isfinite(fa))
-                wn = a - fa * (b - a) / (fb - fa); /* regula falsi */
-            if (!(wn > a && wn < b))
-                wn = 0.5 * (a + b);
-        }
-        double step = fabs(wn - wc);
-        wp = wc;
-        fp = fc;
-        if (step <= 1e-14 * fmax(1.0, fabs(wc)) || fabs(fc) <= 4.0 * DBL_EPSILON)
-            break;
-        wc = wn;
-    }
-    if (it >= 80)
-        return bk_error_set(err, BK_EMAXITER, "L",
-                            "the midpoint of the rod (s(Phi_m) = L/2) did not converge");
     h->A0 = A1;
     /* error of y: the residual and the panel error through dA0/dy */
     double dAdw = fabs(slope) * Xh;

@@ -310,70 +310,79 @@ static double f0_narrow(double beta, double a, double b, double *err)
     return s1;
 }
 
-enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
+/* The cutoffs in scaled form: x = 2 q~^4 = 2 q^4 tau (0 / inf when none)
+ * and q~ = q tau^(1/4) (qa = 0 when xa underflows). */
+typedef struct {
+    double xa, xb, qa, qb;
+} cutoffs;
+
+static enum bk_status scaled_cutoffs(const bkp_adia_model *m, double lt, cutoffs *c,
+                                     bk_error *err)
 {
     const bk_eps0 *sp = &m->sp;
     double beta = sp->beta;
-    double lt = log(m->tau);
-    m->ln_eps_s = (1.0 - beta) * log(sp->Lambda) + 0.25 * (beta - 1.0) * lt;
-    m->e_s = 0.25 * (beta - 1.0);
-    if (K + 2 > BKP_ADIA_KMAX + 2)
-        K = BKP_ADIA_KMAX;
-    m->K = K;
-    /* scaled cutoffs: x = 2 q~^4 = 2 q^4 tau (0 / inf when none) */
-    double xa = 0.0, xb = INFINITY, qa = 0.0, qb = INFINITY;
+    c->xa = 0.0;
+    c->xb = INFINITY;
+    c->qa = 0.0;
+    c->qb = INFINITY;
     if (sp->qmin > 0.0) {
         double l = log(2.0) + 4.0 * log(sp->qmin) + lt;
-        xa = l < -690.0 ? 0.0 : (l > 700.0 ? INFINITY : exp(l));
-        qa = exp(log(sp->qmin) + 0.25 * lt);
-        if (xa == 0.0 && beta >= 3.0)
+        c->xa = l < -690.0 ? 0.0 : (l > 700.0 ? INFINITY : exp(l));
+        c->qa = exp(log(sp->qmin) + 0.25 * lt);
+        if (c->xa == 0.0 && beta >= 3.0)
             return bk_error_set(err, BK_ERANGE, "qmin",
                                 "qmin^4 tau = %g underflows and beta = %g >= 3 needs the lower "
                                 "cutoff; ask a later tau or a larger qmin",
                                 exp(4.0 * log(sp->qmin) + lt), beta);
-        if (xa == 0.0)
-            qa = 0.0;
+        if (c->xa == 0.0)
+            c->qa = 0.0;
     }
     if (sp->qmax > 0.0) {
         double l = log(2.0) + 4.0 * log(sp->qmax) + lt;
-        xb = l > 700.0 ? INFINITY : exp(l);
-        qb = isfinite(xb) ? exp(log(sp->qmax) + 0.25 * lt) : INFINITY;
-        if (!isfinite(xb) && beta <= 1.0)
+        c->xb = l > 700.0 ? INFINITY : exp(l);
+        c->qb = isfinite(c->xb) ? exp(log(sp->qmax) + 0.25 * lt) : INFINITY;
+        if (!isfinite(c->xb) && beta <= 1.0)
             return bk_error_set(err, BK_ERANGE, "qmax",
                                 "qmax^4 tau = %g is beyond double range and beta = %g <= 1 "
                                 "needs the upper cutoff; ask an earlier tau",
                                 exp(4.0 * log(sp->qmax) + lt), beta);
     }
-    if (!(xa < xb))
+    if (!(c->xa < c->xb))
         return bk_error_set(err, BK_EINVAL, "qmax", "qmax must be larger than qmin");
+    return BK_OK;
+}
 
-    if (xa == 0.0 && !isfinite(xb)) {
-        /* no cutoff felt: the F_beta series (fbeta.h), theta-free */
-        bkp_fbeta fb;
-        enum bk_status st;
-        int kf = K + 2 > BKP_FBETA_KMAX ? BKP_FBETA_KMAX : K + 2;
-        if ((st = bkp_fbeta_init(&fb, beta, kf, err)) != BK_OK)
-            return st;
-        if (K + 2 > fb.kmax)
-            K = m->K = fb.kmax - 2;
-        double rk = 1.0;
-        for (int k = 0; k <= K + 2; k++, rk *= m->rho) {
-            m->C[k] = fb.c[k] * rk;
-            m->Crel[k] = fb.c_relerr + 4.0 * DBL_EPSILON * k;
-        }
-        m->theta_free = 1;
-        m->c_relerr = fb.c_relerr;
-        return BK_OK;
+/* No cutoff felt: the F_beta series (fbeta.h), theta-free; K may shrink
+ * to what the series holds. */
+static enum bk_status fbeta_coeffs(bkp_adia_model *m, int K, bk_error *err)
+{
+    bkp_fbeta fb;
+    enum bk_status st;
+    int kf = K + 2 > BKP_FBETA_KMAX ? BKP_FBETA_KMAX : K + 2;
+    if ((st = bkp_fbeta_init(&fb, m->sp.beta, kf, err)) != BK_OK)
+        return st;
+    if (K + 2 > fb.kmax)
+        K = m->K = fb.kmax - 2;
+    double rk = 1.0;
+    for (int k = 0; k <= K + 2; k++, rk *= m->rho) {
+        m->C[k] = fb.c[k] * rk;
+        m->Crel[k] = fb.c_relerr + 4.0 * DBL_EPSILON * k;
     }
-    m->theta_free = 0;
-    double rel = 2.0 * DBL_EPSILON;
-    /* C_0 */
+    m->theta_free = 1;
+    m->c_relerr = fb.c_relerr;
+    return BK_OK;
+}
+
+/* C_0 = int q^-beta expm1(-2 q^4 tau) dq between the cutoffs (< 0) */
+static enum bk_status cutoff_C0(bkp_adia_model *m, const cutoffs *c, bk_error *err)
+{
+    double beta = m->sp.beta;
     double f0, e0;
-    if (qa > 0.0 && isfinite(qb) && qb < 2.0 * qa) {
-        f0 = f0_narrow(beta, qa, qb, &e0);
+    if (c->qa > 0.0 && isfinite(c->qb) && c->qb < 2.0 * c->qa) {
+        f0 = f0_narrow(beta, c->qa, c->qb, &e0);
     } else {
         double pb, eb, pa, ea;
-        if (phi0(beta, qb, &pb, &eb) != 0 || phi0(beta, qa, &pa, &ea) != 0)
+        if (phi0(beta, c->qb, &pb, &eb) != 0 || phi0(beta, c->qa, &pa, &ea) != 0)
             return bk_error_set(err, BK_ERANGE, "beta",
                                 "the stored-length integral could not be evaluated (beta = %g)",
                                 beta);
@@ -386,10 +395,16 @@ enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
                             f0, beta);
     m->C[0] = f0;
     m->Crel[0] = e0 / fabs(f0) + 2.0 * DBL_EPSILON;
-    /* C_k, k >= 1 */
+    return BK_OK;
+}
+
+/* C_k, k = 1 .. K + 2: incomplete Gamma functions between the cutoffs */
+static enum bk_status cutoff_Ck(bkp_adia_model *m, int K, const cutoffs *c, bk_error *err)
+{
+    double beta = m->sp.beta;
     for (int k = 1; k <= K + 2; k++) {
         double s = 0.25 * (2.0 * k + 1.0 - beta), lnD, r;
-        if (ln_gamma_int(s, xa, xb, &lnD, &r) != 0)
+        if (ln_gamma_int(s, c->xa, c->xb, &lnD, &r) != 0)
             return bk_error_set(err, BK_ERANGE, "beta",
                                 "the moment k = %d (incomplete Gamma at s = %g) could not be "
                                 "evaluated",
@@ -407,6 +422,27 @@ enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
         /* the logarithm's rounding, amplified by exp */
         m->Crel[k] = r + 2.0 * DBL_EPSILON * (1.0 + fabs(lnD) + lk.val + k);
     }
-    (void)rel;
     return BK_OK;
+}
+
+enum bk_status bkp_adia_power_coeffs(bkp_adia_model *m, int K, bk_error *err)
+{
+    const bk_eps0 *sp = &m->sp;
+    double beta = sp->beta;
+    double lt = log(m->tau);
+    m->ln_eps_s = (1.0 - beta) * log(sp->Lambda) + 0.25 * (beta - 1.0) * lt;
+    m->e_s = 0.25 * (beta - 1.0);
+    if (K + 2 > BKP_ADIA_KMAX + 2)
+        K = BKP_ADIA_KMAX;
+    m->K = K;
+    cutoffs c;
+    enum bk_status st = scaled_cutoffs(m, lt, &c, err);
+    if (st != BK_OK)
+        return st;
+    if (c.xa == 0.0 && !isfinite(c.xb))
+        return fbeta_coeffs(m, K, err);
+    m->theta_free = 0;
+    if ((st = cutoff_C0(m, &c, err)) != BK_OK)
+        return st;
+    return cutoff_Ck(m, K, &c, err);
 }
