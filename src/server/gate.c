@@ -22,6 +22,7 @@
 
 #define BKS_LINGER 2.0      /* seconds a refused connection may still send */
 #define BKS_REFUSAL_MAX 2048 /* bytes of a refusal (head and problem body)  */
+#define BKS_ACCEPT_PAUSE 0.1 /* seconds without accepting after EMFILE etc.  */
 
 typedef struct pend {
     int fd, lingering;
@@ -34,6 +35,7 @@ typedef struct pend {
 
 struct bks_gate {
     int lfd, efd, stopfd, stopped;
+    double paused_until; /* accept paused (out of descriptors) until then */
     bks_gate_cfg cfg;
     bks_gate_ops ops;
     bks_clients *clients;
@@ -169,17 +171,31 @@ static void accept_all(bks_gate *g)
         if (fd < 0) {
             if (errno == EINTR || errno == ECONNABORTED)
                 continue;
-            return; /* EAGAIN, or EMFILE and the like: retried at the next event */
+            if (errno != EAGAIN && errno != EWOULDBLOCK) {
+                /* out of descriptors or memory: the listening socket stays
+                 * readable, so stop watching it for BKS_ACCEPT_PAUSE rather
+                 * than spin; the sweep resumes it */
+                struct epoll_event el = {.events = 0, .data.ptr = &g->lfd};
+                epoll_ctl(g->efd, EPOLL_CTL_MOD, g->lfd, &el);
+                g->paused_until = now() + BKS_ACCEPT_PAUSE;
+            }
+            return;
         }
         accept_one(g, fd, &sa, salen);
     }
 }
 
-/* Close what waited too long: a head not complete within the header
- * deadline, a refused connection past its linger time. */
+/* Resume accepting after a pause; close what waited too long: a head not
+ * complete within the header deadline, a refused connection past its
+ * linger time. */
 static void sweep(bks_gate *g)
 {
     double t = now();
+    if (g->paused_until > 0 && t >= g->paused_until) {
+        struct epoll_event el = {.events = EPOLLIN, .data.ptr = &g->lfd};
+        epoll_ctl(g->efd, EPOLL_CTL_MOD, g->lfd, &el);
+        g->paused_until = 0;
+    }
     for (pend *p = g->head, *next; p; p = next) {
         next = p->next;
         if (p->lingering ? t - p->t0 > BKS_LINGER : t - p->t0 > g->cfg.header_timeout) {

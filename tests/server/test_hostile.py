@@ -15,7 +15,7 @@ GROUP
               makes that exit non-zero).
   dos         900 idle or trickling connections from 127.0.0.2 while a
               client on 127.0.0.1 gets 200s within 100 ms; slow clients cut
-              by the header deadline.
+              by the header deadline; out of file descriptors, no spinning.
   share       one address (127.0.0.2) flooding the compute queue gets its
               own 503s while another (127.0.0.1) is served; the queue and
               worker gauges and the rejection counters of /metrics.
@@ -587,6 +587,59 @@ def group_dos(exe):
         for s in socks:
             s.close()
         ok(d.stop() == 0, "dos: SIGTERM -> exit 0")
+    dos_descriptors(exe)
+
+
+def dos_descriptors(exe):
+    """Out of file descriptors (RLIMIT_NOFILE 64, 100 idle sockets): the
+    accept loop pauses instead of spinning on EMFILE, and serves again once
+    the sockets close."""
+    import resource
+
+    class Limited(Daemon):
+        def __init__(self):
+            lim = lambda: resource.setrlimit(resource.RLIMIT_NOFILE, (64, 64))
+            self.p = subprocess.Popen([exe, "--port", "0", "--no-access-log", "--per-client", "256",
+                                       "--header-timeout", "30"],
+                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                      preexec_fn=lim)
+            line = self.p.stdout.readline()
+            self.port = int(re.search(r":(\d+)$", line.strip()).group(1))
+
+    d = Limited()
+    socks = []
+    try:
+        for _ in range(100):
+            s = socket.socket()
+            s.bind(("127.0.0.2", 0))
+            s.setblocking(False)
+            try:
+                s.connect(("127.0.0.1", d.port))
+            except BlockingIOError:
+                pass
+            socks.append(s)
+        time.sleep(0.5)
+        cpu0 = cpu_seconds(d.p.pid)
+        time.sleep(1.0)
+        cpu = cpu_seconds(d.p.pid) - cpu0
+        ok(cpu < 0.1 * SLACK, f"dos: out of descriptors, {cpu:.2f} s CPU in 1 s (no spinning)")
+        for s in socks:
+            s.close()
+        socks = []
+        st = 0
+        for _ in range(50):
+            try:
+                st = get(d.port, "/healthz", timeout=2)[0]
+            except OSError:
+                st = 0
+            if st == 200:
+                break
+            time.sleep(0.1)
+        ok(st == 200, f"dos: /healthz 200 once the descriptors are free (got {st})")
+    finally:
+        for s in socks:
+            s.close()
+        ok(d.stop() == 0, "dos: descriptors: SIGTERM -> exit 0")
 
 
 HEAVY = "/v1/bulk?spectrum=power&beta=0.5&n_max=1e300&tol=1e-12&tau_min=1e-10&tau_max=1&n="
