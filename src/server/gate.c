@@ -34,7 +34,7 @@ typedef struct pend {
 } pend;
 
 struct bks_gate {
-    int lfd, efd, stopfd, stopped;
+    int lfd, efd, stopfd, stopped, started_once;
     double paused_until; /* accept paused (out of descriptors) until then */
     bks_gate_cfg cfg;
     bks_gate_ops ops;
@@ -242,8 +242,7 @@ bks_gate *bks_gate_new(int listen_fd, const bks_gate_cfg *cfg, const bks_gate_op
     struct epoll_event es = {.events = EPOLLIN, .data.ptr = &g->stopfd};
     if (g->peek == NULL || g->efd < 0 || g->stopfd < 0 ||
         epoll_ctl(g->efd, EPOLL_CTL_ADD, listen_fd, &el) != 0 ||
-        epoll_ctl(g->efd, EPOLL_CTL_ADD, g->stopfd, &es) != 0 ||
-        pthread_create(&g->th, NULL, run, g) != 0) {
+        epoll_ctl(g->efd, EPOLL_CTL_ADD, g->stopfd, &es) != 0) {
         if (g->efd >= 0)
             close(g->efd);
         if (g->stopfd >= 0)
@@ -252,7 +251,17 @@ bks_gate *bks_gate_new(int listen_fd, const bks_gate_cfg *cfg, const bks_gate_op
         free(g);
         return NULL;
     }
+    g->stopped = 1; /* until bks_gate_start */
     return g;
+}
+
+int bks_gate_start(bks_gate *g)
+{
+    if (pthread_create(&g->th, NULL, run, g) != 0)
+        return -1;
+    g->stopped = 0;
+    g->started_once = 1;
+    return 0;
 }
 
 void bks_gate_stop(bks_gate *g)
@@ -273,6 +282,8 @@ void bks_gate_free(bks_gate *g)
 {
     if (g == NULL)
         return;
+    if (g->stopped && g->lfd >= 0 && !g->started_once)
+        close(g->lfd); /* never started: the listening socket is still open */
     bks_gate_stop(g);
     close(g->efd);
     close(g->stopfd);

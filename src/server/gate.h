@@ -53,9 +53,14 @@ typedef struct bks_gate_stats {
     long waiting;                  /* connections in the gate now       */
 } bks_gate_stats;
 
-/* Start accepting on listen_fd (bound and listening; the gate owns it). */
+/* A gate on listen_fd (bound and listening; the gate owns it from here,
+ * also on failure of bks_gate_start).  It accepts nothing until
+ * bks_gate_start, so that the caller can publish the pointer first (the
+ * callbacks and other threads may use it as soon as connections arrive). */
 bks_gate *bks_gate_new(int listen_fd, const bks_gate_cfg *cfg, const bks_gate_ops *ops,
                        bks_clients *clients) __attribute__((warn_unused_result));
+/* Start the accept thread: 0, or -1 (then only bks_gate_free). */
+int bks_gate_start(bks_gate *g);
 /* Stop accepting: close the listening socket and every connection still in
  * the gate, join the thread (the statistics stay readable).  NULL-safe. */
 void bks_gate_stop(bks_gate *g);

@@ -1715,8 +1715,10 @@ static int start_gate(bks_server *s, char *err, size_t errlen)
                        max_head};
     bks_gate_ops ops = {gate_handoff, gate_format, gate_open, s};
     s->gate = bks_gate_new(fd, &gc, &ops, s->clients);
-    if (s->gate == NULL) {
+    if (s->gate == NULL)
         close(fd);
+    /* s->gate is set before the first connection can reach the handlers */
+    if (s->gate == NULL || bks_gate_start(s->gate) != 0) {
         snprintf(err, errlen, "cannot start the accept thread");
         return -1;
     }
