@@ -777,6 +777,42 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '503':
           $ref: '#/components/responses/Overloaded'
+  /cache-key/{endpoint}:
+    get:
+      tags: [service]
+      operationId: getCacheKey
+      summary: The cache key of a request (for a cache in front)
+      description: |
+        The key this daemon's cache uses for `GET /{endpoint}?{query}` —
+        the normalised query: keys sorted, numbers in round-trip form,
+        defaults filled in — in the `Buckle-Cache-Key` header of an empty
+        200, so that an HTTP cache in front keys on it too
+        (deploy/nginx/buckle.conf asks for it with auth_request): `beta=2`
+        and `beta=2.0` are one entry.  Nothing is computed.  Without the
+        header when the request is not a valid one (its answer is a
+        no-store problem, nothing to key).  The query string is the one of
+        the request to key; endpoint may contain a slash (`alpha/curve`).
+      parameters:
+        - name: endpoint
+          in: path
+          required: true
+          schema: {type: string}
+          example: alpha
+      responses:
+        '200':
+          description: The key in Buckle-Cache-Key, or no such header.
+          headers:
+            Buckle-Cache-Key:
+              description: The normalised request, e.g. `alpha?beta=2&tol=1e-10`.
+              schema: {type: string}
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /:
     get:
       tags: [service]

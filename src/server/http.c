@@ -86,7 +86,8 @@ typedef struct {
 
 enum route {
     R_UNKNOWN, R_API, R_SCENE, R_DASHBOARD, R_FAVICON, R_HEALTHZ, R_METRICS, R_OPENAPI,
-    R_LEGACY /* an API path without /v1: 308 to it */
+    R_LEGACY, /* an API path without /v1: 308 to it */
+    R_KEY     /* KEY_ROUTE + an API path: its cache key */
 };
 
 struct bks_server {
@@ -96,7 +97,7 @@ struct bks_server {
     bks_metrics *metrics;
     size_t max_uri;
     long soft_connections;
-    int l_dashboard, l_healthz, l_metrics, l_openapi, l_scene, l_simulate;
+    int l_dashboard, l_healthz, l_metrics, l_openapi, l_scene, l_simulate, l_key;
     size_t max_body;
     static_res dashboard, favicon, healthz, openapi;
     unsigned port;
@@ -884,6 +885,9 @@ static enum MHD_Result serve_scene(bks_server *s, struct MHD_Connection *c, req_
 
 /* ---- routing -------------------------------------------------------------- */
 
+#define KEY_ROUTE "/cache-key"
+#define KEY_HEADER_MAX 4096
+
 static int printable(const char *s)
 {
     for (; *s; s++)
@@ -924,6 +928,10 @@ static enum route classify(bks_server *s, const char *url, int *label)
         *label = s->l_openapi;
         return R_OPENAPI;
     }
+    if (strncmp(url, KEY_ROUTE "/", sizeof KEY_ROUTE) == 0) {
+        *label = s->l_key;
+        return R_KEY;
+    }
     /* the API under /v1 (BK_API_PREFIX); its old paths redirect there */
     int v1 = strncmp(url, BK_API_PREFIX "/", sizeof BK_API_PREFIX) == 0;
     const char *path = v1 ? url + sizeof BK_API_PREFIX - 1 : url;
@@ -939,6 +947,46 @@ static enum route classify(bks_server *s, const char *url, int *label)
             }
     *label = bks_metrics_label(s->metrics, "other");
     return R_UNKNOWN;
+}
+
+/* GET /cache-key/v1/ENDPOINT?QUERY: the key this daemon's cache uses for GET
+ * /v1/ENDPOINT?QUERY (bk_request_key: the normalised query), in the header
+ * Buckle-Cache-Key of an empty 200, so that a cache in front keys on it too
+ * (deploy/nginx/buckle.conf, with auth_request) and the normalisation rule
+ * keeps one home.  Nothing is computed.  No header when that GET is
+ * not a valid API request (its answer is a no-store problem: nothing to
+ * key) or its key would be longer than KEY_HEADER_MAX; 503 when out of
+ * memory.  Immutable: the key is a pure function of the target. */
+static enum MHD_Result serve_key(bks_server *s, struct MHD_Connection *c, req_state *rs,
+                                 const char *inner)
+{
+    args_ctx a = {bk_query_new(), 0, 0, ""};
+    bk_request *req = NULL;
+    bk_response b;
+    memset(&b, 0, sizeof b);
+    int label, oom = a.q == NULL;
+    if (!oom && classify(s, inner, &label) == R_API) {
+        MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, add_arg, &a);
+        oom = a.oom || (!a.bad &&
+                        bk_api_prepare(inner + sizeof BK_API_PREFIX, a.q, &req, &b) != 0 &&
+                        b.status == 503);
+    }
+    bk_response_clear(&b);
+    bk_query_free(a.q);
+    const char *key = req ? bk_request_key(req) : NULL;
+    struct MHD_Response *r =
+        oom ? NULL : MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
+    if (r == NULL) {
+        bk_request_free(req);
+        return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
+                            "Retry-After", "1");
+    }
+    if (key && strlen(key) <= KEY_HEADER_MAX && printable(key))
+        MHD_add_response_header(r, "Buckle-Cache-Key", key);
+    bk_request_free(req);
+    MHD_add_response_header(r, "Cache-Control", CC_IMMUTABLE);
+    add_common(r);
+    return queue(c, rs, 200, r, 0, 1);
 }
 
 static int has_body(struct MHD_Connection *c)
@@ -1280,6 +1328,7 @@ static enum MHD_Result serve_route(bks_server *s, struct MHD_Connection *c, req_
                                 NULL);
         return serve_static(c, rs, &s->openapi);
     case R_METRICS: return serve_metrics(s, c, rs);
+    case R_KEY: return serve_key(s, c, rs, url + sizeof KEY_ROUTE - 1);
     case R_UNKNOWN: break;
     }
     return not_found(c, rs, url);
@@ -1619,7 +1668,7 @@ static size_t gate_format(void *ctx, const bks_head_refusal *why, char *buf, siz
 static int make_metrics(bks_server *s)
 {
     const char *const own[] = {"dashboard", "healthz", "metrics", "openapi.yaml", "scene",
-                               "simulate"};
+                               "simulate", "cache-key"};
     const char *const *eps = bk_api_endpoints();
     size_t n = 0, k = sizeof own / sizeof own[0];
     while (eps[n])
@@ -1639,6 +1688,7 @@ static int make_metrics(bks_server *s)
     s->l_openapi = bks_metrics_label(s->metrics, "openapi.yaml");
     s->l_scene = bks_metrics_label(s->metrics, "scene");
     s->l_simulate = bks_metrics_label(s->metrics, "simulate");
+    s->l_key = bks_metrics_label(s->metrics, "cache-key");
     return 0;
 }
 
