@@ -2,8 +2,9 @@
 # The nginx caching tier (namespace buckle): deploy/nginx/buckle.conf with
 # the upstream pointed at the buckled Service, as a ConfigMap; its own
 # Deployment (cache on an emptyDir per pod) and Service.  Clients talk to
-# the buckle-cache Service.  tests/deploy/manifests.mjs checks that every
-# proxy_ directive here is the one in deploy/nginx/buckle.conf.
+# the buckle-cache Service.  tests/deploy/manifests.mjs checks that the
+# text is deploy/nginx/buckle.conf's from proxy_cache_path on, but for the
+# upstream block and the listen line.
 apiVersion: v1
 kind: ConfigMap
 metadata:
@@ -13,6 +14,15 @@ data:
   buckle.conf: |
     proxy_cache_path /var/cache/nginx/buckle levels=1:2 keys_zone=buckle:16m
                      max_size=1g inactive=30d use_temp_path=off;
+    # raw target -> normalised key (headers only: a few hundred bytes each)
+    proxy_cache_path /var/cache/nginx/buckle-keys levels=1:2 keys_zone=buckle_keys:8m
+                     max_size=64m inactive=1d use_temp_path=off;
+
+    # no key from the daemon: not cached, not looked up
+    map $buckle_key $buckle_nokey {
+        ""      1;
+        default 0;
+    }
 
     upstream buckled {
         # the Service spreads connections over the ready pods
@@ -43,7 +53,6 @@ data:
 
         proxy_cache buckle;
         proxy_cache_methods GET HEAD POST;
-        proxy_cache_key "$request_method $uri?$args $request_body";
         proxy_cache_lock on;
         proxy_cache_lock_timeout 60s;
         proxy_cache_lock_age 60s;
@@ -52,7 +61,36 @@ data:
         add_header X-Cache-Status $upstream_cache_status always;
 
         location / {
+            auth_request /.buckle-key;
+            auth_request_set $buckle_key $upstream_http_buckle_cache_key;
+            proxy_cache_key "$request_method $buckle_key";
+            proxy_cache_bypass $buckle_nokey;
+            proxy_no_cache $buckle_nokey;
+            error_page 500 = @uncached;   # no key: auth_request failed
             proxy_pass http://buckled;
+        }
+        location = /scene {
+            proxy_cache_key "$request_method $uri $request_body";
+            proxy_pass http://buckled;
+        }
+        location @uncached {
+            proxy_cache off;
+            proxy_pass http://buckled;
+        }
+        # the key of the client's target: a subrequest (internal), cached by
+        # the raw target; GET without the client's headers or body
+        location = /.buckle-key {
+            internal;
+            proxy_cache buckle_keys;
+            proxy_cache_methods GET;
+            proxy_cache_key $request_uri;
+            proxy_pass_request_headers off;
+            proxy_pass_request_body off;
+            # (a level's own proxy_set_header replaces all of the server's)
+            proxy_set_header Connection "";
+            proxy_set_header Host $host;
+            proxy_set_header Content-Length "";
+            proxy_pass http://buckled/cache-key$request_uri;
         }
         # liveness of the tier itself; the replicas' own /healthz is proxied
         # (never cached: no-store) at /healthz
@@ -103,7 +141,7 @@ spec:
         - name: conf
           configMap: {name: buckle-cache}
         - name: cache
-          emptyDir: {sizeLimit: 1Gi}
+          emptyDir: {sizeLimit: 1100Mi}   # results 1g + keys 64m
 ---
 apiVersion: v1
 kind: Service

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Deployment checks (issue 15): the systemd unit (systemd.sh), the cache
-# tier's fault test (fault.py), the Dockerfile and the Kubernetes manifests
+# tier's fault test (fault.py) and its cache key (cache_key.py), the Dockerfile and the Kubernetes manifests
 # (manifests.mjs).  tests/deploy/debian.sh (the .debs on a fresh Debian) needs
 # root and minutes: run by hand.
 if(NOT TARGET buckled OR BK_SANITIZE)
@@ -20,6 +20,12 @@ add_test(NAME deploy_fault
           $<TARGET_FILE:buckled> $<TARGET_FILE:buckle_cli> --nginx ${BK_NGINX})
 # a load of its own: never beside the latency-bound hostile tests (issue 11)
 set_tests_properties(deploy_fault PROPERTIES TIMEOUT 300 LABELS deploy RESOURCE_LOCK server_load)
+# the cache key is the daemon's normalised request (auth_request to
+# /cache-key); problems pass through; load-dependent answers are not cached
+add_test(NAME deploy_cache_key
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cache_key.py ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:buckled> $<TARGET_FILE:buckle_cli> --nginx ${BK_NGINX})
+set_tests_properties(deploy_cache_key PROPERTIES TIMEOUT 120 LABELS deploy)
 
 # The Dockerfile and the Kubernetes manifests: dockerfile-ast and
 # kubernetes-models from npm (package-lock.json here, installed by

@@ -123,8 +123,8 @@ def free_port():
 
 
 class Replica:
-    def __init__(self, name, buckled, tmp, port=0):
-        self.name, self.buckled, self.tmp = name, buckled, tmp
+    def __init__(self, name, buckled, tmp, port=0, extra=()):
+        self.name, self.buckled, self.tmp, self.extra = name, buckled, tmp, list(extra)
         self.start(port)
 
     def start(self, port):
@@ -133,7 +133,7 @@ class Replica:
                                    "--threads", "2", "--shutdown-timeout", "20",
                                    # a loaded test machine must not turn answers into
                                    # deadline 422s: this test is about failover
-                                   "--deadline", "60"],
+                                   "--deadline", "60"] + self.extra,
                                   stdout=subprocess.PIPE, stderr=self.log, text=True)
         line = self.p.stdout.readline()
         m = re.search(r"listening on .*:(\d+)$", line.strip())
@@ -161,7 +161,8 @@ def nginx_conf(src, tmp, port, ports, workers=2):
     subs = [(r"server 127\.0\.0\.1:8081 ", "server 127.0.0.1:%d " % ports[0]),
             (r"server 127\.0\.0\.1:8082 ", "server 127.0.0.1:%d " % ports[1]),
             (r"listen 127\.0\.0\.1:8080;", "listen 127.0.0.1:%d;" % port),
-            (r"/var/cache/nginx/buckle ", os.path.join(tmp, "cache") + " ")]
+            (r"/var/cache/nginx/buckle ", os.path.join(tmp, "cache") + " "),
+            (r"/var/cache/nginx/buckle-keys ", os.path.join(tmp, "cache-keys") + " ")]
     for pat, rep in subs:
         conf, n = re.subn(pat, rep, conf)
         if n != 1:
