@@ -7,23 +7,31 @@
 //    USER, a HEALTHCHECK on /healthz, the version label from an ARG whose
 //    default is project(VERSION);
 //  - deploy/k8s/*.yaml: every object valid against its Kubernetes schema
-//    (kubernetes-models), and the cross-references: probes on /healthz,
+//    (kubernetes-models: types, required fields, enums) and strict: every
+//    field of every nested object is one its type declares (the field
+//    lists of @kubernetes/client-node's models, generated from the
+//    Kubernetes OpenAPI spec), so a misspelled field fails -- shown on
+//    copies of the real objects with a field misspelled at several depths,
+//    each of which kubernetes-models alone accepts; and the cross-references: probes on /healthz,
 //    requests and limits, grace period > BUCKLED_SHUTDOWN_TIMEOUT + preStop,
 //    memory limit >= cache + connections + 64 MiB, Service/PDB selectors
 //    match the pods, the HPA scales the Deployment on CPU, the image tag is
-//    the version, the cache tier's ConfigMap carries deploy/nginx/buckle.conf's
-//    proxy_ directives unchanged, kustomization.yaml lists every file.
+//    the version, the cache tier's ConfigMap is deploy/nginx/buckle.conf
+//    (its upstream and listen lines apart), kustomization.yaml lists every file.
 // usage: node manifests.mjs SOURCE_DIR "DEB_DEPENDS"
 import fs from "node:fs";
 import path from "node:path";
 import { DockerfileParser } from "dockerfile-ast";
 import YAML from "yaml";
+// the generated models only (the package's index pulls in its HTTP client)
+import * as k8sModels from "@kubernetes/client-node/dist/gen/models/all.js";
 
 const [src, debDepends] = process.argv.slice(2);
 let failures = 0, passes = 0;
 function ok(cond, msg) {
   if (cond) passes++;
   else { failures++; console.error("manifests: FAIL: " + msg); }
+  return cond;
 }
 const read = (p) => fs.readFileSync(path.join(src, p), "utf8");
 const version = /project\(buckle VERSION ([0-9.]+)/.exec(read("CMakeLists.txt"))[1];
@@ -100,6 +108,65 @@ async function model(obj) {
   return new m[obj.kind](obj);
 }
 
+// ---- unknown fields: @kubernetes/client-node's attributeTypeMap -----------
+// The model class of a top-level object: apps/v1 Deployment -> V1Deployment,
+// autoscaling/v2 HorizontalPodAutoscaler -> V2HorizontalPodAutoscaler.
+function modelName(obj) {
+  const ver = obj.apiVersion.split("/").at(-1);
+  return ver[0].toUpperCase() + ver.slice(1) + obj.kind;
+}
+
+const SCALARS = new Set(["string", "number", "boolean", "Date", "any", "object", "IntOrString",
+                         "V1MicroTime"]);
+
+// Paths of the fields in value that type (a model name, Array<T>,
+// { [key: string]: T; } or a scalar) does not declare; "?type" when a
+// type is unknown to the models (the walker itself is then wrong).
+function unknownFields(value, type, at = "") {
+  if (value === null || value === undefined || SCALARS.has(type)) return [];
+  let m = /^Array<(.+)>$/.exec(type);
+  if (m) return Array.isArray(value) ? value.flatMap((v, i) => unknownFields(v, m[1], `${at}[${i}]`)) : [];
+  m = /^\{ \[key: string\]: (.+); \}$/.exec(type);
+  if (m) return Object.entries(value).flatMap(([k, v]) => unknownFields(v, m[1], `${at}.${k}`));
+  const cls = k8sModels[type];
+  if (!cls || !cls.attributeTypeMap) return [`${at} ?${type}`];
+  if (typeof value !== "object" || Array.isArray(value)) return [];
+  const fields = new Map(cls.attributeTypeMap.map((a) => [a.baseName, a.type]));
+  return Object.entries(value).flatMap(([k, v]) =>
+    fields.has(k) ? unknownFields(v, fields.get(k), `${at}.${k}`) : [`${at}.${k}`]);
+}
+
+// Misspelled copies of the real objects: the strict check must reject
+// each, at the path of the misspelling; kubernetes-models alone passes it.
+const MISSPELLED = [
+  ["Deployment", (o) => { o.spec.replica = o.spec.replicas; delete o.spec.replicas; }, ".spec.replica"],
+  ["Deployment", (o) => { const c = o.spec.template.spec.containers[0];
+    c.readinesProbe = c.readinessProbe; delete c.readinessProbe; },
+   ".spec.template.spec.containers[0].readinesProbe"],
+  ["Deployment", (o) => { o.spec.template.spec.containers[0].livenessProbe.httpGet.paht = "/healthz"; },
+   ".spec.template.spec.containers[0].livenessProbe.httpGet.paht"],
+  ["Deployment", (o) => { o.spec.template.spec.containers[0].resources.limit = {}; },
+   ".spec.template.spec.containers[0].resources.limit"],
+  ["Service", (o) => { o.spec.ports[0].targetport = 8080; }, ".spec.ports[0].targetport"],
+  ["HorizontalPodAutoscaler", (o) => { o.spec.maxReplica = 3; }, ".spec.maxReplica"],
+  ["PodDisruptionBudget", (o) => { o.spec.minAvaliable = 1; }, ".spec.minAvaliable"],
+  ["ConfigMap", (o) => { o.metadata.label = {}; }, ".metadata.label"],
+];
+
+async function checkMisspelled(objs) {
+  for (const [kind, spoil, at] of MISSPELLED) {
+    const orig = objs.find((o) => o.kind === kind);
+    if (!ok(orig, `a ${kind} to misspell`)) continue;
+    const bad = structuredClone(orig);
+    spoil(bad);
+    const found = unknownFields(bad, modelName(bad));
+    ok(found.length === 1 && found[0] === at, `misspelled ${kind} field ${at}: strict check found ${JSON.stringify(found)}`);
+    let loose = true;
+    try { (await model(bad)).validate(); } catch { loose = false; }
+    ok(loose, `misspelled ${kind} field ${at}: kubernetes-models alone accepts it (why the strict check is there)`);
+  }
+}
+
 function envOf(container) {
   return Object.fromEntries((container.env || []).map((e) => [e.name, e.value]));
 }
@@ -142,12 +209,18 @@ function checkCache(by) {
   const cm = by("ConfigMap", "buckle-cache"), d = by("Deployment", "buckle-cache"), svc = by("Service", "buckle-cache");
   ok(cm && d && svc, "cache tier ConfigMap, Deployment, Service present");
   if (!(cm && d && svc)) return;
+  // the ConfigMap's text is buckle.conf's from proxy_cache_path on, but
+  // for the upstream block (the Service) and the listen line
   const conf = cm.data["buckle.conf"];
-  const directives = read("deploy/nginx/buckle.conf").split("\n").map((l) => l.trim())
-    .filter((l) => /^proxy_/.test(l) && !l.startsWith("proxy_cache_path"));
-  ok(directives.length >= 12, `proxy_ directives in buckle.conf: ${directives.length}`);
-  const lines = new Set(conf.split("\n").map((l) => l.trim()));
-  for (const l of directives) ok(lines.has(l), `ConfigMap has "${l}"`);
+  const upstream = (t) => /upstream buckled \{[^}]*\}\n/.exec(t);
+  const file = read("deploy/nginx/buckle.conf");
+  const tail = file.slice(file.indexOf("proxy_cache_path"));
+  const wantConf = tail.replace(upstream(tail)[0], upstream(conf) ? upstream(conf)[0] : "?")
+    .replace("listen 127.0.0.1:8080;", "listen 8080;");
+  ok(conf === wantConf, "ConfigMap buckle.conf is deploy/nginx/buckle.conf (upstream, listen apart)" +
+     (conf === wantConf ? "" : `: first difference at line ${conf.split("\n").findIndex((l, i) => l !== wantConf.split("\n")[i]) + 1}`));
+  const directives = file.split("\n").map((l) => l.trim()).filter((l) => /^(proxy_|auth_request)/.test(l));
+  ok(directives.length >= 20, `proxy_ and auth_request directives in buckle.conf: ${directives.length}`);
   ok(/server buckled\.buckle\.svc\.cluster\.local:8080 /.test(conf), "upstream is the buckled Service");
   const pod = d.spec.template;
   ok(matches(svc.spec.selector, pod.metadata.labels), "cache Service selector matches its pods");
@@ -173,6 +246,8 @@ async function checkK8s() {
       } catch (e) {
         ok(false, `${f}: ${obj.kind} ${obj.metadata && obj.metadata.name}: ${e.message}`);
       }
+      const unknown = unknownFields(obj, modelName(obj));
+      ok(unknown.length === 0, `${f}: ${obj.kind} ${obj.metadata && obj.metadata.name}: unknown fields ${unknown}`);
       objs.push(obj);
     }
   }
@@ -181,6 +256,7 @@ async function checkK8s() {
   const by = (kind, name) => objs.find((o) => o.kind === kind && o.metadata.name === name);
   checkBuckled(by);
   checkCache(by);
+  await checkMisspelled(objs);
 }
 
 checkDockerfile();
