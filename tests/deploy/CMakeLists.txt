@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Deployment checks (issue 15): the systemd unit (systemd.sh), the cache
-# tier's fault test (fault.py) and its cache key (cache_key.py), the Dockerfile and the Kubernetes manifests
-# (manifests.mjs).  tests/deploy/debian.sh (the .debs on a fresh Debian) needs
-# root and minutes: run by hand.
+# tier's fault test (fault.py) and its cache key (cache_key.py), the
+# Dockerfile and the Kubernetes manifests (manifests.mjs), and the .debs on
+# a fresh Debian 12 (debian.sh).
 if(NOT TARGET buckled OR BK_SANITIZE)
   return()
 endif()
@@ -43,3 +43,12 @@ add_test(NAME deploy_manifests
           ${CMAKE_CURRENT_SOURCE_DIR}/manifests.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(deploy_manifests PROPERTIES FIXTURES_REQUIRED deploy_node TIMEOUT 120 LABELS deploy
   SKIP_RETURN_CODE 77)
+
+# The .debs (cpack, a build of their own under this build tree) installed
+# with apt-get in ../shared/tools/fresh-debian (or $FRESH_DEBIAN), the
+# daemon and a pkg-config consumer run from the installed paths.  Skipped
+# (77) when not root, without fresh-debian, or inside a chroot.
+add_test(NAME deploy_debian
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/debian.sh ${PROJECT_BINARY_DIR}/deb)
+set_tests_properties(deploy_debian PROPERTIES TIMEOUT 1800 LABELS deploy SKIP_RETURN_CODE 77
+  RESOURCE_LOCK server_load)

@@ -12,17 +12,35 @@
 #     `pkg-config --cflags --libs buckle` prints the CLI's alpha_2;
 #   - before that, the Dockerfile's runtime packages are these .debs'
 #     Depends (tests/deploy/manifests.mjs, given dpkg-deb's fields).
-# Not a ctest (root and minutes): run by hand, as deploy/README says.
+# The ctest deploy_debian (label deploy) runs it with BUILD_DIR under the
+# build tree; it is skipped (exit 77) where it cannot run: not root, no
+# fresh-debian (FRESH_DEBIAN, else ../shared/tools/fresh-debian beside the
+# repository), or already inside a chroot (fresh-debian's own, running the
+# suite: a chroot there cannot nest).  The Dockerfile cross-check needs the
+# npm modules of tests/deploy; without them (outside CI) it is left out.
 #   tests/deploy/debian.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 dir=${1:-build-deb}
 fresh=${FRESH_DEBIAN:-../shared/tools/fresh-debian}
+skip() { echo "debian: skipped: $*"; exit 77; }
+[ "$(id -u)" = 0 ] || skip "needs root (debootstrap, chroot)"
+[ -f "$fresh" ] || skip "no $fresh (set FRESH_DEBIAN to the fresh-debian script)"
+# ischroot (debianutils) says 0 inside a chroot; there, too, no mount has
+# its mount point at / (the machine's root mount lies outside)
+if ischroot 2>/dev/null || ! awk '$5 == "/" {f = 1} END {exit !f}' /proc/self/mountinfo; then
+  skip "inside a chroot (fresh-debian cannot nest one)"
+fi
 ./deploy/package.sh "$dir" >/dev/null
 # the Dockerfile's runtime packages against these very .debs' Depends
-./deploy/npm-ci.sh tests/deploy >/dev/null
 deps=$(for d in "$dir"/buckled_*.deb "$dir"/libbuckle[0-9]*.deb; do dpkg-deb -f "$d" Depends; done | paste -sd, -)
-(cd tests/deploy && node manifests.mjs "$PWD/../.." "$deps")
+rc=0
+./deploy/npm-ci.sh tests/deploy >/dev/null || rc=$?   # 77: no npm here (an error under CI)
+case $rc in
+  0) (cd tests/deploy && node manifests.mjs "$PWD/../.." "$deps") ;;
+  77) echo "debian: no npm modules in tests/deploy: Dockerfile cross-check left out" ;;
+  *) exit "$rc" ;;
+esac
 stage=$(mktemp -d /tmp/buckle-debs.XXXXXX)
 trap 'rm -rf "$stage"' EXIT
 cp "$dir"/*.deb tests/install/consumer/consumer.c "$stage/"
@@ -65,4 +83,4 @@ want=$(sed 's/.*"alpha":\([^,]*\),.*/\1/' <<<"$cli")
 echo "debian: pkg-config consumer against libbuckle-dev: $out"
 echo "debian: all checks passed"
 IN
-FRESH_SHARED=$stage "$fresh" . 'bash /srv/project/shared/inside.sh'
+FRESH_SHARED=$stage bash "$fresh" . 'bash /srv/project/shared/inside.sh'
