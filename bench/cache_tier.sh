@@ -8,8 +8,11 @@
 #   uncached  every request new (alpha, profile, tension with a counter in the
 #             parameters): each one is computed by a replica
 #   bench/cache_tier.sh [BUILD_DIR]   (env: DURATION=5 CONNS=32 THREADS=2)
-# Prints requests/s and the ratio tier / single per mix.  All on loopback,
-# on this machine's cores (the tier's replicas and nginx share them).
+# Prints requests/s and the ratio tier / single per mix, then the cost of
+# the normalised cache key on hits: the cached mix through a second nginx
+# whose key is the request as sent (no auth_request subrequest), against
+# the tier's.  All on loopback, on this machine's cores (the tier's
+# replicas and nginx share them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -84,8 +87,27 @@ conf=$(python3 -c "import sys; sys.path.insert(0, 'tests/deploy'); import fault;
 pids+=($!)
 for _ in $(seq 100); do curl -s -o /dev/null "http://127.0.0.1:$nport/nginx-health" && break; sleep 0.05; done
 
-s_base=http://127.0.0.1:$single t_base=http://127.0.0.1:$nport
-warm "$s_base"; warm "$t_base"; warm "$t_base"
+# the same tier keyed on the request as sent: the key subrequest left out
+rport=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+mkdir -p "$tmp/raw"; chmod 755 "$tmp/raw"
+rconf=$(python3 -c "import sys; sys.path.insert(0, 'tests/deploy'); import fault; print(fault.nginx_conf('.', '$tmp/raw', $rport, ($a, $b), $cores))")
+python3 - "$rconf" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+s, n = re.subn(r"\n\s*(auth_request|auth_request_set|proxy_cache_bypass|proxy_no_cache|error_page) [^\n]*;", "", s)
+s, k = re.subn(r"\nmap \$buckle_key \$buckle_nokey \{[^}]*\}", "", s)
+s, m = re.subn(r'proxy_cache_key "\$request_method \$buckle_key";', 'proxy_cache_key "$request_method $request_uri";', s)
+if (n, k, m) != (5, 1, 1):
+    sys.exit("cache_tier: buckle.conf has changed: %d, %d, %d rewritten" % (n, k, m))
+open(p, "w").write(s)
+PY
+"$NGINX" -p "$tmp/raw" -e "$tmp/raw/error.log" -c "$rconf" -g 'daemon off;' 2>"$tmp/raw/nginx.err" &
+pids+=($!)
+for _ in $(seq 100); do curl -s -o /dev/null "http://127.0.0.1:$rport/nginx-health" && break; sleep 0.05; done
+
+s_base=http://127.0.0.1:$single t_base=http://127.0.0.1:$nport r_base=http://127.0.0.1:$rport
+warm "$s_base"; warm "$t_base"; warm "$t_base"; warm "$r_base"; warm "$r_base"
 hit=$(curl -s -o /dev/null -D - "$t_base/alpha?beta=2" | tr -d '\r' | sed -n 's/^X-Cache-Status: //p')
 echo "cache_tier: $cores cores; wrk -t$WRK_THREADS -c$CONNS -d${DURATION}s; nginx $cores workers, replicas with $cores threads each; warm tier answer: $hit"
 printf '%-10s %16s %16s %8s\n' mix "single req/s" "nginx+2 req/s" ratio
@@ -94,3 +116,7 @@ for mix in cached uncached; do
   t=$(rps "$t_base" "$tmp/$mix.lua")
   printf '%-10s %16s %16s %8s\n' "$mix" "$s" "$t" "$(python3 -c "print(f'{$t/$s:.2f}')")"
 done
+r=$(rps "$r_base" "$tmp/cached.lua")
+t=$(rps "$t_base" "$tmp/cached.lua")
+echo "cache_tier: cost of the normalised key on hits (cached mix, tier): key as sent $r req/s," \
+     "normalised key $t req/s, ratio $(python3 -c "print(f'{$t/$r:.2f}')")"
