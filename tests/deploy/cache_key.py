@@ -250,6 +250,11 @@ def overload(tier, rep, cli_path, tmp):
               "overload: Cache-Control %s, Retry-After %s" % (h.get("cache-control"), h.get("retry-after")))
         check(h.get("content-type", "").startswith("application/problem+json"),
               "overload: Content-Type %s" % h.get("content-type"))
+        # the key request failed too (503): nginx proxied the request
+        # without a cache (@uncached), so no X-Cache-Status
+        check(h.get("x-cache-status") is None, "overload: X-Cache-Status %s, want none (@uncached)"
+              % h.get("x-cache-status"))
+        check(requests_logged([rep], "/cache-key/alpha") >= 1, "overload: no key request reached D")
     finally:
         idle.close()
     time.sleep(0.1)
