@@ -69,7 +69,8 @@ data:
             error_page 500 = @uncached;   # no key: auth_request failed
             proxy_pass http://buckled;
         }
-        location = /scene {
+        # POST /scene and /simulate: the JSON body is the request
+        location ~ ^/(scene|simulate)$ {
             proxy_cache_key "$request_method $uri $request_body";
             proxy_pass http://buckled;
         }

@@ -11,20 +11,20 @@ the raw target.  Asserted:
  1. equivalent spellings (reordered keys, 2 / 2.0 / 2e0 / %32, defaults
     written out): per group the first request is a MISS and every other,
     in two rounds over all spellings, a HIT; every body byte-identical to
-    the CLI's for the first spelling, one ETag; the replicas computed the
-    group once (their access logs) and were asked one key per raw spelling
-    (none in the second round: the keys are cached too);
+    the CLI's for the first spelling, one ETag; one request of the group
+    reached a replica (their access logs), which were asked one key per raw
+    spelling (none in the second round: the keys are cached too);
  2. problems pass through: 400 and 404 (no key: BYPASS, never stored, each
     request reaches a replica), the domain 422 (keyed and cached like a
     result): status, application/problem+json and the CLI's body;
     POST /scene keyed on its body: MISS then HIT;
  3. load-dependent answers are not cached: a replica with a 10 ms compute
     deadline answers a heavy request with the deadline 422, twice, each
-    computed (never a HIT) and marked no-store; a replica with all but one
-    connection slot taken (--max-connections 2 and an idle connection of
-    ours) answers 503 (no-store, Retry-After; its key request gets a 503
-    too, so nginx proxies it uncached); once the slot is free the same
-    request is a 200 MISS (the 503 was not stored) then a HIT.
+    computed (never a HIT) and marked no-store; a replica whose one compute
+    worker and one queue slot are taken (two slow requests of ours) answers
+    503 (no-store, Retry-After; its key is still given: that needs no
+    worker); once they are done the same request is a 200 MISS (the 503
+    was not stored) then a HIT.
 
 usage: cache_key.py SOURCE_DIR BUCKLED CLI [--nginx PATH]
 """
@@ -38,6 +38,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -68,6 +69,7 @@ GROUPS = [
 NOKEY = [("/alpha?beta=x", 400), ("/alpha?beta=2&beta=3", 400), ("/alpha?bogus=1&beta=2", 400),
          ("/nope?x=1", 404)]
 HEAVY = "/bulk?spectrum=flat&N=7e298&tau_min=1e-12&tau_max=1e3&n=1000"
+SLOW = "/bulk?spectrum=flat&N=%de298&tau_min=1e-12&tau_max=1e3&n=30000"  # ~1 s each
 
 
 def cli(cli_path, target, tmp, body=None):
@@ -116,6 +118,33 @@ def requests_logged(replicas, prefix):
                 with open(os.path.join(r.tmp, f)) as fh:
                     n += sum(1 for line in fh if (' "GET ' + prefix) in line)
     return n
+
+
+def settled(count, want, timeout=5.0):
+    """count() once it reached want (polled, at most timeout s) and 0.2 s
+    more passed: a replica writes its access-log line when the answer is
+    sent, which may be just after the client read it."""
+    end = time.time() + timeout
+    while count() < want and time.time() < end:
+        time.sleep(0.02)
+    time.sleep(0.2)
+    return count()
+
+
+def metric(port, name):
+    """A gauge of a replica's /metrics (-1 if absent)."""
+    s, body, _ = get(port, "/metrics")
+    for line in body.decode().splitlines():
+        if line.startswith(name + " "):
+            return int(float(line.split()[1]))
+    return -1
+
+
+def wait_metric(port, name, want, timeout=10.0):
+    end = time.time() + timeout
+    while metric(port, name) < want and time.time() < end:
+        time.sleep(0.01)
+    return metric(port, name) >= want
 
 
 class Tier:
@@ -169,7 +198,8 @@ def spellings(tier, reps, cli_path, tmp):
         seen = []
         for rnd in range(2):
             if rnd == 1:
-                keys_round1 = requests_logged(reps, "/cache-key" + path)
+                keys_round1 = settled(lambda: requests_logged(reps, "/cache-key" + path),
+                                      keys_before + len(g))
             for t in g:
                 s, body, h = get(tier.port, t)
                 seen.append(h.get("x-cache-status"))
@@ -186,9 +216,9 @@ def spellings(tier, reps, cli_path, tmp):
         misses += seen.count("MISS")
         check(seen[0] == "MISS" and all(x == "HIT" for x in seen[1:]),
               "%s: cache statuses %s, want one MISS then HITs" % (path, seen))
-        computed = log_lines(reps, path) - before
-        check(computed == 1, "%s: the replicas computed %d times for %d spellings, want 1"
-              % (path, computed, len(g)))
+        asked_rep = settled(lambda: log_lines(reps, path), before + 1) - before
+        check(asked_rep == 1, "%s: the replicas were asked %d times for %d spellings, want 1"
+              % (path, asked_rep, len(g)))
         asked = keys_round1 - keys_before
         check(asked == len(g), "%s: %d key requests in round 1 for %d spellings" % (path, asked, len(g)))
         again = requests_logged(reps, "/cache-key" + path) - keys_round1
@@ -211,7 +241,8 @@ def problems(tier, reps, cli_path, tmp, src):
                   "%s: Content-Type %s" % (t, h.get("content-type")))
             check(h.get("x-cache-status") == "BYPASS", "%s: X-Cache-Status %s, want BYPASS"
                   % (t, h.get("x-cache-status")))
-        check(log_lines(reps, path) - before == 2, "%s: not both requests reached a replica" % t)
+        check(settled(lambda: log_lines(reps, path), before + 2) - before == 2,
+              "%s: not both requests reached a replica" % t)
     with open(os.path.join(src, "docs", "scene-actin.json"), "rb") as fh:
         scene = fh.read()
     st, want = cli(cli_path, None, tmp, scene)
@@ -234,30 +265,29 @@ def deadline(tier, rep, cli_path, tmp):
         check("no-store" in h.get("cache-control", ""), "deadline %d: Cache-Control %s, want no-store"
               % (i, h.get("cache-control")))
         check(h.get("x-cache-status") != "HIT", "deadline %d: served from nginx's cache" % i)
-    check(log_lines([rep], "/bulk") - before == 2, "the deadline 422 was not computed twice")
+    check(settled(lambda: log_lines([rep], "/bulk"), before + 2) - before == 2,
+          "the deadline 422 was not computed twice")
 
 
 def overload(tier, rep, cli_path, tmp):
-    """Part 3b: 503 while every connection slot but one is taken."""
+    """Part 3b: 503 while the one compute worker and the one queue slot are
+    taken by two slow requests sent to the replica directly."""
     target = "/alpha?beta=2.25"
     st, want = cli(cli_path, target, tmp)
-    idle = socket.create_connection(("127.0.0.1", rep.port), 2)
-    try:
-        time.sleep(0.05)
-        s, body, h = get(tier.port, target)
-        check(s == 503, "overload: status %d, want 503" % s)
-        check("no-store" in h.get("cache-control", "") and h.get("retry-after"),
-              "overload: Cache-Control %s, Retry-After %s" % (h.get("cache-control"), h.get("retry-after")))
-        check(h.get("content-type", "").startswith("application/problem+json"),
-              "overload: Content-Type %s" % h.get("content-type"))
-        # the key request failed too (503): nginx proxied the request
-        # without a cache (@uncached), so no X-Cache-Status
-        check(h.get("x-cache-status") is None, "overload: X-Cache-Status %s, want none (@uncached)"
-              % h.get("x-cache-status"))
-        check(requests_logged([rep], "/cache-key/alpha") >= 1, "overload: no key request reached D")
-    finally:
-        idle.close()
-    time.sleep(0.1)
+    slow = [threading.Thread(target=get, args=(rep.port, SLOW % k)) for k in (1, 2)]
+    slow[0].start()
+    check(wait_metric(rep.port, "buckled_workers_busy", 1), "overload: the first slow request is not running")
+    slow[1].start()
+    check(wait_metric(rep.port, "buckled_queue_depth", 1), "overload: the second slow request is not queued")
+    s, body, h = get(tier.port, target)
+    check(s == 503, "overload: status %d, want 503" % s)
+    check("no-store" in h.get("cache-control", "") and h.get("retry-after"),
+          "overload: Cache-Control %s, Retry-After %s" % (h.get("cache-control"), h.get("retry-after")))
+    check(h.get("content-type", "").startswith("application/problem+json"),
+          "overload: Content-Type %s" % h.get("content-type"))
+    check(h.get("x-cache-status") == "MISS", "overload: X-Cache-Status %s" % h.get("x-cache-status"))
+    for th in slow:
+        th.join(120)
     seen = []
     for i in range(2):
         s, body, h = get(tier.port, target)
@@ -294,7 +324,8 @@ def main():
         t = Tier(a.nginx, a.src, os.path.join(tmp, "tier-c"), (C.port, C.port), nofail)
         tiers.append(t)
         deadline(t, C, a.cli, tmp)
-        D = fault.Replica("D", a.buckled, tmp, extra=["--max-connections", "2", "--threads", "1"])
+        D = fault.Replica("D", a.buckled, tmp, extra=["--workers", "1", "--queue", "1",
+                                                      "--queue-share", "1"])
         reps.append(D)
         t = Tier(a.nginx, a.src, os.path.join(tmp, "tier-d"), (D.port, D.port), nofail)
         tiers.append(t)
