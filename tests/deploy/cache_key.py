@@ -13,7 +13,9 @@ the raw target.  Asserted:
     in two rounds over all spellings, a HIT; every body byte-identical to
     the CLI's for the first spelling, one ETag; one request of the group
     reached a replica (their access logs), which were asked one key per raw
-    spelling (none in the second round: the keys are cached too);
+    spelling (none in the second round: the keys are cached too); with
+    Accept-Encoding: gzip the gzip variant (Vary) is one MISS then HITs
+    and inflates to the CLI's body;
  2. problems pass through: 400 and 404 (no key: BYPASS, never stored, each
     request reaches a replica), the domain 422 (keyed and cached like a
     result): status, application/problem+json and the CLI's body;
@@ -29,6 +31,7 @@ the raw target.  Asserted:
 usage: cache_key.py SOURCE_DIR BUCKLED CLI [--nginx PATH]
 """
 import argparse
+import gzip
 import http.client
 import json
 import os
@@ -88,9 +91,10 @@ def cli(cli_path, target, tmp, body=None):
     return json.loads(p.stdout)["status"], p.stdout
 
 
-def get(port, target, method="GET", body=None):
+def get(port, target, method="GET", body=None, extra=None):
     c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
     hdr = {"Content-Type": "application/json"} if body is not None else {}
+    hdr.update(extra or {})
     c.request(method, target, body=body, headers=hdr)
     r = c.getresponse()
     data = r.read()
@@ -227,6 +231,25 @@ def spellings(tier, reps, cli_path, tmp):
     return stats
 
 
+def gzip_variant(tier, cli_path, tmp):
+    """Part 1b: the daemon gzips large bodies for Accept-Encoding: gzip
+    (Vary: Accept-Encoding): nginx keeps that variant under the same key,
+    one MISS then HITs over the spellings, and the identity one stays."""
+    g = GROUPS[2]
+    st, want = cli(cli_path, g[0], tmp)
+    seen = []
+    for t in g + g:
+        s, body, h = get(tier.port, t, extra={"Accept-Encoding": "gzip"})
+        seen.append(h.get("x-cache-status"))
+        check(s == 200 and h.get("content-encoding") == "gzip" and "accept-encoding" in h.get("vary", "").lower(),
+              "%s gzip: %d, Content-Encoding %s, Vary %s" % (t, s, h.get("content-encoding"), h.get("vary")))
+        check(gzip.decompress(body) == want, "%s gzip: the inflated body is not the CLI's" % t)
+    check(seen[0] == "MISS" and all(x == "HIT" for x in seen[1:]), "gzip variant: cache statuses %s" % seen)
+    s, body, h = get(tier.port, g[-1])
+    check(body == want and h.get("content-encoding") is None and h.get("x-cache-status") == "HIT",
+          "identity after gzip: %s, Content-Encoding %s" % (h.get("x-cache-status"), h.get("content-encoding")))
+
+
 def problems(tier, reps, cli_path, tmp, src):
     """Part 2: problems without a key pass through uncached; POST /scene."""
     for t, st_want in NOKEY:
@@ -315,6 +338,7 @@ def main():
         t = Tier(a.nginx, a.src, os.path.join(tmp, "tier"), (A.port, B.port))
         tiers.append(t)
         stats.update(spellings(t, [A, B], a.cli, tmp))
+        gzip_variant(t, a.cli, tmp)
         problems(t, [A, B], a.cli, tmp, a.src)
         # load-dependent answers: one replica as both upstream servers,
         # never marked failed (max_fails=0), so that its answer reaches us

@@ -141,6 +141,18 @@ class Replica:
             raise SystemExit("fault: replica %s did not start: %r" % (self.name, line))
         self.port = int(m.group(1))
 
+    def busy(self):
+        """buckled_workers_busy of its /metrics (0 if it cannot be read)."""
+        try:
+            c = http.client.HTTPConnection("127.0.0.1", self.port, timeout=2)
+            c.request("GET", "/metrics")
+            for line in c.getresponse().read().decode().splitlines():
+                if line.startswith("buckled_workers_busy "):
+                    return int(float(line.split()[1]))
+        except (OSError, http.client.HTTPException, ValueError):
+            pass
+        return 0
+
     def healthy(self):
         try:
             c = http.client.HTTPConnection("127.0.0.1", self.port, timeout=2)
@@ -413,11 +425,14 @@ def main():
 
         def term_b():
             # slow requests go out (nginx balances them over A and B: ~6 x
-            # 0.2 s of work each, on 2 threads); 50 ms later B is surely in
-            # the middle of them (its access log shows it, check_drain)
+            # 0.2 s of work each, on 2 threads); once B computes one of them
+            # (its /metrics; at most 5 s on a loaded machine) it is in the
+            # middle of them (its access log shows it, check_drain)
             for k in heavy:
                 marks.setdefault("heavy", []).append(stream.fire(k))
-            time.sleep(0.05)
+            end = time.time() + 5
+            while B.busy() < 1 and time.time() < end:
+                time.sleep(0.005)
             marks["inflight_at_term"] = stream.inflight
             marks["term"] = time.time()
             B.p.send_signal(signal.SIGTERM)
