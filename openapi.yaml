@@ -791,13 +791,15 @@ paths:
         and `beta=2.0` are one entry.  Nothing is computed.  Without the
         header when the request is not a valid one (its answer is a
         no-store problem, nothing to key).  The query string is the one of
-        the request to key; endpoint may contain a slash (`alpha/curve`).
+        the request to key; endpoint is its path without the leading slash,
+        `v1/alpha` or `v1/alpha/curve`; an old path without `v1/` has no key
+        (it is a 308).
       parameters:
         - name: endpoint
           in: path
           required: true
           schema: {type: string}
-          example: alpha
+          example: v1/alpha
       responses:
         '200':
           description: The key in Buckle-Cache-Key, or no such header.

@@ -39,11 +39,11 @@ port_of() { # NAME -> its port, once it listens
 }
 
 cat >"$tmp/cached.lua" <<'LUA'
-local t = {"/alpha?beta=2", "/alpha?beta=1.5", "/exponents?beta=0.5",
-  "/profile?type=II&beta=2&xi=0.5,1,2", "/profile?type=I&beta=0&alpha_inf=1&xi_max=5&n=11&format=csv",
-  "/bulk?spectrum=flat&N=1e20&tau_min=1e-12&tau_max=1e3&n=50", "/tension?spectrum=thermal&lp=1&L=10&tau=1&n=5",
-  "/amplification?alpha=2&n=5", "/alpha/curve?beta_min=1.1&beta_max=2.9&n=5", "/alpha?beta=2.5",
-  "/profile?type=II&beta=2.5&xi_max=8&n=50", "/alpha?beta=3.5"}
+local t = {"/v1/alpha?beta=2", "/v1/alpha?beta=1.5", "/v1/exponents?beta=0.5",
+  "/v1/profile?type=II&beta=2&xi=0.5,1,2", "/v1/profile?type=I&beta=0&alpha_inf=1&xi_max=5&n=11&format=csv",
+  "/v1/bulk?spectrum=flat&n_max=1e20&tau_min=1e-12&tau_max=1e3&n=50", "/v1/tension?spectrum=thermal&lp=1&L=10&tau=1&n=5",
+  "/v1/amplification?alpha=2&n=5", "/v1/alpha/curve?beta_min=1.1&beta_max=2.9&n=5", "/v1/alpha?beta=2.5",
+  "/v1/profile?type=II&beta=2.5&xi_max=8&n=50", "/v1/alpha?beta=3.5"}
 local i = 0
 request = function() i = i + 1; return wrk.format("GET", t[i % #t + 1]) end
 LUA
@@ -55,19 +55,19 @@ request = function()
   i = i + 1
   local x = (id * 7919 + i) % 900000
   local k = i % 3
-  if k == 0 then return wrk.format("GET", string.format("/alpha?beta=%.7f", 1.01 + x * 1e-6)) end
-  if k == 1 then return wrk.format("GET", string.format("/profile?type=II&beta=%.7f&xi_max=8&n=50", 1.05 + x * 1e-6)) end
-  return wrk.format("GET", string.format("/tension?spectrum=thermal&lp=1&L=%.6f&tau=0.1&n=21", 5 + x * 1e-5))
+  if k == 0 then return wrk.format("GET", string.format("/v1/alpha?beta=%.7f", 1.01 + x * 1e-6)) end
+  if k == 1 then return wrk.format("GET", string.format("/v1/profile?type=II&beta=%.7f&xi_max=8&n=50", 1.05 + x * 1e-6)) end
+  return wrk.format("GET", string.format("/v1/tension?spectrum=thermal&lp=1&L=%.6f&tau=0.1&n=21", 5 + x * 1e-5))
 end
 LUA
 
 warm() { # BASE: one pass over the cached targets
-  for q in "/alpha?beta=2" "/alpha?beta=1.5" "/exponents?beta=0.5" "/profile?type=II&beta=2&xi=0.5,1,2" \
-           "/profile?type=I&beta=0&alpha_inf=1&xi_max=5&n=11&format=csv" \
-           "/bulk?spectrum=flat&N=1e20&tau_min=1e-12&tau_max=1e3&n=50" \
-           "/tension?spectrum=thermal&lp=1&L=10&tau=1&n=5" "/amplification?alpha=2&n=5" \
-           "/alpha/curve?beta_min=1.1&beta_max=2.9&n=5" "/alpha?beta=2.5" \
-           "/profile?type=II&beta=2.5&xi_max=8&n=50" "/alpha?beta=3.5"; do
+  for q in "/v1/alpha?beta=2" "/v1/alpha?beta=1.5" "/v1/exponents?beta=0.5" "/v1/profile?type=II&beta=2&xi=0.5,1,2" \
+           "/v1/profile?type=I&beta=0&alpha_inf=1&xi_max=5&n=11&format=csv" \
+           "/v1/bulk?spectrum=flat&n_max=1e20&tau_min=1e-12&tau_max=1e3&n=50" \
+           "/v1/tension?spectrum=thermal&lp=1&L=10&tau=1&n=5" "/v1/amplification?alpha=2&n=5" \
+           "/v1/alpha/curve?beta_min=1.1&beta_max=2.9&n=5" "/v1/alpha?beta=2.5" \
+           "/v1/profile?type=II&beta=2.5&xi_max=8&n=50" "/v1/alpha?beta=3.5"; do
     curl -s -o /dev/null "$1$q"
   done
 }
@@ -108,7 +108,7 @@ for _ in $(seq 100); do curl -s -o /dev/null "http://127.0.0.1:$rport/nginx-heal
 
 s_base=http://127.0.0.1:$single t_base=http://127.0.0.1:$nport r_base=http://127.0.0.1:$rport
 warm "$s_base"; warm "$t_base"; warm "$t_base"; warm "$r_base"; warm "$r_base"
-hit=$(curl -s -o /dev/null -D - "$t_base/alpha?beta=2" | tr -d '\r' | sed -n 's/^X-Cache-Status: //p')
+hit=$(curl -s -o /dev/null -D - "$t_base/v1/alpha?beta=2" | tr -d '\r' | sed -n 's/^X-Cache-Status: //p')
 echo "cache_tier: $cores cores; wrk -t$WRK_THREADS -c$CONNS -d${DURATION}s; nginx $cores workers, replicas with $cores threads each; warm tier answer: $hit"
 printf '%-10s %16s %16s %8s\n' mix "single req/s" "nginx+2 req/s" ratio
 for mix in cached uncached; do

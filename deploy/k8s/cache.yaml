@@ -70,7 +70,7 @@ data:
             proxy_pass http://buckled;
         }
         # POST /scene and /simulate: the JSON body is the request
-        location ~ ^/(scene|simulate)$ {
+        location ~ ^/v1/(scene|simulate)$ {
             proxy_cache_key "$request_method $uri $request_body";
             proxy_pass http://buckled;
         }

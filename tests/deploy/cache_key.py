@@ -18,8 +18,9 @@ the raw target.  Asserted:
     and inflates to the CLI's body;
  2. problems pass through: 400 and 404 (no key: BYPASS, never stored, each
     request reaches a replica), the domain 422 (keyed and cached like a
-    result): status, application/problem+json and the CLI's body;
-    POST /scene keyed on its body: MISS then HIT;
+    result): status, application/problem+json and the CLI's body; an old
+    path without /v1 (no key) passes its 308 through; POST /v1/scene
+    keyed on its body: MISS then HIT;
  3. load-dependent answers are not cached: a replica with a 10 ms compute
     deadline answers a heavy request with the deadline 422, twice, each
     computed (never a HIT) and marked no-store; a replica whose one compute
@@ -62,17 +63,19 @@ def check(cond, msg):
 
 # spellings of one request each; the first is the one the CLI is asked
 GROUPS = [
-    ["/alpha?beta=2", "/alpha?beta=2.0", "/alpha?beta=2e0&tol=1e-10", "/alpha?tol=1.0e-10&beta=2",
-     "/alpha?beta=%32", "/alpha?&beta=2.000"],
-    ["/profile?type=II&beta=2&xi=0.5,1,2", "/profile?xi=.5,1,2&beta=2.00&type=II",
-     "/profile?format=json&type=II&xi=0.50,1.0,2&beta=2"],
-    ["/tension?spectrum=thermal&lp=1&L=10&tau=1&n=5", "/tension?n=5&tau=1.0&L=1e1&lp=1&spectrum=thermal"],
-    ["/alpha?beta=3.5", "/alpha?beta=3.50", "/alpha?tol=1e-10&beta=35e-1"],  # domain 422
+    ["/v1/alpha?beta=2", "/v1/alpha?beta=2.0", "/v1/alpha?beta=2e0&tol=1e-10",
+     "/v1/alpha?tol=1.0e-10&beta=2", "/v1/alpha?beta=%32", "/v1/alpha?&beta=2.000"],
+    ["/v1/profile?type=II&beta=2&xi=0.5,1,2", "/v1/profile?xi=.5,1,2&beta=2.00&type=II",
+     "/v1/profile?format=json&type=II&xi=0.50,1.0,2&beta=2"],
+    ["/v1/tension?spectrum=thermal&lp=1&L=10&tau=1&n=5",
+     "/v1/tension?n=5&tau=1.0&L=1e1&lp=1&spectrum=thermal"],
+    ["/v1/alpha?beta=3.5", "/v1/alpha?beta=3.50", "/v1/alpha?tol=1e-10&beta=35e-1"],  # domain 422
 ]
-NOKEY = [("/alpha?beta=x", 400), ("/alpha?beta=2&beta=3", 400), ("/alpha?bogus=1&beta=2", 400),
-         ("/nope?x=1", 404)]
-HEAVY = "/bulk?spectrum=flat&N=7e298&tau_min=1e-12&tau_max=1e3&n=1000"
-SLOW = "/bulk?spectrum=flat&N=%de298&tau_min=1e-12&tau_max=1e3&n=30000"  # ~1 s each
+NOKEY = [("/v1/alpha?beta=x", 400), ("/v1/alpha?beta=2&beta=3", 400), ("/v1/alpha?bogus=1&beta=2", 400),
+         ("/v1/nope?x=1", 404)]
+LEGACY = "/alpha?beta=2"  # a path of before v1: 308 to /v1/alpha?beta=2
+HEAVY = "/v1/bulk?spectrum=flat&n_max=7e298&tau_min=1e-12&tau_max=1e3&n=1000"
+SLOW = "/v1/bulk?spectrum=flat&n_max=%de298&tau_min=1e-12&tau_max=1e3&n=30000"  # ~1 s each
 
 
 def cli(cli_path, target, tmp, body=None):
@@ -84,7 +87,7 @@ def cli(cli_path, target, tmp, body=None):
         argv = [cli_path, "scene", f]
     else:
         path, _, q = target.partition("?")
-        argv = [cli_path, path[1:]] + [kv for kv in q.split("&") if kv]
+        argv = [cli_path, path[len("/v1/"):]] + [kv for kv in q.split("&") if kv]
     p = subprocess.run(argv, capture_output=True, timeout=60)
     if p.returncode == 0:
         return 200, p.stdout
@@ -259,19 +262,26 @@ def problems(tier, reps, cli_path, tmp, src):
         before = log_lines(reps, path)
         for _ in range(2):
             s, body, h = get(tier.port, t)
-            check(s == st and body == want, "%s: %d %r, CLI %d %r" % (t, s, body[:80], st, want[:80]))
+            # (a 404's detail names the daemon's path, /v1/nope, the CLI's /nope)
+            check(s == st and (body == want or st == 404), "%s: %d %r, CLI %d %r"
+                  % (t, s, body[:80], st, want[:80]))
             check(h.get("content-type", "").startswith("application/problem+json"),
                   "%s: Content-Type %s" % (t, h.get("content-type")))
             check(h.get("x-cache-status") == "BYPASS", "%s: X-Cache-Status %s, want BYPASS"
                   % (t, h.get("x-cache-status")))
         check(settled(lambda: log_lines(reps, path), before + 2) - before == 2,
               "%s: not both requests reached a replica" % t)
+    for _ in range(2):
+        s, body, h = get(tier.port, LEGACY)
+        check(s == 308 and h.get("location") == "/v1" + LEGACY and h.get("x-cache-status") == "BYPASS",
+              "%s: %d, Location %s, X-Cache-Status %s (want 308 to /v1, BYPASS)"
+              % (LEGACY, s, h.get("location"), h.get("x-cache-status")))
     with open(os.path.join(src, "docs", "scene-actin.json"), "rb") as fh:
         scene = fh.read()
     st, want = cli(cli_path, None, tmp, scene)
     seen = []
     for _ in range(2):
-        s, body, h = get(tier.port, "/scene", "POST", scene)
+        s, body, h = get(tier.port, "/v1/scene", "POST", scene)
         check(s == st and body == want, "POST /scene: %d, body %s the CLI's" % (s, "=" if body == want else "!="))
         seen.append(h.get("x-cache-status"))
     check(seen == ["MISS", "HIT"], "POST /scene: cache statuses %s" % seen)
@@ -279,7 +289,7 @@ def problems(tier, reps, cli_path, tmp, src):
 
 def deadline(tier, rep, cli_path, tmp):
     """Part 3a: the deadline 422 (10 ms) is computed each time, no-store."""
-    before = log_lines([rep], "/bulk")
+    before = log_lines([rep], "/v1/bulk")
     for i in range(2):
         s, body, h = get(tier.port, HEAVY)
         ptype = json.loads(body).get("type", "") if s != 200 else ""
@@ -288,14 +298,14 @@ def deadline(tier, rep, cli_path, tmp):
         check("no-store" in h.get("cache-control", ""), "deadline %d: Cache-Control %s, want no-store"
               % (i, h.get("cache-control")))
         check(h.get("x-cache-status") != "HIT", "deadline %d: served from nginx's cache" % i)
-    check(settled(lambda: log_lines([rep], "/bulk"), before + 2) - before == 2,
+    check(settled(lambda: log_lines([rep], "/v1/bulk"), before + 2) - before == 2,
           "the deadline 422 was not computed twice")
 
 
 def overload(tier, rep, cli_path, tmp):
     """Part 3b: 503 while the one compute worker and the one queue slot are
     taken by two slow requests sent to the replica directly."""
-    target = "/alpha?beta=2.25"
+    target = "/v1/alpha?beta=2.25"
     st, want = cli(cli_path, target, tmp)
     slow = [threading.Thread(target=get, args=(rep.port, SLOW % k)) for k in (1, 2)]
     slow[0].start()

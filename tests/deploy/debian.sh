@@ -79,7 +79,9 @@ apt-get install -y -qq --no-install-recommends gcc libc6-dev pkg-config >/dev/nu
 gcc -o /tmp/consumer /srv/project/shared/consumer.c $(pkg-config --cflags --libs buckle)
 out=$(/tmp/consumer)
 want=$(sed 's/.*"alpha":\([^,]*\),.*/\1/' <<<"$cli")
-[ "$out" = "$ver $want" ] || fail "consumer printed '$out', CLI's alpha is $want"
+# the same double (the CLI prints the shortest round-trip form, %.17g here)
+awk -v o="$out" -v v="$ver" -v w="$want" 'BEGIN { split(o, f, " "); exit !(f[1] == v && f[2] + 0 == w + 0) }' ||
+  fail "consumer printed '$out', CLI's alpha is $want"
 echo "debian: pkg-config consumer against libbuckle-dev: $out"
 echo "debian: all checks passed"
 IN
