@@ -22,9 +22,10 @@ the raw target.  Asserted:
     path without /v1 (no key) passes its 308 through; POST /v1/scene
     keyed on its body: MISS then HIT;
  3. load-dependent answers are not cached: a replica with a 10 ms compute
-    deadline answers a heavy request with the deadline 422, twice, each
-    computed (never a HIT) and marked no-store; a replica whose one compute
-    worker and one queue slot are taken (two slow requests of ours) answers
+    deadline answers a heavy request with the deadline 422, no-store, and
+    the same request again reaches it (a MISS, never a HIT); a replica
+    whose one compute worker and one queue slot are taken (two slow
+    requests of ours) answers
     503 (no-store, Retry-After; its key is still given: that needs no
     worker); once they are done the same request is a 200 MISS (the 503
     was not stored) then a HIT.
@@ -288,18 +289,21 @@ def problems(tier, reps, cli_path, tmp, src):
 
 
 def deadline(tier, rep, cli_path, tmp):
-    """Part 3a: the deadline 422 (10 ms) is computed each time, no-store."""
+    """Part 3a: the deadline 422 (10 ms) is no-store; the same request again
+    reaches the replica (never a HIT), whatever it answers then (the
+    deadline is polled, so a warm second run may finish: a 200 MISS)."""
     before = log_lines([rep], "/v1/bulk")
-    for i in range(2):
-        s, body, h = get(tier.port, HEAVY)
-        ptype = json.loads(body).get("type", "") if s != 200 else ""
-        check(s == 422 and ptype.endswith("deadline-exceeded"),
-              "deadline %d: status %d, type %s (want the deadline 422)" % (i, s, ptype))
-        check("no-store" in h.get("cache-control", ""), "deadline %d: Cache-Control %s, want no-store"
-              % (i, h.get("cache-control")))
-        check(h.get("x-cache-status") != "HIT", "deadline %d: served from nginx's cache" % i)
+    s, body, h = get(tier.port, HEAVY)
+    ptype = json.loads(body).get("type", "") if s != 200 else ""
+    check(s == 422 and ptype.endswith("deadline-exceeded"),
+          "deadline: status %d, type %s (want the deadline 422)" % (s, ptype))
+    check("no-store" in h.get("cache-control", ""), "deadline: Cache-Control %s, want no-store"
+          % h.get("cache-control"))
+    s, body, h = get(tier.port, HEAVY)
+    check(h.get("x-cache-status") == "MISS", "deadline, again: X-Cache-Status %s (%d), want MISS"
+          % (h.get("x-cache-status"), s))
     check(settled(lambda: log_lines([rep], "/v1/bulk"), before + 2) - before == 2,
-          "the deadline 422 was not computed twice")
+          "the request after the deadline 422 did not reach the replica")
 
 
 def overload(tier, rep, cli_path, tmp):
