@@ -25,10 +25,9 @@ the raw target.  Asserted:
     deadline answers a heavy request with the deadline 422, no-store, and
     the same request again reaches it (a MISS, never a HIT); a replica
     whose one compute worker and one queue slot are taken (two slow
-    requests of ours) answers
-    503 (no-store, Retry-After; its key is still given: that needs no
-    worker); once they are done the same request is a 200 MISS (the 503
-    was not stored) then a HIT.
+    requests of ours) answers 503 (no-store, Retry-After; its key is
+    still given: that needs no worker); once they are done the same
+    request is a 200 MISS (the 503 was not stored) then a HIT.
 
 usage: cache_key.py SOURCE_DIR BUCKLED CLI [--nginx PATH]
 """
