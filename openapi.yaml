@@ -1615,6 +1615,18 @@ components:
           items: {$ref: '#/components/schemas/Observable'}
         n: {type: integer, minimum: 2, maximum: 100000, default: 21, description: 'Points of a tension or release profile on [0, L], or of the mode spectrum (a JSON integer).'}
         tol: {type: number, minimum: 1.0e-15, maximum: 0.1, default: 1.0e-8, description: Relative tolerance.}
+        verify:
+          description: 'Check the scene against a direct simulation (as `/simulate`) of the same rod, spectrum and times, simulating exactly the effects the classification says matter at each time (times that ask the same share one run): the upper and lower cutoffs as the scene decides them, the friction anisotropy when 10 × the stored length ≥ tol, two transverse components for a 3D thermal rod; free ends, end interaction and discreteness are always in the simulated finite rod; thermal noise and longitudinal bending are not simulated. Each run''s estimated cost is held against what the compute deadline leaves: the realisations are reduced to fit, and a time whose run does not fit with one says so.'
+          oneOf:
+            - {const: simulate}
+            - type: object
+              required: [method]
+              additionalProperties: false
+              properties:
+                method: {const: simulate}
+                realisations: {type: integer, minimum: 1, maximum: 10000, default: 16}
+                seed: {type: integer, minimum: 0, default: 1}
+                tol: {type: number, minimum: 1.0e-12, maximum: 0.1, default: 1.0e-4, description: 'The integrator''s local tolerance.'}
     Value:
       type: object
       description: 'The one shape of a number with its error estimate (docs/API.md "Names"): `value` in the unit of the member that holds it, `error` its absolute error estimate in the same unit.'
@@ -1712,6 +1724,7 @@ components:
                 included: {type: array, items: {$ref: '#/components/schemas/Effect'}}
                 skipped: {type: array, items: {$ref: '#/components/schemas/Effect'}}
             checks: {type: array, items: {$ref: '#/components/schemas/Check'}}
+            verify: {$ref: '#/components/schemas/SceneVerifyTime'}
         - type: object
           description: A time that could not be solved.
           required: [t, tau, error]
@@ -1719,6 +1732,7 @@ components:
           properties:
             t: {type: number}
             tau: {type: number}
+            verify: {$ref: '#/components/schemas/SceneVerifyTime'}
             error:
               type: object
               required: [type, detail]
@@ -1799,6 +1813,32 @@ components:
         stored_length: {type: number, minimum: 0, description: 'Stored length ∫ ε⁰ dq over the rod''s modes (q ≥ π/L; 0 if it diverges): the weakly bending parameter.'}
         observables: {type: array, items: {$ref: '#/components/schemas/Observable'}}
         times: {type: array, items: {$ref: '#/components/schemas/SceneTime'}}
+        verification:
+          type: object
+          description: 'With "verify": the simulation runs (one per set of simulated effects).'
+          required: [method, seed, tol, runs]
+          additionalProperties: false
+          properties:
+            method: {const: simulate}
+            seed: {type: integer}
+            tol: {type: number}
+            runs:
+              type: array
+              items:
+                type: object
+                required: [M, realisations, components, anisotropy, qmin, qmax, times, estimated_seconds, steps, status]
+                additionalProperties: false
+                properties:
+                  M: {type: integer, description: 'Grid intervals: resolving 8 τ_min^{−1/4} and a simulated qmax (at most 8192).'}
+                  realisations: {type: integer, description: 'As asked, or fewer to fit the deadline (0: not one fits).'}
+                  components: {type: integer, enum: [1, 2]}
+                  anisotropy: {type: boolean}
+                  qmin: {type: number, description: '1/m of the simulated spectrum; 0: none (the rod''s lowest mode).'}
+                  qmax: {type: number, description: '1/m; 0: none (the grid''s cutoff).'}
+                  times: {type: integer}
+                  estimated_seconds: {type: number}
+                  steps: {type: integer}
+                  status: {type: string, description: 'ok, or the problem type of its failure.'}
     SimulateRequest:
       type: object
       description: A rod, an initial state, times and observables, in reduced units (κ = ζ⊥ = 1).
@@ -1980,6 +2020,48 @@ components:
         accuracy: {$ref: '#/components/schemas/Accuracy'}
         s: {$ref: '#/components/schemas/NumberArray'}
         times: {type: array, items: {$ref: '#/components/schemas/SimTime'}}
+    SceneVerifyTime:
+      type: object
+      description: 'The simulation at this time: the theory''s value (the scene''s), the simulated one (ensemble mean, `error` its standard error), z = (simulated − theory)/√(error² + theory.error²) (null with one realisation), rel; and the effects simulated or left out, each with the criterion that decided it.'
+      additionalProperties: false
+      properties:
+        run: {type: integer}
+        values:
+          type: array
+          items:
+            type: object
+            required: [observable, compared]
+            additionalProperties: false
+            properties:
+              observable: {type: string}
+              compared: {type: boolean}
+              theory: {$ref: '#/components/schemas/Value'}
+              simulated: {$ref: '#/components/schemas/Value'}
+              z: {type: [number, 'null']}
+              rel: {type: number}
+              why: {type: string}
+        effects:
+          type: object
+          required: [simulated, left_out]
+          additionalProperties: false
+          properties:
+            simulated: {type: array, items: {$ref: '#/components/schemas/VerifyEffect'}}
+            left_out: {type: array, items: {$ref: '#/components/schemas/VerifyEffect'}}
+        error:
+          type: object
+          required: [type, detail]
+          additionalProperties: false
+          properties:
+            type: {type: string}
+            detail: {type: string}
+    VerifyEffect:
+      type: object
+      required: [effect, size, criterion]
+      additionalProperties: false
+      properties:
+        effect: {type: string, enum: [free ends, end interaction, discreteness, upper cutoff, lower cutoff, anisotropy, two components, thermal noise, longitudinal bending]}
+        size: {type: number}
+        criterion: {type: string}
     Health:
       type: object
       required: [status, version]

@@ -176,6 +176,101 @@ typedef struct bk_scene_result {
 BK_API enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error *err) BK_WUR;
 BK_API void bk_scene_result_free(bk_scene_result *r);
 
+/* ---- Scenes that simulate (scene_verify.c; issue 16) -----------------------
+ * bk_scene_verify_simulate checks a solved scene against a direct simulation of the
+ * equations of motion (buckle/sim.h) of the same rod, spectrum and times,
+ * simulating exactly the effects the scene's classification says matter at
+ * each time, and only those.  In the simulator's reduced units the length
+ * unit is the rod's L (tau' = tau/L^4, q' = q L, eps0' = eps0/L, Lambda' =
+ * Lambda/L; tensions f = kappa phi'/L^2, lengths x L).  Per time:
+ *
+ *   simulated always  free ends, end interaction, discreteness: the simulated
+ *                     rod is the finite free rod, which has them all;
+ *   upper cutoff      as the scene decides it: included, the spectrum's qmax
+ *                     (the grid reaches it if BK_SCENE_VERIFY_M_MAX allows,
+ *                     else the grid's pi M/L replaces it, said so); skipped,
+ *                     no qmax (the grid's own cutoff, its size reported by the
+ *                     scene's estimate (q tau^(1/4))^(1-beta)/(beta-1));
+ *   lower cutoff      as the scene decides it: included, qmin; skipped, none
+ *                     (the rod's lowest mode pi/L);
+ *   anisotropy        the friction-anisotropy term of Eq. tension-integral-eq,
+ *                     of relative size eps (the stored length per length):
+ *                     simulated when 10 eps >= tol, the scene's rule;
+ *   two components    a thermal spectrum in 3D (dims 3) fluctuates in two
+ *                     transverse directions: simulated; else one;
+ *   thermal noise,    not simulated by libbuckle (sim.h): left out, with the
+ *   longitudinal      scene's quench check, and the size eps, as criterion.
+ *   bending
+ *
+ * Times with the same simulated effects share one run (an ensemble from
+ * tau = 0 through their times).  The grid resolves 8 tau_min^(-1/4) (at least
+ * BK_SCENE_VERIFY_M_MIN intervals).  Compared, where requested: tension_mid
+ * (the simulated phi at the two edges beside L/2), delta_R, delta_RG; the
+ * other observables are listed as not compared, with the reason.  z = (sim -
+ * theory)/sqrt(sem^2 + err^2), rel = (sim - theory)/|theory|; the theory is
+ * leading order in eps, so |rel| ~ eps is agreement.
+ *
+ * opt: realisations (1 .. 10000, default 16), seed, tol of the simulation
+ * (default 1e-4), budget_s (> 0: each run's estimated cost, bk_sim_cost_estimate,
+ * is held against half of what the runs before left (the estimate is good to
+ * a factor 2): the realisations are reduced to what fits, and a run
+ * that does not fit with one leaves its times with status BK_EDOM and a
+ * message saying so).  Statuses: BK_EINVAL (opt), BK_ENOMEM, BK_ECANCELED;
+ * a run that fails leaves its times' status and message. */
+#define BK_SCENE_VERIFY_M_MIN 64
+#define BK_SCENE_VERIFY_M_MAX 8192
+#define BK_SCENE_VERIFY_MAX_RUNS 8
+#define BK_SCENE_VERIFY_NOBS 4
+
+typedef struct bk_scene_verify_opts {
+    size_t realisations;   /* 0: 16                                         */
+    unsigned long seed;
+    double tol;            /* 0: 1e-4                                       */
+    double budget_s;       /* 0: no budget                                  */
+} bk_scene_verify_opts;
+
+typedef struct bk_scene_verify_value {
+    const char *observable; /* bk_observable_name                          */
+    int compared;
+    bk_value theory, sim;   /* SI; sim.err the standard error of the mean   */
+    double z, rel;
+    const char *why;        /* compared = 0                                 */
+} bk_scene_verify_value;
+
+typedef struct bk_scene_verify_time {
+    int run;                /* index into runs[], -1 if none                */
+    int nvalues;
+    bk_scene_verify_value values[BK_SCENE_VERIFY_NOBS];
+    int neff;
+    bk_scene_effect effects[BK_SCENE_MAX_EFFECTS + 4]; /* included = simulated */
+    enum bk_status status;
+    char message[BK_ERROR_MSG_LEN];
+} bk_scene_verify_time;
+
+typedef struct bk_scene_verify_run {
+    size_t M, realisations, times;
+    int components;
+    unsigned effects;       /* BK_SIM_* bits                                */
+    double qmin, qmax;      /* of the simulated spectrum, 1/m (0: none)     */
+    double estimated_seconds;
+    size_t steps;
+    enum bk_status status;
+} bk_scene_verify_run;
+
+typedef struct bk_scene_verify {
+    size_t nt;
+    bk_scene_verify_time *times;   /* nt entries (the scene's order), owned */
+    int nruns;
+    bk_scene_verify_run runs[BK_SCENE_VERIFY_MAX_RUNS];
+    unsigned long seed;
+    double tol;
+} bk_scene_verify;
+
+BK_API enum bk_status bk_scene_verify_simulate(const bk_scene *sc, const bk_scene_result *r,
+                                          const bk_scene_verify_opts *opt, bk_scene_verify **out,
+                                          bk_error *err) BK_WUR;
+BK_API void bk_scene_verify_free(bk_scene_verify *v);
+
 #ifdef __cplusplus
 }
 #endif

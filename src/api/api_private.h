@@ -110,6 +110,9 @@ typedef struct bkp_endpoint {
     const char *const *wire_names;
 } bkp_endpoint;
 
+/* POST /scene with options (api_scene.c; bk_api_handle_json_ex dispatches). */
+void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out);
+
 /* Endpoint tables, one per module (api_<module>.c). */
 extern const bkp_endpoint bkp_ep_alpha, bkp_ep_alpha_curve, bkp_ep_exponents;
 extern const bkp_endpoint bkp_ep_profile, bkp_ep_amplification;

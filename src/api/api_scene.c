@@ -41,6 +41,7 @@
 
 #include "api_private.h"
 #include "buckle/scene.h"
+#include "buckle/sim.h"
 
 #define SCENE_MAX_TIMES 10000
 #define SCENE_MAX_N 100000
@@ -52,6 +53,8 @@ typedef struct {
     double *t, *q, *e;
     char param[BK_ERROR_PARAM_LEN];
     char detail[BK_ERROR_MSG_LEN + 64];
+    json_t *verify;              /* "verify": null when absent (scene_verify.c) */
+    bk_scene_verify_opts vopt;
 } scene_in;
 
 static int bad(scene_in *in, const char *param, const char *fmt, ...) BK_PRINTF(3, 4);
@@ -105,6 +108,35 @@ static int unpack(scene_in *in, json_t *obj, const char *param, const char *fmt,
     return 0;
 }
 
+/* "verify": "simulate" | {"method": "simulate", "realisations", "seed", "tol"} */
+static int parse_verify(scene_in *in, json_t *v)
+{
+    const char *m = NULL;
+    json_t *jr = NULL, *js = NULL;
+    double tol = 0.0;
+    if (v == NULL)
+        return 0;
+    if (json_is_string(v))
+        m = json_string_value(v);
+    else if (json_is_object(v) &&
+             unpack(in, v, "verify", "{s:s, s?o, s?o, s?F}", "method", &m, "realisations", &jr,
+                    "seed", &js, "tol", &tol))
+        return -1;
+    if (m == NULL || strcmp(m, "simulate") != 0)
+        return bad(in, "verify", "verify must be \"simulate\" or {\"method\": \"simulate\", "
+                                 "\"realisations\", \"seed\", \"tol\"}");
+    double R = jr ? json_number_value(jr) : 0.0, seed = js ? json_number_value(js) : 1.0;
+    if (jr && (!json_is_number(jr) || R != floor(R) || !(R >= 1 && R <= 10000)))
+        return bad(in, "verify.realisations", "verify.realisations must be a whole number in "
+                                              "[1, 10000]");
+    if (js && (!json_is_number(js) || seed != floor(seed) || !(seed >= 0 && seed <= 9e15)))
+        return bad(in, "verify.seed", "verify.seed must be a whole number in [0, 9e15]");
+    in->vopt.realisations = (size_t)R;
+    in->vopt.seed = (unsigned long)seed;
+    in->vopt.tol = tol;
+    return 0;
+}
+
 static int parse(scene_in *in, json_t *root)
 {
     json_t *rod, *solv, *ini, *times, *obs;
@@ -114,9 +146,10 @@ static int parse(scene_in *in, json_t *root)
     if (!json_is_object(root))
         return bad(in, "", "the body must be a JSON object");
     json_t *jn = NULL;
-    if (unpack(in, root, "scene", "{s:o, s:o, s:o, s:o, s:o, s?o, s?F}", "rod", &rod, "solvent",
-               &solv, "initial", &ini, "times", &times, "observables", &obs, "n", &jn, "tol",
-               &tol))
+    if (unpack(in, root, "scene", "{s:o, s:o, s:o, s:o, s:o, s?o, s?F, s?o}", "rod", &rod,
+               "solvent", &solv, "initial", &ini, "times", &times, "observables", &obs, "n", &jn,
+               "tol", &tol, "verify", &in->verify) ||
+        parse_verify(in, in->verify))
         return -1;
     if (jn != NULL) {
         /* an integer; 21.0 is one too (JSON does not tell them apart) */
@@ -389,6 +422,103 @@ static void encode(bkp_out *o, const bk_scene *sc, const bk_scene_result *r)
         put_time(o, arr, sc, &r->times[i]);
     json_object_set_new(b, "times", arr);
 }
+/* ---- "verify": "simulate" (bk_scene_verify_simulate) -------------------- */
+
+static json_t *verify_value(bkp_out *o, const bk_scene_verify_value *v)
+{
+    json_t *x = json_object();
+    bkp_set_str(o, x, "observable", v->observable);
+    json_object_set_new(x, "compared", json_boolean(v->compared));
+    if (!v->compared) {
+        bkp_set_str(o, x, "why", v->why ? v->why : "");
+        return x;
+    }
+    put_value(o, x, "theory", v->theory);
+    put_value(o, x, "simulated", v->sim);
+    if (v->sim.err > 0.0) /* one realisation has no statistical error */
+        bkp_set_real(o, x, "z", v->z);
+    else
+        json_object_set_new(x, "z", json_null());
+    bkp_set_real(o, x, "rel", v->rel);
+    return x;
+}
+
+static json_t *verify_time(bkp_out *o, const bk_scene_verify_time *V)
+{
+    json_t *j = json_object();
+    if (V->status != BK_OK) {
+        json_t *e = json_object();
+        bkp_set_str(o, e, "type", bkp_status_slug(V->status));
+        bkp_set_str(o, e, "detail", V->message);
+        json_object_set_new(j, "error", e);
+        return j;
+    }
+    bkp_set_int(o, j, "run", V->run);
+    json_t *vals = json_array(), *sim = json_array(), *left = json_array();
+    for (int i = 0; i < V->nvalues; i++)
+        json_array_append_new(vals, verify_value(o, &V->values[i]));
+    for (int i = 0; i < V->neff; i++) {
+        const bk_scene_effect *e = &V->effects[i];
+        json_t *x = json_object();
+        bkp_set_str(o, x, "effect", e->name);
+        bkp_set_real(o, x, "size", e->size);
+        bkp_set_str(o, x, "criterion", e->criterion);
+        json_array_append_new(e->included ? sim : left, x);
+    }
+    json_object_set_new(j, "values", vals);
+    json_t *eff = json_object();
+    json_object_set_new(eff, "simulated", sim);
+    json_object_set_new(eff, "left_out", left);
+    json_object_set_new(j, "effects", eff);
+    return j;
+}
+
+static void verify_encode(bkp_out *o, const bk_scene_verify *v)
+{
+    json_t *ver = json_object(), *runs = json_array();
+    bkp_set_str(o, ver, "method", "simulate");
+    bkp_set_int(o, ver, "seed", (long long)v->seed);
+    bkp_set_real(o, ver, "tol", v->tol);
+    for (int k = 0; k < v->nruns; k++) {
+        const bk_scene_verify_run *r = &v->runs[k];
+        json_t *x = json_object();
+        bkp_set_int(o, x, "M", (long long)r->M);
+        bkp_set_int(o, x, "realisations", (long long)r->realisations);
+        bkp_set_int(o, x, "components", r->components);
+        json_object_set_new(x, "anisotropy", json_boolean(r->effects != 0u));
+        bkp_set_real(o, x, "qmin", r->qmin);
+        bkp_set_real(o, x, "qmax", r->qmax);
+        bkp_set_int(o, x, "times", (long long)r->times);
+        bkp_set_real(o, x, "estimated_seconds", r->estimated_seconds);
+        bkp_set_int(o, x, "steps", (long long)r->steps);
+        bkp_set_str(o, x, "status", r->status == BK_OK ? "ok" : bkp_status_slug(r->status));
+        json_array_append_new(runs, x);
+    }
+    json_object_set_new(ver, "runs", runs);
+    json_object_set_new(o->body, "verification", ver);
+    json_t *arr = json_object_get(o->body, "times");
+    for (size_t i = 0; i < v->nt && i < json_array_size(arr); i++)
+        json_object_set_new(json_array_get(arr, i), "verify", verify_time(o, &v->times[i]));
+}
+
+/* encode, and with "verify" the simulation next to it */
+static enum bk_status encode_all(bkp_out *o, scene_in *in, const bk_scene_result *r,
+                                 const bk_api_options *opt, double t0, bk_error *err)
+{
+    encode(o, &in->sc, r);
+    if (in->verify == NULL)
+        return BK_OK;
+    bk_scene_verify *v = NULL;
+    /* what the deadline leaves after the scene itself (> 0: still a budget) */
+    in->vopt.budget_s =
+        opt && opt->budget_s > 0.0 ? fmax(opt->budget_s - (bkp_now() - t0), 1e-3) : 0.0;
+    enum bk_status st = bk_scene_verify_simulate(&in->sc, r, &in->vopt, &v, err);
+    if (st == BK_OK)
+        verify_encode(o, v);
+    bk_scene_verify_free(v);
+    return st;
+}
+
 /* The library names its own parameters ("L", "lp", "tau"); a problem about
  * a scene names the member of the body instead ("rod.L", "times"). */
 static const char *scene_param(const bk_scene *sc, const char *p)
@@ -430,6 +560,12 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
         bk_response_problem(out, 404, "not-found", "Not found", NULL, d);
         return;
     }
+    bkp_scene_json(body, len, NULL, out);
+}
+
+void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out)
+{
+    memset(out, 0, sizeof *out);
     json_error_t je;
     json_t *root = json_loadb(body ? body : "", len, JSON_REJECT_DUPLICATES, &je);
     if (root == NULL) {
@@ -467,8 +603,8 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
         if (p != NULL && p != err.param)
             snprintf(err.param, sizeof err.param, "%s", p);
         bkp_out_fail(&o, st, &err);
-    } else {
-        encode(&o, &in.sc, r);
+    } else if ((st = encode_all(&o, &in, r, opt, t0, &err)) != BK_OK) {
+        bkp_out_fail(&o, st, &err);
     }
     if (o.status != 200) {
         bk_response_problem(out, o.status, o.slug, o.title, o.param, o.detail);

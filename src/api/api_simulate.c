@@ -50,6 +50,7 @@
 #define SIM_MAX_TIMES 1000
 #define SIM_MAX_TABLE 100000
 #define SIM_MAX_POINTS 200000 /* profile values in a response (M x times x profiles) */
+#define SIM_MAX_KEPT 1e7        /* M x times: the library keeps 6 such arrays (480 MB) */
 #define SIM_DEFAULT_TOL 1e-6
 #define SIM_DEFAULT_THEORY_TOL 1e-8
 #define SIM_MAX_SEED 9007199254740992.0 /* 2^53: every integer up to it is exact */
@@ -297,6 +298,11 @@ static int parse_run(sim_in *in, json_t *jR, json_t *jseed, json_t *jsteps)
     in->p.max_steps = (size_t)steps;
     if (!(in->theory_tol >= BK_TOL_MIN && in->theory_tol <= BK_TOL_MAX))
         return bad(in, "theory_tol", "theory_tol must be in [%g, %g]", BK_TOL_MIN, BK_TOL_MAX);
+    if ((double)in->p.M * (double)in->nt > SIM_MAX_KEPT)
+        return bad(in, "times",
+                   "rod.M x times = %zu x %zu is more than %g: the ensemble keeps its profiles "
+                   "at every time; ask fewer times or a coarser grid",
+                   in->p.M, in->nt, SIM_MAX_KEPT);
     size_t nprof = 0;
     for (int f = 0; f < BK_SIM_NFIELD; f++)
         nprof += (in->obs >> (OBS_PROFILE0 + f)) & 1u;
@@ -640,6 +646,10 @@ void bk_api_handle_json_ex(const char *endpoint, const char *body, size_t len,
     if (e != NULL && strcmp(e, "simulate") == 0) {
         memset(out, 0, sizeof *out);
         simulate(body, len, opt, out);
+        return;
+    }
+    if (e != NULL && strcmp(e, "scene") == 0) {
+        bkp_scene_json(body, len, opt, out); /* its "verify" holds the budget too */
         return;
     }
     bk_api_handle_json(endpoint, body, len, out);

@@ -37,7 +37,7 @@ bk_core_module(adiabatic     adiabatic_model.c adiabatic_power.c adiabatic_table
                              adiabatic_discrete.c adiabatic_observe.c adiabatic_energy.c
                              adiabatic.c)
 bk_core_module(units         units.c)
-bk_core_module(scene         scene.c)
+bk_core_module(scene         scene.c scene_verify.c)
 bk_core_module(confined      confined.c confined_window.c confined_sum.c confined_tail.c
                              confined_continuum.c)
 bk_core_module(sim           sim.c sim_model.c sim_step.c sim_extrap.c sim_ark.c sim_init.c

@@ -852,7 +852,8 @@ static enum MHD_Result serve_api(bks_server *s, struct MHD_Connection *c, req_st
  * SHA-256 of the body (the result is a pure function of it). */
 static void compute_scene(job *j, bk_response *out)
 {
-    bk_api_handle_json("scene", j->body, j->len, out);
+    bk_api_options opt = {j->s->cfg.deadline, NULL, NULL}; /* for "verify" */
+    bk_api_handle_json_ex("scene", j->body, j->len, &opt, out);
 }
 
 /* POST /simulate: the same, and a request whose estimated cost exceeds the

@@ -457,6 +457,15 @@ def matrix_rows():
         ("scene tol=1e-16", request("POST", "/scene", [JSON], scene(tol=1e-16)), 400, P, "tol"),
         ("scene n=21.5", request("POST", "/scene", [JSON], scene(n=21.5)), 400, P, "n"),
         ("scene duplicate member", request("POST", "/scene", [JSON], scene()[:-1] + b', "tol": 1e-6}'), 400, "malformed-body", None),
+        ("scene verify bogus", request("POST", "/scene", [JSON], scene(verify="simulated")), 400, P, "verify"),
+        ("scene verify number", request("POST", "/scene", [JSON], scene(verify=1)), 400, P, "verify"),
+        ("scene verify member", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "M": 8})), 400, P, "verify"),
+        ("scene verify realisations 0", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "realisations": 0})), 400, P, "verify.realisations"),
+        ("scene verify seed -1", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "seed": -1})), 400, P, "verify.seed"),
+        ("scene verify tol 1", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "tol": 1})), 400, P, "verify.tol"),
+        # the actin scene's verification costs ~12 s per 8 realisations: fitted to
+        # the deadline (fewer realisations, or none with a reason), or stopped at it
+        ("scene verify, actin", request("POST", "/scene", [JSON], scene(**{"rod.d": 7e-9, "verify": "simulate"})), [(200, None, None), (422, "deadline-exceeded", "verify.realisations")], None, None),
     ]
     return rows + simulate_rows()
 

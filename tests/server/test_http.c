@@ -633,6 +633,17 @@ static void group_basic(void)
         resp_free(&r);
     }
 
+    /* POST /scene with "verify": "simulate" (scene_verify.c) */
+    r = req("POST", "/scene", jh,
+            "{\"rod\": {\"L\": 1e-05, \"lp\": 1e-03}, \"solvent\": {\"eta\": 0.001, \"T\": 293.15},"
+            " \"initial\": {\"spectrum\": \"power\", \"beta\": 2, \"Lambda\": 2e-4, \"qmin\": 1e5},"
+            " \"times\": [1e-2, 0.3], \"observables\": [\"tension_mid\", \"delta_R\", \"lambda\"],"
+            " \"tol\": 1e-2, \"verify\": {\"method\": \"simulate\", \"realisations\": 4}}");
+    bkt_ok(r.status == 200 && r.body.data && strstr(r.body.data, "\"verification\":{") &&
+               strstr(r.body.data, "\"verify\":{\"run\":0"),
+           "POST /scene with verify: 200 with the verification (%ld)", r.status);
+    resp_free(&r);
+
     /* POST /simulate: every body shape of the schema (theory by each solver,
      * none, profiles), small enough for the deadline on a loaded machine */
     static const char *const sims[] = {
