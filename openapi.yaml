@@ -1833,8 +1833,8 @@ components:
                   realisations: {type: integer, description: 'As asked, or fewer to fit the deadline (0: not one fits).'}
                   components: {type: integer, enum: [1, 2]}
                   anisotropy: {type: boolean}
-                  qmin: {type: number, description: '1/m of the simulated spectrum; 0: none (the rod''s lowest mode).'}
-                  qmax: {type: number, description: '1/m; 0: none (the grid''s cutoff).'}
+                  qmin: {type: [number, 'null'], description: '1/m of the simulated spectrum; null: none (the rod''s lowest mode).'}
+                  qmax: {type: [number, 'null'], description: '1/m; null: none (the grid''s cutoff).'}
                   times: {type: integer}
                   estimated_seconds: {type: number}
                   steps: {type: integer}

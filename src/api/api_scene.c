@@ -433,8 +433,8 @@ static json_t *verify_value(bkp_out *o, const bk_scene_verify_value *v)
         bkp_set_str(o, x, "why", v->why ? v->why : "");
         return x;
     }
-    put_value(o, x, "theory", v->theory);
-    put_value(o, x, "simulated", v->sim);
+    bkp_set_value(o, x, "theory", v->theory);
+    bkp_set_value(o, x, "simulated", v->sim);
     if (v->sim.err > 0.0) /* one realisation has no statistical error */
         bkp_set_real(o, x, "z", v->z);
     else
@@ -486,8 +486,8 @@ static void verify_encode(bkp_out *o, const bk_scene_verify *v)
         bkp_set_int(o, x, "realisations", (long long)r->realisations);
         bkp_set_int(o, x, "components", r->components);
         json_object_set_new(x, "anisotropy", json_boolean(r->effects != 0u));
-        bkp_set_real(o, x, "qmin", r->qmin);
-        bkp_set_real(o, x, "qmax", r->qmax);
+        bkp_set_real_or_null(o, x, "qmin", r->qmin);
+        bkp_set_real_or_null(o, x, "qmax", r->qmax);
         bkp_set_int(o, x, "times", (long long)r->times);
         bkp_set_real(o, x, "estimated_seconds", r->estimated_seconds);
         bkp_set_int(o, x, "steps", (long long)r->steps);

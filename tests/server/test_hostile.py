@@ -270,7 +270,8 @@ def simulate_rows():
         ("simulate max_steps=1", post(sim(max_steps=1)), 422, "not-converged", "max_steps"),
         ("simulate profiles 2e5+", post(sim(**{"rod.M": 100000, "observables": ["phi_profile"], "times": [1e-3 * (i + 1) for i in range(3)]})), 400, P, "observables"),
         ("simulate a million realisations", post(sim(realisations=1000000)), 422, "cost-exceeds-deadline", "realisations"),
-        ("simulate M=2^20 x 1000 times", post(sim(**{"rod.M": 1048576, "initial.N": 4, "times": [1e-6 * (i + 1) for i in range(1000)]})), 422, "cost-exceeds-deadline", "rod.M"),
+        ("simulate M=2^20 x 1000 times", post(sim(**{"rod.M": 1048576, "initial.N": 4, "times": [1e-6 * (i + 1) for i in range(1000)]})), 400, P, "times"),
+        ("simulate M=2^20", post(sim(**{"rod.M": 1048576, "times": [1e-6]})), 422, "cost-exceeds-deadline", "rod.M"),
     ]
 
 
