@@ -284,7 +284,7 @@ def most_expensive_simulation(port):
     m = re.search(rb"realisations <= (\d+)", b)
     ok(st == 422 and m is not None, f"simulate: the refusal says how many realisations fit ({b[:200]!r})")
     if m is None:
-        return
+        return None
     fit = int(m.group(1))
     st, h, b, dt = raw(port, request("POST", "/simulate", [JSON], body(fit)))
     slug = json.loads(b).get("type") if st != 200 else None
@@ -294,6 +294,42 @@ def most_expensive_simulation(port):
     ok(dt <= 3.0 * SLACK, f"simulate {fit} realisations: answered in {dt:.2f} s (deadline 2 s + 1 s)")
     st, h, b, dt = raw(port, request("POST", "/simulate", [JSON], body(2 * fit + 2)))
     ok(st == 422 and b"cost-exceeds-deadline" in b, f"simulate {2 * fit + 2} realisations: refused ({st})")
+    return fit, body
+
+
+def simulation_cancelled(d, fit, body):
+    """A simulation whose client leaves stops: the daemon's CPU in a window
+    after the client left, against the same window of a client that stays
+    (the control, under the same load)."""
+    def window(seed, leave):
+        s = socket.socket()
+        s.connect(("127.0.0.1", d.port))
+        b = json.loads(body(fit))
+        b["seed"] = seed  # not cached
+        s.sendall(request("POST", "/simulate", [JSON], json.dumps(b).encode()))
+        time.sleep(0.2)
+        if leave:
+            s.close()
+        time.sleep(0.2)
+        c0 = cpu_seconds(d.p.pid)
+        time.sleep(1.0)
+        c1 = cpu_seconds(d.p.pid)
+        if not leave:
+            s.settimeout(10)
+            try:
+                while s.recv(1 << 16):
+                    pass
+            except OSError:
+                pass
+            s.close()
+        return c1 - c0
+    stay = window(101, False)
+    gone = window(102, True)
+    print(f"simulate: daemon CPU in 1 s after the client left {gone:.3f} s, "
+          f"with the client staying {stay:.3f} s")
+    # under a load of 10 on two cores the control got 0.1 s of CPU per second
+    ok(stay > 0.05 and gone < 0.25 * stay, f"simulate: a client that leaves cancels its "
+                                          f"simulation ({gone:.3f} s vs {stay:.3f} s CPU)")
 
 
 def matrix_rows():
@@ -511,7 +547,9 @@ def group_matrix(exe):
             hs, _, hb, hdt = get(d.port, "/healthz")
             ok(hs == 200 and hdt < 1.0 * SLACK, f"{name}: /healthz right after: {hs} in {hdt:.3f} s")
         print(f"matrix: {len(rows)} requests, slowest answer {worst:.2f} s")
-        most_expensive_simulation(d.port)
+        fit = most_expensive_simulation(d.port)
+        if fit:
+            simulation_cancelled(d, *fit)
     finally:
         ok(d.stop() == 0, "matrix: SIGTERM -> exit 0")
 
