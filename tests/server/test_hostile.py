@@ -323,8 +323,11 @@ def simulation_cancelled(d, fit, body):
                 pass
             s.close()
         return c1 - c0
-    stay = window(101, False)
-    gone = window(102, True)
+    for attempt in range(3):  # a control starved of CPU by the machine's load says nothing
+        stay = window(101 + 2 * attempt, False)
+        gone = window(102 + 2 * attempt, True)
+        if stay > 0.05:
+            break
     print(f"simulate: daemon CPU in 1 s after the client left {gone:.3f} s, "
           f"with the client staying {stay:.3f} s")
     # under a load of 10 on two cores the control got 0.1 s of CPU per second
