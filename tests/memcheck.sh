@@ -25,6 +25,8 @@ cli=$b/src/cli/buckle
   echo "$cli tension spectrum=thermal lp=1 L=10 tau=1 n=5"
   echo "$cli scene $src/docs/scene-actin.json"
   echo "$cli scene - <$src/docs/scene-microtubule.json"
+  echo "$cli simulate $src/docs/simulate-hinged.json"
+  echo "$cli scene $src/tests/fuzz/corpus/scene/verify"
   echo "$cli alpha beta=NaN"
   echo "$cli scene /nonexistent"
   echo "$cli scene /dev/zero"
