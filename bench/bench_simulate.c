@@ -31,9 +31,27 @@ static bk_sim_params hinged(double N, size_t M, double eps0, double tol)
     return p;
 }
 
-/* one run; mean tension at the times into phi (may be NULL); wall seconds */
+/* CPU seconds of this process (the peer reports its own, time.process_time):
+ * on a machine shared with other jobs it is steadier than the wall clock */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* one run; mean tension at the times into phi (may be NULL); wall seconds
+ * (CPU seconds into *cpu if not NULL) */
+static double run_cpu(const bk_sim_params *p, const double *tau, size_t n, size_t R, double *phi,
+                      bk_sim_stats *st, bk_sim **keep, double *cpu);
 static double run(const bk_sim_params *p, const double *tau, size_t n, size_t R, double *phi,
                   bk_sim_stats *st, bk_sim **keep)
+{
+    return run_cpu(p, tau, n, R, phi, st, keep, NULL);
+}
+
+static double run_cpu(const bk_sim_params *p, const double *tau, size_t n, size_t R, double *phi,
+                      bk_sim_stats *st, bk_sim **keep, double *cpu)
 {
     bk_error e;
     bk_sim *s = bk_sim_alloc(p, &e);
@@ -41,12 +59,14 @@ static double run(const bk_sim_params *p, const double *tau, size_t n, size_t R,
         fprintf(stderr, "alloc: %s\n", e.msg);
         exit(1);
     }
-    double t0 = bkb_now();
+    double t0 = bkb_now(), c0 = cpu_now();
     if (bk_sim_run(s, tau, n, R, &e) != BK_OK) {
         fprintf(stderr, "run: %s\n", e.msg);
         exit(1);
     }
     double t = bkb_now() - t0;
+    if (cpu)
+        *cpu = cpu_now() - c0;
     for (size_t i = 0; phi && i < n; i++) {
         bk_value v;
         (void)bk_sim_scalar(s, i, BK_SIM_PHI_MEAN, &v, NULL);
@@ -64,30 +84,36 @@ static double run(const bk_sim_params *p, const double *tau, size_t n, size_t R,
 static void cost_per_step(int quick)
 {
     printf("## Cost per step against the grid (hinged, flat N = 8, fixed h = 1e-7, 40 steps)\n\n");
-    printf("| M | s per step | ns per step and grid point |\n|---|---|---|\n");
+    printf("CPU time (CLOCK_PROCESS_CPUTIME_ID), median of 3; extrapolation (the default) and "
+           "ARK.\n\n");
+    printf("| M | method | s per step | ns per step and grid point |\n|---|---|---|---|\n");
     size_t Ms[4] = {256, 1024, 4096, 16384};
     for (int k = 0; k < (quick ? 3 : 4); k++) {
-        bk_sim_params p = hinged(8, Ms[k], 1e-6, 1e-6);
-        p.h_fixed = 1e-7;
-        double tau[1] = {4e-6}, ts[3];
-        bk_sim_stats st;
-        for (int r = 0; r < 3; r++)
-            ts[r] = run(&p, tau, 1, 1, NULL, &st, NULL);
-        double t = bkb_median(ts, 3) / (double)st.steps;
-        printf("| %zu | %.3e | %.1f |\n", Ms[k], t, 1e9 * t / (double)Ms[k]);
+        for (int mth = 0; mth < 2; mth++) {
+            bk_sim_params p = hinged(8, Ms[k], 1e-6, 1e-6);
+            p.h_fixed = 1e-7;
+            p.method = mth ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
+            double tau[1] = {4e-6}, ts[3];
+            bk_sim_stats st;
+            for (int r = 0; r < 3; r++)
+                run_cpu(&p, tau, 1, 1, NULL, &st, NULL, &ts[r]);
+            double t = bkb_median(ts, 3) / (double)st.steps;
+            printf("| %zu | %s | %.3e | %.1f |\n", Ms[k], mth ? "ARK" : "extrapolation", t,
+                   1e9 * t / (double)Ms[k]);
+        }
     }
     printf("\n");
 }
 
 /* the peer's JSON line: phi[] and seconds */
 static int peer(int M, int N, double eps0, double rtol, const double *tau, size_t n, double *phi,
-                double *sec)
+                double *sec, const char *jac)
 {
     char cmd[2048], list[512] = "";
     for (size_t i = 0; i < n; i++)
         snprintf(list + strlen(list), sizeof list - strlen(list), "%s%.17g", i ? "," : "", tau[i]);
-    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/bench/peer/sim_peer.py %d %d %g %g %s",
-             BK_SOURCE_DIR, M, N, eps0, rtol, list);
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/bench/peer/sim_peer.py %d %d %g %g %s %s",
+             BK_SOURCE_DIR, M, N, eps0, rtol, list, jac);
     FILE *f = popen(cmd, "r");
     if (f == NULL)
         return -1;
@@ -115,40 +141,70 @@ static double worst(const double *a, const double *b, size_t n)
     return w;
 }
 
+/* the loosest tol (quarter decades from 1e-4) at which method reaches error <= target
+ * against ref; its median CPU time of 5 runs, error and steps */
+static double buckle_at(bk_sim_params *p, const double *tau, size_t n, const double *ref,
+                        double target, double *err, size_t *steps)
+{
+    double v[8];
+    bk_sim_stats st;
+    for (p->tol = 1e-4; p->tol >= 1e-11; p->tol /= 1.7782794100389228) { /* quarter decades */
+        run(p, tau, n, 1, v, NULL, NULL);
+        if ((*err = worst(v, ref, n)) <= target)
+            break;
+    }
+    double ts[5];
+    for (int r = 0; r < 5; r++)
+        run_cpu(p, tau, n, 1, v, &st, NULL, &ts[r]);
+    *steps = st.steps;
+    return bkb_median(ts, 5);
+}
+
 static void versus_peer(void)
 {
     enum { NT = 5 };
     const double tau[NT] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
-    const int M = 128, N = 8;
+    const int N = 8, Ms[2] = {128, 512};
     const double eps0 = 1e-6;
-    double ref[NT], v[NT];
-    bk_sim_params p = hinged(N, M, eps0, 1e-11);
-    run(&p, tau, NT, 1, ref, NULL, NULL);
-    printf("## Against the SciPy peer (solve_ivp BDF, same discrete equations; hinged flat N = 8, "
-           "M = 128, tau = 1e-6 .. 1e-2; error: max relative error of phi against buckle at tol "
-           "1e-11)\n\n");
-    printf("| peer rtol | peer s | peer error | buckle tol | buckle s (median of 5) | buckle error "
-           "| ratio |\n|---|---|---|---|---|---|---|\n");
+    printf("## Against the SciPy peer (solve_ivp BDF, the same discrete equations; hinged flat "
+           "N = 8, eps0 = 1e-6, tau = 1e-6 .. 1e-2)\n\n"
+           "Error: the largest relative error of phi at the five times against buckle's "
+           "extrapolation at tol 1e-11 on the same grid.  Seconds: CPU time of the integration "
+           "(the peer's time.process_time of solve_ivp; buckle's median of 5 runs, "
+           "CLOCK_PROCESS_CPUTIME_ID), so the load of the shared machine does not enter.  "
+           "Jacobian: the peer's finite-difference Jacobian, dense or with jac_sparsity the "
+           "pentadiagonal band.  buckle runs at the loosest tol (quarter decades) that is at least as "
+           "accurate as the peer; the ratio is against the faster of the two peers.\n\n");
+    printf("| M | peer rtol | peer dense s | peer band s | peer error (band) | buckle method | tol "
+           "| buckle s | buckle error | steps | ratio |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     const double rtols[2] = {1e-6, 1e-8};
-    for (int k = 0; k < 2; k++) {
-        double pp[NT], ps;
-        if (peer(M, N, eps0, rtols[k], tau, NT, pp, &ps) != 0) {
-            printf("| %g | peer failed | | | | | |\n", rtols[k]);
-            continue;
+    for (int g = 0; g < 2; g++) {
+        double ref[NT];
+        bk_sim_params p = hinged(N, (size_t)Ms[g], eps0, 1e-11);
+        run(&p, tau, NT, 1, ref, NULL, NULL);
+        for (int k = 0; k < 2; k++) {
+            double pd[NT], pb[NT], sd = NAN, sb = NAN;
+            int okd = Ms[g] <= 128 && peer(Ms[g], N, eps0, rtols[k], tau, NT, pd, &sd, "dense") == 0;
+            int okb = peer(Ms[g], N, eps0, rtols[k], tau, NT, pb, &sb, "band") == 0;
+            if (!okb) {
+                printf("| %d | %g | peer failed | | | | | | | | |\n", Ms[g], rtols[k]);
+                continue;
+            }
+            double pe = worst(pb, ref, NT), best = okd ? fmin(sd, sb) : sb;
+            if (okd)
+                pe = fmax(pe, worst(pd, ref, NT));
+            for (int mth = 0; mth < 2; mth++) {
+                p.method = mth ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
+                double be;
+                size_t steps;
+                double bs = buckle_at(&p, tau, NT, ref, pe, &be, &steps);
+                char dense[32];
+                snprintf(dense, sizeof dense, okd ? "%.3f" : "(not run)", sd);
+                printf("| %d | %g | %s | %.3f | %.2e | %s | %.2g | %.4f | %.2e | %zu | %.0fx |\n",
+                       Ms[g], rtols[k], dense, sb, pe, mth ? "ARK" : "extrapolation", p.tol, bs,
+                       be, steps, best / bs);
+            }
         }
-        double pe = worst(pp, ref, NT), tol = 1e-4, be = 0, bs = 0;
-        for (; tol >= 1e-11; tol /= 10.0) { /* the loosest tol at least as accurate */
-            p.tol = tol;
-            run(&p, tau, NT, 1, v, NULL, NULL);
-            if ((be = worst(v, ref, NT)) <= pe)
-                break;
-        }
-        double ts[5];
-        for (int r = 0; r < 5; r++)
-            ts[r] = run(&p, tau, NT, 1, v, NULL, NULL);
-        bs = bkb_median(ts, 5);
-        printf("| %g | %.3f | %.2e | %g | %.4f | %.2e | %.0fx |\n", rtols[k], ps, pe, tol, bs, be,
-               ps / bs);
     }
     printf("\n");
 }
@@ -174,23 +230,24 @@ static double jack_slope(const bk_sim *s, size_t R, const double *tau, size_t n,
 
 static void checks(int quick)
 {
-    enum { NT = 13 };
+    enum { NT = 25 };
     double tau[NT];
     for (int i = 0; i < NT; i++)
-        tau[i] = pow(10.0, -6.0 + 0.5 * i);
-    printf("## Time to reach each check\n\n| check | runs | s |\n|---|---|---|\n");
-    double t = 0;
-    for (int k = 0; k < 2; k++) {
-        bk_sim_params p = hinged(8, 512 << k, 1e-8, 1e-9);
-        t += run(&p, tau, NT, 1, NULL, NULL, NULL);
+        tau[i] = pow(10.0, -6.0 + 0.25 * i);
+    printf("## Time to reach each check\n\nWall and CPU seconds of one run each (the machine "
+           "is shared: the CPU time is the cost, the wall time includes waiting).\n\n"
+           "| check | runs | wall s | CPU s |\n|---|---|---|---|\n");
+    for (int n = 0; n < 2; n++) {
+        double t = 0, c = 0, ci;
+        for (int k = 0; k < 3; k++) { /* the grids of test_sim's exactness check */
+            bk_sim_params p = hinged(n ? 32 : 8, 256 << k, 1e-8, 1e-10);
+            p.method = BK_SIM_ARK;
+            t += run_cpu(&p, tau, NT, 1, NULL, NULL, NULL, &ci);
+            c += ci;
+        }
+        printf("| exactness, N = %d (ARK, M = 256, 512, 1024) | 3 | %.2f | %.2f |\n", n ? 32 : 8,
+               t, c);
     }
-    printf("| exactness, N = 8 (M = 512, 1024) | 2 | %.2f |\n", t);
-    t = 0;
-    for (int k = 0; k < 2; k++) {
-        bk_sim_params p = hinged(32, 512 << k, 1e-8, 1e-9);
-        t += run(&p, tau, NT, 1, NULL, NULL, NULL);
-    }
-    printf("| exactness, N = 32 (M = 512, 1024) | 2 | %.2f |\n", t);
     const double tt[5] = {1.0, 3.1622776601683795, 10.0, 31.622776601683793, 100.0};
     size_t Rs[2] = {48, quick ? 96 : 256};
     for (int k = 0; k < 2; k++) {
@@ -203,15 +260,16 @@ static void checks(int quick)
         p.tol = 1e-4;
         p.seed = 11;
         bk_sim *s;
-        double ts = run(&p, tt, 5, Rs[k], NULL, NULL, &s);
+        double cs, ts = run_cpu(&p, tt, 5, Rs[k], NULL, NULL, &s, &cs);
         double v = jack_slope(s, Rs[k], tt, 5, (size_t)-1), m = 0, var = 0, *jk = malloc(Rs[k] * 8);
         for (size_t r = 0; r < Rs[k]; r++)
             m += (jk[r] = jack_slope(s, Rs[k], tt, 5, r)) / (double)Rs[k];
         for (size_t r = 0; r < Rs[k]; r++)
             var += (jk[r] - m) * (jk[r] - m);
         double se = sqrt(var * (double)(Rs[k] - 1) / (double)Rs[k]);
-        printf("| beta = 2 ensemble, lambda exponent over 2 decades: %.4f +- %.4f | %zu | %.2f |\n",
-               v, se, Rs[k], ts);
+        printf("| beta = 2 ensemble, lambda exponent over 2 decades: %.4f +- %.4f | %zu | %.2f | "
+               "%.2f |\n",
+               v, se, Rs[k], ts, cs);
         free(jk);
         bk_sim_free(s);
     }

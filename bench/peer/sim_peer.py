@@ -11,12 +11,17 @@ parallel-eq-motion, zeta = 1/2: the tridiagonal system of sim_model.c,
 its row 0 replaced by the conservation law, two banded solves with
 scipy.linalg.solve_banded), and the method of lines integrated by
 scipy.integrate.solve_ivp(method="BDF") with a finite-difference
-Jacobian.  Initial state: flat N deterministic sine modes of stored length
+Jacobian: dense (every column differenced), or -- the straightforward
+sparse version -- with jac_sparsity the pentadiagonal band of the local
+couplings (bending and tension force; the tension's response through the
+constraint is nonlocal, which BDF's Newton iteration then sees as an
+inexact Jacobian).  Initial state: flat N deterministic sine modes of stored length
 eps0 per length, amplitudes 2 sqrt(eps_n)/q~_n as in sim_init.c.
 
-Usage: /usr/bin/python3 sim_peer.py M N eps0 rtol tau1,tau2,...
+Usage: /usr/bin/python3 sim_peer.py M N eps0 rtol tau1,tau2,... [dense|band]
 Prints one JSON line: {"tau": [...], "phi": [...], "seconds": s,
-"nfev": n, "njev": n}; phi is the mean tension at each tau.
+"nfev": n, "njev": n}; phi is the mean tension at each tau, seconds the
+CPU time (time.process_time) of solve_ivp alone.
 """
 import json
 import sys
@@ -25,6 +30,7 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.linalg import solve_banded
+from scipy.sparse import diags
 
 ZETA = 0.5
 
@@ -101,17 +107,22 @@ def main():
     taus = [float(x) for x in sys.argv[5].split(",")]
     ds, y0 = setup(M, N, eps0)
     amp = np.max(np.abs(y0))
-    t0 = time.perf_counter()
+    jac = sys.argv[6] if len(sys.argv) > 6 else "dense"
+    kw = {}
+    if jac == "band":  # pentadiagonal: nodes j-2 .. j+2
+        n = M - 1
+        kw["jac_sparsity"] = diags([np.ones(n - abs(k)) for k in range(-2, 3)], list(range(-2, 3)))
+    t0 = time.process_time()
     sol = solve_ivp(rhs, (0.0, taus[-1]), y0, method="BDF", t_eval=taus, rtol=rtol,
-                    atol=rtol * amp * 1e-3, args=(M, ds), first_step=1e-3 * ds**4)
-    sec = time.perf_counter() - t0
+                    atol=rtol * amp * 1e-3, args=(M, ds), first_step=1e-3 * ds**4, **kw)
+    sec = time.process_time() - t0
     phis = []
     for i in range(len(taus)):
         r = np.zeros(M + 1)
         r[1:M] = sol.y[:, i]
         phis.append(float(np.mean(tension(r, M, ds)[0])))
     print(json.dumps({"tau": taus, "phi": phis, "seconds": sec, "nfev": int(sol.nfev),
-                      "njev": int(sol.njev), "status": int(sol.status)}))
+                      "njev": int(sol.njev), "status": int(sol.status), "jac": jac}))
 
 
 if __name__ == "__main__":

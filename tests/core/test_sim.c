@@ -188,30 +188,49 @@ static void test_conservation(void)
     bk_sim_free(s);
 }
 
-/* phi of runs at (M, eps0, tol); Richardson in ds from M and 2M */
-static void test_exactness(double N, size_t M, double *raw_err, double *rich_err)
+/* Exactness against /bulk on the quarter-decade grid tau = 1e-6 .. 1 (25
+ * times): grids M0, 2 M0, 4 M0 (ARK, tol 1e-10, eps0 = 1e-8), their
+ * largest relative errors, the grid order, and the Richardson limit in ds
+ * of the two finer grids (order 2: (4 b - a)/3), which must lie within 1e-6
+ * of bk_confined at every time, as must the limit of the two coarser grids
+ * (so the extrapolation itself has converged). */
+#define NQ 25
+static void test_exactness(double N, size_t M0)
 {
-    double ref[NTAU], a[NTAU], b[NTAU], r[NTAU];
-    confined_phi(N, taus, NTAU, ref);
-    bk_sim_stats sa, sb;
-    bk_sim_params p = hinged(N, M, 1e-8, 1e-9);
-    bkt_ok(run_phi(&p, taus, NTAU, a, &sa) == BK_OK, "N=%g M=%zu runs", N, M);
-    p.M = 2 * M;
-    bkt_ok(run_phi(&p, taus, NTAU, b, &sb) == BK_OK, "N=%g M=%zu runs", N, 2 * M);
-    for (int i = 0; i < NTAU; i++)
-        r[i] = (4.0 * b[i] - a[i]) / 3.0;
-    raw_err[0] = worst_rel(a, ref, NTAU);
-    raw_err[1] = worst_rel(b, ref, NTAU);
-    *rich_err = worst_rel(r, ref, NTAU);
-    printf("  N=%-3g | M=%-5zu %9.3e (%zu steps) | M=%-5zu %9.3e (%zu steps) | Richardson %9.3e"
-           " | ds order %.2f\n",
-           N, M, raw_err[0], sa.steps, 2 * M, raw_err[1], sb.steps, *rich_err,
-           log2(raw_err[0] / raw_err[1]));
-    if (!BKT_SANITIZED)
-    bkt_ok(*rich_err <= 1e-6, "N=%g: Richardson-extrapolated phi within 1e-6 of /bulk over "
-           "tau in [1e-6, 1] (%.3e)", N, *rich_err);
-    double order = log2(raw_err[0] / raw_err[1]);
-    bkt_ok(order > 1.8 && order < 2.3, "N=%g: grid order %.2f (2 expected)", N, order);
+    double tq[NQ], ref[NQ], v[3][NQ], r1[NQ], r2[NQ], err[3];
+    for (int i = 0; i < NQ; i++)
+        tq[i] = pow(10.0, -6.0 + 0.25 * i);
+    confined_phi(N, tq, NQ, ref);
+    size_t steps[3];
+    for (int k = 0; k < 3; k++) {
+        bk_sim_stats st;
+        bk_sim_params p = hinged(N, M0 << k, 1e-8, 1e-10);
+        p.method = BK_SIM_ARK;
+        bkt_ok(run_phi(&p, tq, NQ, v[k], &st) == BK_OK, "N=%g M=%zu runs", N, M0 << k);
+        err[k] = worst_rel(v[k], ref, NQ);
+        steps[k] = st.steps;
+    }
+    double rmax = 0.0, dmax = 0.0;
+    for (int i = 0; i < NQ; i++) {
+        r1[i] = (4.0 * v[1][i] - v[0][i]) / 3.0;
+        r2[i] = (4.0 * v[2][i] - v[1][i]) / 3.0;
+        rmax = fmax(rmax, fabs(r2[i] / ref[i] - 1.0));
+        dmax = fmax(dmax, fabs(r1[i] / ref[i] - 1.0));
+    }
+    printf("  | %-3g | %.3e (%zu) | %.3e (%zu) | %.3e (%zu) | %.2f %.2f | %.2e | %.2e |\n", N,
+           err[0], steps[0], err[1], steps[1], err[2], steps[2], log2(err[0] / err[1]),
+           log2(err[1] / err[2]), dmax, rmax);
+    for (int k = 0; k < 2; k++) {
+        double order = log2(err[k] / err[k + 1]);
+        bkt_ok(order > 1.8 && order < 2.3, "N=%g: grid order %.2f between M=%zu and %zu (2)", N,
+               order, M0 << k, M0 << (k + 1));
+    }
+    if (!BKT_SANITIZED) {
+        bkt_ok(rmax <= 1e-6, "N=%g: the ds -> 0 limit (M = %zu, %zu) within 1e-6 of /bulk over "
+               "tau in [1e-6, 1] (%.3e)", N, M0 << 1, M0 << 2, rmax);
+        bkt_ok(dmax <= 1e-6, "N=%g: so is the limit from M = %zu, %zu (%.3e)", N, M0, M0 << 1,
+               dmax);
+    }
 }
 
 /* eps0 -> 0: the O(eps0) corrections of the spatially varying tension */
@@ -466,11 +485,12 @@ int main(void)
     test_conservation();
     test_cancel();
     test_cost();
-    printf("exactness against bk_confined (eps0 = 1e-8, tol 1e-9), max over tau in [1e-6, 1]:\n");
-    double raw[2], rich;
-    test_exactness(8, BKT_SANITIZED ? 64 : 512, raw, &rich);
+    printf("exactness against bk_confined (ARK, eps0 = 1e-8, tol 1e-10), max relative error "
+           "of phi over tau = 1e-6 .. 1 in quarter decades (steps):\n"
+           "  | N | M0 | 2 M0 | 4 M0 | ds orders | limit (M0, 2 M0) | limit (2 M0, 4 M0) |\n");
+    test_exactness(8, BKT_SANITIZED ? 64 : 256);
     if (!BKT_SANITIZED)
-        test_exactness(32, 512, raw, &rich);
+        test_exactness(32, 256);
     test_eps0();
     test_tol(BK_SIM_EXTRAPOLATION);
     test_tol(BK_SIM_ARK);

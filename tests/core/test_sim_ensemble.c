@@ -31,6 +31,7 @@
 #include "bk_test.h"
 #include "bkt_sanitized.h"
 #include "buckle/adiabatic.h"
+#include "buckle/boundary.h"
 #include "buckle/sim.h"
 
 
@@ -211,6 +212,74 @@ static void check_exponent(const char *what, const bk_sim *s, size_t R, enum bk_
                se, exclude);
 }
 
+/* The end profile's collapse (DESIGN 1.4): sqrt(tau) phi(s, tau)/sqrt(alpha_2)
+ * = chi_2(s/lambda_2(tau)), lambda_2 = zeta^-1/2 Lambda^1/2 tau^1/8, with
+ * chi_2 from the boundary-layer solver (bk_boundary_type2).  The simulated
+ * profile, both ends folded, is averaged over bins in xi = s/lambda; a bin's
+ * standard error is bounded by the mean of its edges' standard errors (the
+ * standard deviation of a mean is at most the mean of the standard
+ * deviations, whatever the correlations).  Each bin at each time must lie
+ * within sqrt((3 se)^2 + shift^2 + (eps chi)^2) of chi_2, where shift is the
+ * difference the cutoffs of this rod make (the adiabatic solver's profile
+ * against chi_2) and eps the stored length per length.  The same rule with
+ * lambda ~ tau^(1/4) (type I's exponent) instead must fail somewhere: the
+ * test can tell a collapse from none.  Returns the bins outside. */
+#define NBIN 6
+static int collapse(const bk_sim *s, const bk_eps0 *sp, double L, double Lambda, double eps,
+                    double lambda_exp, int verbose)
+{
+    static const double xb[NBIN + 1] = {0.0, 0.2, 0.4, 0.7, 1.0, 1.4, 2.0};
+    size_t M = bk_sim_edges(s);
+    double *mean = malloc(M * sizeof *mean), *sem = malloc(M * sizeof *sem);
+    double *se = malloc(M * sizeof *se), *xi = malloc(M * sizeof *xi);
+    double *chi = malloc(M * sizeof *chi), *pa = malloc(M * sizeof *pa);
+    bk_adiabatic *a = bk_adiabatic_alloc();
+    int outside = 0, checked = 0;
+    for (int i = 0; i < NT; i++) {
+        double lam = sqrt(Lambda / BK_ZETA_HAT) * pow(taus[i], lambda_exp), q = sqrt(taus[i]);
+        (void)bk_sim_profile(s, (size_t)i, BK_SIM_PHI, mean, sem, NULL);
+        for (size_t e = 0; e < M; e++) {
+            se[e] = bk_sim_edge_s(s, e);
+            double d = fmin(se[e], L - se[e]); /* distance to the nearer end */
+            xi[e] = d / lam;
+        }
+        bk_error er;
+        bk_profile_info info;
+        enum bk_status st = bk_boundary_type2(2.0, xi, M, 1e-9, NULL, NULL, chi, &info, &er);
+        bkt_ok(st == BK_OK, "chi_2 at tau=%g (%s)", taus[i], st ? er.msg : "");
+        st = bk_adiabatic_solve(a, sp, L, taus[i], 1e-7, &er);
+        if (st == BK_OK)
+            st = bk_adiabatic_profile(a, se, M, NULL, pa, NULL, NULL, &er);
+        bkt_ok(st == BK_OK, "adiabatic profile at tau=%g", taus[i]);
+        if (verbose)
+            printf("  tau=%-6.3g", taus[i]);
+        for (int b = 0; b < NBIN; b++) {
+            double m = 0, sb = 0, c = 0, ad = 0;
+            size_t n = 0;
+            for (size_t e = 0; e < M; e++)
+                if (xi[e] >= xb[b] && xi[e] < xb[b + 1]) {
+                    m += q * mean[e] / SQRT_ALPHA2;
+                    sb += q * sem[e] / SQRT_ALPHA2;
+                    c += chi[e];
+                    ad += q * pa[e] / SQRT_ALPHA2;
+                    n++;
+                }
+            m /= (double)n, sb /= (double)n, c /= (double)n, ad /= (double)n;
+            double shift = fabs(ad - c), tol = sqrt(9.0 * sb * sb + shift * shift + eps * eps * c * c);
+            if (verbose)
+                printf(" | %.3f±%.3f chi %.3f (%+.1f)", m, sb, c, (m - c) / sb);
+            outside += fabs(m - c) > tol;
+            checked += n > 0;
+        }
+        if (verbose)
+            printf("\n");
+    }
+    bkt_ok(checked == NT * NBIN, "collapse: %d bins filled", checked);
+    bk_adiabatic_free(a);
+    free(mean), free(sem), free(se), free(xi), free(chi), free(pa);
+    return outside;
+}
+
 static void type2(void)
 {
     const size_t R = BKT_SANITIZED ? 6 : 48;
@@ -243,6 +312,15 @@ static void type2(void)
     }
     check_exponent("lambda (type II)", s, R, BK_SIM_WIDTH, theory_slope(th, offsetof(theory, width)),
                    0.125, 0.25);
+    printf("end profile sqrt(tau) phi/sqrt(alpha_2) against chi_2(s/lambda_2), bins xi = 0 .. 2 "
+           "(difference in bin standard errors):\n");
+    int out = collapse(s, &spg, L, 2000.0, st.val, 0.125, 1);
+    bkt_ok(out == 0, "the end profile collapses onto chi_2(s/lambda_2) at every time and bin "
+           "(%d of %d outside)", out, NT * NBIN);
+    int wrong = collapse(s, &spg, L, 2000.0, st.val, 0.25, 0);
+    if (!BKT_SANITIZED)
+        bkt_ok(wrong > 0, "with lambda ~ tau^(1/4) instead it does not (%d of %d bins outside)",
+               wrong, NT * NBIN);
     check_exponent("delta R (tau << tau_f)", s, R, BK_SIM_DELTA_R,
                    theory_slope(th, offsetof(theory, dR)), 0.375, 0.25);
     check_exponent("delta R_G (short times)", s, R, BK_SIM_DELTA_RG,
