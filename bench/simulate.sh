@@ -3,7 +3,8 @@
 # Regenerates docs/simulation.png and bench/results/simulate.md (the
 # benchmark's tables):  bench/simulate.sh [--no-peer]
 # Builds first (build/); needs gnuplot (deploy/install-deps.sh installs it)
-# and Debian's python3-scipy for the peer.  About 2 minutes on 2 cores.
+# and Debian's python3-scipy for the peer.  About 5 minutes of CPU (more wall
+# time on a loaded machine: the tables quote CPU time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/build.sh build >/dev/null
