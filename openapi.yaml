@@ -61,16 +61,22 @@ info:
     `accuracy{tol, error_estimate}`; `/scene` (relative `tol`, default
     1e-8 there) gives every number as `{value, error}` instead.
 
-    Errors are RFC 9457 problems (`application/problem+json`): 400 for a
-    malformed, missing, unknown or duplicated parameter; 422 for a valid
-    request outside the solvable domain (the `detail` says why and what to
-    ask instead); 404, 405, 413 (a request body on GET, or a `/scene`
-    body over `--max-body-kb`), 414 (request target
-    longer than half the per-connection memory: 16 KiB by default), 503
-    with `Retry-After` when overloaded.  Never 500.
+    Errors are RFC 9457 problems (`application/problem+json`), the same
+    types for a query and a JSON body, and `param` names the parameter or
+    member as the request wrote it (`beta`, `rod.L`, `initial.Lambda`):
+    400 `missing-parameter`, `unknown-parameter` (the nearest known name is
+    suggested: `Beta` → did you mean `beta`?), `duplicate-parameter`,
+    `invalid-parameter` (malformed, or outside the bounds this document
+    gives: `n_max=1e301`, `beta_min=1`); 422 for a valid request outside
+    the solvable domain (the `detail` says why and what this endpoint can be
+    asked instead), and for a number no double holds (`1e-400`, `1e400`:
+    never silently made 0 or infinite); 404, 405, 413 (a request body on
+    GET, or a body over `--max-body-kb`), 414 (request target longer than
+    half the per-connection memory: 16 KiB by default), 503 with
+    `Retry-After` when overloaded.  Never 500.
 
     `+` in a query value means a space (form encoding): write `1e%2B3` or
-    `1e3`, not `1e+3`.
+    `1e3`, not `1e+3` (the problem says so when it sees the space).
   license:
     name: MIT
     identifier: MIT
@@ -1142,7 +1148,7 @@ components:
       headers: *problemHeaders
       content: *problemContent
     SceneBadRequest:
-      description: Malformed JSON (`/problems/malformed-body`), or a missing, unknown or invalid member (`param` names it, e.g. `rod` for an unknown member of `rod`, `initial.lp`, `times`).
+      description: 'Malformed JSON (`/problems/malformed-body`), or a missing (`/problems/missing-parameter`), unknown (`/problems/unknown-parameter`, with the nearest member suggested) or invalid (`/problems/invalid-parameter`) member: the problem types of a GET, and `param` is the member''s path as sent, e.g. `rod.L`, `rod.Lp`, `initial.Lambda`, `times`.'
       headers: *problemHeaders
       content:
         application/problem+json:
@@ -1150,7 +1156,7 @@ components:
           examples:
             unknown-member:
               summary: An unknown member of rod
-              value: {type: /problems/invalid-parameter, title: Invalid parameter, status: 400, detail: 'rod: 1 object item(s) left unpacked: color', param: rod, meta: {software: buckle, version: 0.1.0, api: v1, request: null}}
+              value: {type: /problems/unknown-parameter, title: Unknown parameter, status: 400, detail: 'rod has no member Lp -- did you mean lp? (its members: L, lp, kappa, d)', param: rod.Lp, meta: {software: buckle, version: 0.1.0, api: v1, request: null}}
             malformed:
               summary: A body cut short
               value: {type: /problems/malformed-body, title: Malformed JSON body, status: 400, detail: 'malformed JSON at line 2, column 0: unexpected token near end of file', param: null, meta: {software: buckle, version: 0.1.0, api: v1, request: null}}
@@ -1256,12 +1262,13 @@ components:
           description: 'Problem type, e.g. `/problems/invalid-parameter`, `/problems/outside-domain`.'
         title: {type: string, description: Short summary of the problem type.}
         status:
+          description: 'HTTP status code.'
           type: integer
           enum: [308, 400, 404, 405, 412, 413, 414, 415, 422, 431, 503]
         detail: {type: string, description: What went wrong with this request.}
         param:
           type: [string, 'null']
-          description: The query parameter at fault, if one is.
+          description: 'The query parameter or JSON member at fault as the request named it (`beta`, `Beta`, `rod.L`, `initial.Lambda`), if one is.' 
     Accuracy:
       type: object
       required: [tol, error_estimate]
@@ -1275,7 +1282,7 @@ components:
       required: [tension, boundary_layer, end_to_end_short, end_to_end_long]
       additionalProperties: false
       properties:
-        tension: {type: number}
+        tension: {type: number, description: 'Tension (> 0 compressive) with its error estimate.'}
         boundary_layer: {type: number, description: 'λ ∝ τ^δ: (3 − β)/8 (type II), 1/4 (type I).'}
         end_to_end_short: {type: number, description: 'δR∥ ∝ τ^ρ< for τ ≪ τ_f: (β + 1)/8 (type II), 1/4 (type I).'}
         end_to_end_long: {type: number, description: 'δR∥ ∝ τ^ρ> for τ ≫ τ_f: (β − 1)/4 (type II); 0 for type I, whose rod has straightened: δR∥ saturates at ε⁰L (Sec. term-rel).'}
@@ -1291,31 +1298,31 @@ components:
       additionalProperties: false
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
-        beta: {type: number}
-        regime: {$ref: '#/components/schemas/Regime'}
+        beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
+        regime: {$ref: '#/components/schemas/Regime', description: 'I, II or ground (by β): which similarity class applies.'}
         alpha: {type: number, exclusiveMinimum: 0, description: α_β.}
-        sqrt_alpha: {type: number, exclusiveMinimum: 0}
+        sqrt_alpha: {type: number, exclusiveMinimum: 0, description: '√α_β, 1.'}
         psi_inf: {type: number, exclusiveMinimum: 0, description: ψ∞ = 2√α_β.}
         exponents: {$ref: '#/components/schemas/ExponentSet'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
     AlphaCurve:
       type: object
       required: [meta, beta, alpha, sqrt_alpha, accuracy]
       additionalProperties: false
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
-        beta: {$ref: '#/components/schemas/NumberArray'}
-        alpha: {$ref: '#/components/schemas/NumberArray'}
-        sqrt_alpha: {$ref: '#/components/schemas/NumberArray'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        beta: {$ref: '#/components/schemas/NumberArray', description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
+        alpha: {$ref: '#/components/schemas/NumberArray', description: 'α_β (or α on a grid), the similarity amplitude, 1.'}
+        sqrt_alpha: {$ref: '#/components/schemas/NumberArray', description: '√α_β, 1.'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
     Exponents:
       type: object
       required: [meta, beta, regime, exponents]
       additionalProperties: false
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
-        beta: {type: number}
-        regime: {$ref: '#/components/schemas/Regime'}
+        beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
+        regime: {$ref: '#/components/schemas/Regime', description: 'I, II or ground (by β): which similarity class applies.'}
         exponents: {$ref: '#/components/schemas/ExponentSet'}
     ProfileII:
       type: object
@@ -1324,36 +1331,37 @@ components:
       additionalProperties: false
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
-        type: {const: 'II'}
-        beta: {type: number}
+        type: {const: 'II', description: 'The profile type (the discriminator).'}
+        beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
         alpha: {type: number, description: α_β.}
-        sqrt_alpha: {type: number}
+        sqrt_alpha: {type: number, description: '√α_β, 1.'}
         psi_inf: {type: number, description: ψ∞ = 2√α_β.}
         delta: {type: number, description: δ_β = (3−β)/8.}
         psi_prime_0: {type: number, description: ψ'(0).}
-        xi: {$ref: '#/components/schemas/NumberArray'}
-        psi: {$ref: '#/components/schemas/NumberArray'}
-        psi_prime: {$ref: '#/components/schemas/NumberArray'}
-        chi: {$ref: '#/components/schemas/NumberArray'}
-        sqrt_alpha_chi: {$ref: '#/components/schemas/NumberArray'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        xi: {$ref: '#/components/schemas/NumberArray', description: 'Boundary-layer coordinate ξ = s/λ, 1.'}
+        psi: {$ref: '#/components/schemas/NumberArray', description: 'Scaled time-integrated tension ψ(ξ) on xi, 1.'}
+        psi_prime: {$ref: '#/components/schemas/NumberArray', description: 'dψ/dξ on xi, 1.'}
+        chi: {$ref: '#/components/schemas/NumberArray', description: 'Scaled stored length χ(ξ) on xi, 1.'}
+        sqrt_alpha_chi: {$ref: '#/components/schemas/NumberArray', description: '√α_β χ(ξ) on xi (type II), 1.'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
     ProfileI:
       type: object
       required: [meta, type, beta, alpha_inf, alpha_c, psi_prime_0, xi, psi, psi_prime, chi, accuracy]
       additionalProperties: false
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
-        type: {const: 'I'}
-        beta: {type: number}
+        type: {const: 'I', description: 'The profile type (the discriminator).'}
+        beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
         alpha_inf: {type: number, description: α∞.}
         alpha_c: {type: number, description: 'Existence bound α_c(β) (0 where there is none).'}
         psi_prime_0: {type: number, description: ψ̂'(0).}
-        xi: {$ref: '#/components/schemas/NumberArray'}
-        psi: {$ref: '#/components/schemas/NumberArray'}
-        psi_prime: {$ref: '#/components/schemas/NumberArray'}
-        chi: {$ref: '#/components/schemas/NumberArray'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        xi: {$ref: '#/components/schemas/NumberArray', description: 'Boundary-layer coordinate ξ = s/λ, 1.'}
+        psi: {$ref: '#/components/schemas/NumberArray', description: 'Scaled time-integrated tension ψ(ξ) on xi, 1.'}
+        psi_prime: {$ref: '#/components/schemas/NumberArray', description: 'dψ/dξ on xi, 1.'}
+        chi: {$ref: '#/components/schemas/NumberArray', description: 'Scaled stored length χ(ξ) on xi, 1.'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
     Profile:
+      type: object
       description: A boundary-layer profile, by its `type`.
       discriminator:
         propertyName: type
@@ -1374,7 +1382,7 @@ components:
         n0: {type: number, description: '`peaked` only.'}
         w: {type: number, description: '`peaked` only.'}
         eps0: {type: string, enum: ['1', 'n^-beta', 'exp(-(n-n0)^2/(2 w^2))'], description: 'ε⁰_n before normalisation.'}
-        normalisation: {type: string}
+        normalisation: {type: string, description: 'How ε⁰_n is normalised (in words).'}
         log_total: {type: number, description: 'ln Σ ε⁰_n of the unnormalised spectrum (flat: ln floor(N)).'}
     ConfinedMethod:
       type: string
@@ -1401,7 +1409,7 @@ components:
           type: array
           description: Summation method per point.
           items: {$ref: '#/components/schemas/ConfinedMethod'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
     Modes:
       type: object
       required: [meta, spectrum, tau, Phi, tension_over_phi1, dominant_mode, rel_min, carrying, stride, rows_rule,
@@ -1423,8 +1431,9 @@ components:
         eps: {$ref: '#/components/schemas/NumberArray', description: ε_n(τ) as a fraction of the total stored length.}
         eps0: {$ref: '#/components/schemas/NumberArray', description: ε⁰_n as a fraction of the total stored length.}
         log_A: {$ref: '#/components/schemas/NumberArray', description: 'ln A(q_n, τ).'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
     TensionSpectrum:
+      type: object
       description: The spectrum of `/tension` as understood (normalised parameters).
       discriminator: {propertyName: kind}
       oneOf:
@@ -1432,32 +1441,32 @@ components:
           required: [kind, beta, Lambda, qmin, qmax, modes]
           additionalProperties: false
           properties:
-            kind: {const: power}
-            beta: {type: number}
-            Lambda: {type: number, exclusiveMinimum: 0}
+            kind: {const: power, description: 'The spectrum''s family.'}
+            beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
+            Lambda: {type: number, exclusiveMinimum: 0, description: 'Length Λ of ε⁰(q) = (Λq)^−β/… (length); thermal: π lp (dims 3), 2π lp (dims 2).'}
             qmin: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Lower cutoff of ε⁰(q), 1/L (reduced); null: none.'}
             qmax: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Upper cutoff of ε⁰(q), 1/L (reduced); null: none.'}
-            modes: {type: string, enum: [continuum, free, hinged]}
+            modes: {type: string, enum: [continuum, free, hinged], description: 'How the modes are treated (see the enum).'}
         - type: object
           required: [kind, beta, Lambda, lp, dims, qmin, qmax, modes]
           additionalProperties: false
           properties:
-            kind: {const: thermal}
-            beta: {const: 2}
+            kind: {const: thermal, description: 'The spectrum''s family.'}
+            beta: {const: 2, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
             Lambda: {type: number, exclusiveMinimum: 0, description: 'π lp (dims 3), 2π lp (dims 2).'}
-            lp: {type: number, exclusiveMinimum: 0}
-            dims: {type: integer, enum: [2, 3]}
+            lp: {type: number, exclusiveMinimum: 0, description: 'Persistence length κ/(k_BT) (length).'}
+            dims: {type: integer, enum: [2, 3], description: 'Transverse components of the thermal contour: 3 (a rod in space) or 2 (in a plane).'}
             qmin: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Lower cutoff, 1/L (reduced); null: none.'}
             qmax: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Upper cutoff, 1/L (reduced); null: none.'}
-            modes: {type: string, enum: [continuum, free, hinged]}
+            modes: {type: string, enum: [continuum, free, hinged], description: 'How the modes are treated (see the enum).'}
         - type: object
           required: [kind, q, eps, modes]
           additionalProperties: false
           properties:
-            kind: {const: table}
-            q: {$ref: '#/components/schemas/NumberArray'}
-            eps: {$ref: '#/components/schemas/NumberArray'}
-            modes: {const: continuum}
+            kind: {const: table, description: 'The spectrum''s family.'}
+            q: {$ref: '#/components/schemas/NumberArray', description: 'Wave numbers (1/length).'}
+            eps: {$ref: '#/components/schemas/NumberArray', description: 'Stored length per wave number ε⁰ at each q (length).'}
+            modes: {const: continuum, description: 'How the modes are treated (see the enum).'}
     Tension:
       type: object
       required: [meta, spectrum, L, tau, zeta_hat, s, Phi, tension, release,
@@ -1520,7 +1529,7 @@ components:
         ends_independent: {type: boolean, description: 'mid_deficit below 1e-280: each end behaves as that of a semi-infinite rod.'}
         mid_deficit: {type: number, description: '(Φ_b − Φ(L/2))/Φ_b: how far the ends reach into the middle.'}
         regime: {type: [string, 'null'], enum: [I, II, ground, null], description: 'By β: I (β ≤ 1), II (1 < β < 3), ground (β ≥ 3); null for a table spectrum.'}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
       if:
         properties:
           tau_f: {type: 'null'}
@@ -1534,10 +1543,10 @@ components:
       additionalProperties: false
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
-        alpha: {type: number}
-        u: {$ref: '#/components/schemas/NumberArray'}
-        A: {$ref: '#/components/schemas/NumberArray'}
-        log_A: {$ref: '#/components/schemas/NumberArray'}
+        alpha: {type: number, description: 'α_β (or α on a grid), the similarity amplitude, 1.'}
+        u: {$ref: '#/components/schemas/NumberArray', description: 'u = q/Q on the grid, 1.'}
+        A: {$ref: '#/components/schemas/NumberArray', description: 'Amplification factor A(u) on the grid, 1.'}
+        log_A: {$ref: '#/components/schemas/NumberArray', description: 'ln A on the grid, 1.'}
     Observable:
       type: string
       enum: [tension_mid, tension_profile, lambda, delta_R, delta_RG, release_profile, mode_spectrum, w2,
@@ -1563,6 +1572,7 @@ components:
             - required: [lp]
             - required: [kappa]
         solvent:
+          description: 'The solvent: viscosity, temperature and friction.'
           type: object
           required: [eta, T]
           additionalProperties: false
@@ -1580,7 +1590,7 @@ components:
               required: [spectrum]
               additionalProperties: false
               properties:
-                spectrum: {const: thermal}
+                spectrum: {const: thermal, description: 'The initial spectrum as understood.'}
                 lp: {type: number, exclusiveMinimum: 0, description: m.}
                 dims: {type: integer, enum: [2, 3], default: 3, description: 'Transverse components: 3 (in space) or 2 (in a plane).'}
                 qmin: {type: number, minimum: 0, description: '1/m; 0 = none.'}
@@ -1590,8 +1600,8 @@ components:
               required: [spectrum, beta, Lambda]
               additionalProperties: false
               properties:
-                spectrum: {const: power}
-                beta: {type: number}
+                spectrum: {const: power, description: 'The initial spectrum as understood.'}
+                beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
                 Lambda: {type: number, exclusiveMinimum: 0, description: m.}
                 qmin: {type: number, minimum: 0, description: '1/m; 0 = none.'}
                 qmax: {type: number, minimum: 0, description: '1/m; 0 = none.'}
@@ -1600,9 +1610,9 @@ components:
               required: [spectrum, q, eps]
               additionalProperties: false
               properties:
-                spectrum: {const: table}
-                q: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}}
-                eps: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}}
+                spectrum: {const: table, description: 'The initial spectrum as understood.'}
+                q: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}, description: 'Wave numbers (1/length).'}
+                eps: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}, description: 'Stored length per wave number ε⁰ at each q (length).'}
         times:
           type: array
           description: Times in seconds.
@@ -1610,6 +1620,7 @@ components:
           maxItems: 10000
           items: {type: number, exclusiveMinimum: 0}
         observables:
+          description: 'The observables asked, in the order of the enum.'
           type: array
           minItems: 1
           items: {$ref: '#/components/schemas/Observable'}
@@ -1648,7 +1659,7 @@ components:
       required: [effect, size, criterion]
       additionalProperties: false
       properties:
-        effect: {type: string, enum: [free ends, end interaction, discreteness, upper cutoff, lower cutoff]}
+        effect: {type: string, enum: [free ends, end interaction, discreteness, upper cutoff, lower cutoff], description: 'The effect''s name.'}
         size: {type: number, minimum: 0, description: 'Estimated relative size on the requested observables (skipped when 10 × size < tol).'}
         criterion: {type: string, description: 'The numbers that decided it, in words.'}
     Check:
@@ -1657,10 +1668,10 @@ components:
       required: [assumption, holds, value, criterion]
       additionalProperties: false
       properties:
-        assumption: {type: string, enum: [weakly bending, length-scale separation, overdamped, continuum, quench, friction]}
+        assumption: {type: string, enum: [weakly bending, length-scale separation, overdamped, continuum, quench, friction], description: 'The assumption checked.'}
         holds: {type: [boolean, 'null'], description: null when it cannot be checked (the criterion says what is missing).}
         value: {type: [number, 'null'], description: 'The ratio that decided it.'}
-        criterion: {type: string}
+        criterion: {type: string, description: 'The numbers that decided it, in words.'}
     SceneTime:
       oneOf:
         - type: object
@@ -1677,11 +1688,12 @@ components:
             beta_eff: {type: number, description: 'Local exponent of ε⁰ at q ~ τ^{−1/4} (β of a power law).'}
             modes: {type: string, enum: [continuum, discrete], description: 'discrete with fewer than 3 live modes.'}
             method:
+              description: 'The cheapest valid method used, in words.'
               type: string
               enum: ['similarity solutions (alpha_beta, type II boundary layer)', bulk root of the continuum constraint,
                      general adiabatic solver (energy integral),
                      general adiabatic solver (energy integral) over the free rod's modes]
-            lambda_over_L: {type: number}
+            lambda_over_L: {type: number, description: 'λ/L, 1.'}
             tau_over_tau_f: {type: [number, 'null'], description: 'τ/τ_f, 1; null when τ_f was not found.'}
             live_modes: {type: number, description: 'Free-rod modes k_n below √2 Q: √2QL/π − 1/2.'}
             alpha_bulk: {type: number, description: 'Φ_b²/(4τ).'}
@@ -1690,6 +1702,7 @@ components:
             tension_mid: {$ref: '#/components/schemas/Value'}
             tension_bulk: {$ref: '#/components/schemas/Value'}
             tension_profile:
+              description: 'The tension profile f(s) at L/2''s time, {s, tension{value, error}}.'
               type: object
               required: [s, tension]
               additionalProperties: false
@@ -1702,6 +1715,7 @@ components:
             bending_energy: {$ref: '#/components/schemas/Value'}
             dissipation: {$ref: '#/components/schemas/Value'}
             release_profile:
+              description: 'Released stored length per length Δε_l(s) at the time, {s, release{value, error}}.'
               type: object
               required: [s, release]
               additionalProperties: false
@@ -1709,6 +1723,7 @@ components:
                 s: {$ref: '#/components/schemas/NumberArray', description: 'Arc length, m.'}
                 release: {$ref: '#/components/schemas/ValueArray', description: 'Δε_l(s), stored length per length, 1 (< 0 where released), on s.'}
             mode_spectrum:
+              description: 'ε(q, τ) at L/2 with ε⁰(q), {q, eps{value, error}, eps0}.'
               type: object
               required: [q, eps, eps0]
               additionalProperties: false
@@ -1717,30 +1732,33 @@ components:
                 eps: {$ref: '#/components/schemas/ValueArray', description: 'ε(q, τ) at L/2, m, on q.'}
                 eps0: {$ref: '#/components/schemas/NumberArray', description: 'ε⁰(q), m, on q.'}
             effects:
+              description: 'Which effects were included or simulated, and which left out and why.'
               type: object
               required: [included, skipped]
               additionalProperties: false
               properties:
-                included: {type: array, items: {$ref: '#/components/schemas/Effect'}}
-                skipped: {type: array, items: {$ref: '#/components/schemas/Effect'}}
-            checks: {type: array, items: {$ref: '#/components/schemas/Check'}}
+                included: {type: array, items: {$ref: '#/components/schemas/Effect'}, description: 'Effects included, each with its size and criterion.'}
+                skipped: {type: array, items: {$ref: '#/components/schemas/Effect'}, description: 'Effects skipped, each with its size and criterion.'}
+            checks: {type: array, items: {$ref: '#/components/schemas/Check'}, description: 'Validity conditions of the theory at this time.'}
             verify: {$ref: '#/components/schemas/SceneVerifyTime'}
         - type: object
           description: A time that could not be solved.
           required: [t, tau, error]
           additionalProperties: false
           properties:
-            t: {type: number}
-            tau: {type: number}
+            t: {type: number, description: 'Time, s.'}
+            tau: {type: number, description: 'Reduced time τ = κt/ζ⊥ (length⁴).'}
             verify: {$ref: '#/components/schemas/SceneVerifyTime'}
             error:
+              description: 'Absolute error estimate, same unit as the value.'
               type: object
               required: [type, detail]
               additionalProperties: false
               properties:
-                type: {type: string, enum: [outside-domain, no-solution, tolerance-not-met, out-of-range, not-converged, overloaded, invalid-parameter]}
-                detail: {type: string}
+                type: {type: string, enum: [outside-domain, no-solution, tolerance-not-met, out-of-range, not-converged, overloaded, invalid-parameter], description: 'The problem type of this time (as the problem types of whole requests).'}
+                detail: {type: string, description: 'What went wrong, in words.'}
     SceneSpectrum:
+      type: object
       description: The initial spectrum as understood (thermal without lp has the rod's).
       discriminator: {propertyName: kind}
       oneOf:
@@ -1749,10 +1767,10 @@ components:
           additionalProperties: false
           properties:
             kind: {const: thermal, description: The initial spectrum.}
-            beta: {const: 2}
+            beta: {const: 2, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
             Lambda: {type: number, description: 'π lp (dims 3) or 2π lp (dims 2), m.'}
-            lp: {type: number}
-            dims: {type: integer, enum: [2, 3]}
+            lp: {type: number, description: 'Persistence length κ/(k_BT) (length).'}
+            dims: {type: integer, enum: [2, 3], description: 'Transverse components of the thermal contour: 3 (a rod in space) or 2 (in a plane).'}
             qmin: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Lower cutoff, 1/m; null: none.'}
             qmax: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Upper cutoff, 1/m; null: none (thermal with rod.d: π/d).'}
         - type: object
@@ -1760,8 +1778,8 @@ components:
           additionalProperties: false
           properties:
             kind: {const: power, description: The initial spectrum.}
-            beta: {type: number}
-            Lambda: {type: number}
+            beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
+            Lambda: {type: number, description: 'Length Λ of ε⁰(q) = (Λq)^−β/… (length); thermal: π lp (dims 3), 2π lp (dims 2).'}
             qmin: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Lower cutoff, 1/m; null: none.'}
             qmax: {type: [number, 'null'], exclusiveMinimum: 0, description: 'Upper cutoff, 1/m; null: none (thermal with rod.d: π/d).'}
         - type: object
@@ -1769,8 +1787,8 @@ components:
           additionalProperties: false
           properties:
             kind: {const: table, description: The initial spectrum.}
-            q: {$ref: '#/components/schemas/NumberArray'}
-            eps: {$ref: '#/components/schemas/NumberArray'}
+            q: {$ref: '#/components/schemas/NumberArray', description: 'Wave numbers (1/length).'}
+            eps: {$ref: '#/components/schemas/NumberArray', description: 'Stored length per wave number ε⁰ at each q (length).'}
     Scene:
       type: object
       required: [meta, units, spectrum, tol, tau_f, t_f, lambda_def, stored_length, observables, times]
@@ -1798,21 +1816,21 @@ components:
             eta: {type: number, description: Pa s.}
             zeta_perp: {type: number, description: Pa s.}
             zeta_par: {type: number, description: 'ζ̂ ζ⊥, Pa s.'}
-            zeta_hat: {type: number}
+            zeta_hat: {type: number, description: 'Friction anisotropy ζ∥/ζ⊥, 1.'}
             tau_per_second: {type: number, description: 'κ/ζ⊥, m⁴/s.'}
             friction: {type: string, enum: [slender body, given, free draining], description: 'Which rule gave ζ⊥ and ζ̂.'}
             d: {type: [number, 'null'], description: 'Diameter, m.'}
             viscous_time: {type: [number, 'null'], description: 'ρd²/η, s.'}
             rho: {type: number, description: 'Solvent density, kg/m³.'}
         spectrum: {$ref: '#/components/schemas/SceneSpectrum'}
-        tol: {type: number}
+        tol: {type: number, description: 'The requested relative tolerance.'}
         tau_f: {oneOf: [{$ref: '#/components/schemas/Value'}, {type: 'null'}], description: 'λ(τ_f) = L, m⁴; null if not found.'}
         t_f: {oneOf: [{$ref: '#/components/schemas/Value'}, {type: 'null'}], description: 'τ_f in seconds.'}
         tau_f_detail: {type: string, description: 'Why there is no τ_f (present only then).'}
-        lambda_def: {type: string, enum: [lambda-beta, b-of-t, general]}
+        lambda_def: {type: string, enum: [lambda-beta, b-of-t, general], description: 'Which definition of λ (see /tension).'}
         stored_length: {type: number, minimum: 0, description: 'Stored length ∫ ε⁰ dq over the rod''s modes (q ≥ π/L; 0 if it diverges): the weakly bending parameter.'}
-        observables: {type: array, items: {$ref: '#/components/schemas/Observable'}}
-        times: {type: array, items: {$ref: '#/components/schemas/SceneTime'}}
+        observables: {type: array, items: {$ref: '#/components/schemas/Observable'}, description: 'The observables asked, in the order of the enum.'}
+        times: {type: array, items: {$ref: '#/components/schemas/SceneTime'}, description: 'One entry per requested time, in the order asked.'}
         verification:
           type: object
           description: 'With "verify": the simulation runs (one per set of simulated effects).'
@@ -1846,6 +1864,7 @@ components:
       additionalProperties: false
       properties:
         rod:
+          description: 'The rod as understood.'
           type: object
           required: [L]
           additionalProperties: false
@@ -1855,15 +1874,16 @@ components:
             ends: {type: string, enum: [free, hinged], default: free, description: 'Free ends (Eq. free-bc) or hinged between immobile walls (Sec. lin: the confined rod).'}
             zeta: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: 'ζ∥/ζ⊥.'}
         initial:
+          description: 'The initial state.'
           oneOf:
             - type: object
               description: 'The confined rod''s spectra (as `/bulk`) over the sine modes q_n = nπ/L, n = 1 .. N (N < M), normalised to the stored length eps0 per length.'
               required: [modes, N, eps0]
               additionalProperties: false
               properties:
-                modes: {type: string, enum: [flat, power, peaked]}
-                N: {type: integer, minimum: 1}
-                eps0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.1}
+                modes: {type: string, enum: [flat, power, peaked], description: 'How the modes are treated (see the enum).'}
+                N: {type: integer, minimum: 1, description: 'The highest mode number N of a mode spectrum (1).'}
+                eps0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.1, description: 'Initial stored length ε⁰ (per mode or at q), in the unit of the spectrum.'}
                 beta: {type: number, description: 'power: ε⁰_n ∝ n^−β.'}
                 n0: {type: number, description: 'peaked: centre.'}
                 w: {type: number, exclusiveMinimum: 0, description: 'peaked: width.'}
@@ -1873,43 +1893,44 @@ components:
               required: [spectrum, beta, Lambda]
               additionalProperties: false
               properties:
-                spectrum: {const: power}
-                beta: {type: number}
-                Lambda: {type: number, exclusiveMinimum: 0}
-                qmin: {type: number, minimum: 0}
-                qmax: {type: number, minimum: 0}
+                spectrum: {const: power, description: 'The initial spectrum as understood.'}
+                beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
+                Lambda: {type: number, exclusiveMinimum: 0, description: 'Length Λ of ε⁰(q) = (Λq)^−β/… (length); thermal: π lp (dims 3), 2π lp (dims 2).'}
+                qmin: {type: number, minimum: 0, description: 'Lower cutoff of ε⁰(q) (1/length); null or absent: none.'}
+                qmax: {type: number, minimum: 0, description: 'Upper cutoff of ε⁰(q) (1/length); null or absent: none.'}
             - type: object
               description: 'Thermal: β = 2, Λ = π lp (dims 3) or 2π lp (dims 2).'
               required: [spectrum, lp]
               additionalProperties: false
               properties:
-                spectrum: {const: thermal}
-                lp: {type: number, exclusiveMinimum: 0}
-                dims: {type: integer, enum: [2, 3], default: 3}
-                qmin: {type: number, minimum: 0}
-                qmax: {type: number, minimum: 0}
+                spectrum: {const: thermal, description: 'The initial spectrum as understood.'}
+                lp: {type: number, exclusiveMinimum: 0, description: 'Persistence length κ/(k_BT) (length).'}
+                dims: {type: integer, enum: [2, 3], default: 3, description: 'Transverse components of the thermal contour: 3 (a rod in space) or 2 (in a plane).'}
+                qmin: {type: number, minimum: 0, description: 'Lower cutoff of ε⁰(q) (1/length); null or absent: none.'}
+                qmax: {type: number, minimum: 0, description: 'Upper cutoff of ε⁰(q) (1/length); null or absent: none.'}
             - type: object
               description: 'Points q (increasing) and ε⁰, log-log interpolated, zero outside.'
               required: [spectrum, q, eps]
               additionalProperties: false
               properties:
-                spectrum: {const: table}
-                q: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}}
-                eps: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}}
+                spectrum: {const: table, description: 'The initial spectrum as understood.'}
+                q: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}, description: 'Wave numbers (1/length).'}
+                eps: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}, description: 'Stored length per wave number ε⁰ at each q (length).'}
             - type: object
               description: 'An explicit contour: (M + 1) × components numbers, node by node.'
               required: [contour]
               additionalProperties: false
               properties:
-                contour: {type: array, minItems: 9, items: {type: number}}
+                contour: {type: array, minItems: 9, items: {type: number}, description: 'An explicit initial contour.'}
         times: {type: array, description: 'Reduced times τ, increasing.', minItems: 1, maxItems: 1000, items: {type: number, exclusiveMinimum: 0}}
         observables:
+          description: 'The observables asked, in the order of the enum.'
           type: array
           minItems: 1
           maxItems: 64
           items: {type: string, enum: [phi_mean, phi_mid, Phi_mid, width, delta_R, delta_RG, w2, stored, phi_profile, Phi_profile, eps_profile]}
-        realisations: {type: integer, minimum: 1, maximum: 1000000, default: 1}
-        seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1}
+        realisations: {type: integer, minimum: 1, maximum: 1000000, default: 1, description: 'Number of independent realisations of the ensemble.'}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1, description: 'Seed of the random initial amplitudes (bit-for-bit reproducible).'}
         effects:
           type: array
           maxItems: 16
@@ -1918,39 +1939,40 @@ components:
         tol: {type: number, minimum: 1.0e-12, maximum: 0.1, default: 1.0e-6, description: 'Local relative error per step of the adaptive integrator.'}
         max_steps: {type: integer, minimum: 1, description: 'Step limit per realisation (default 1e6).'}
         theory: {type: boolean, default: true, description: 'Compute the theory''s prediction side by side.'}
-        theory_tol: {type: number, minimum: 1.0e-15, maximum: 0.1, default: 1.0e-8}
+        theory_tol: {type: number, minimum: 1.0e-15, maximum: 0.1, default: 1.0e-8, description: 'Relative tolerance of the theory''s solvers.'}
     SimScalar:
       type: object
       description: 'An ensemble mean with its standard error (`error`), the theory''s prediction (null where there is none: `why`), z = (value − theory)/√(error² + theory.error²) (null with one realisation: no statistical error), rel = (value − theory)/|theory|.'
       required: [value, error, theory, z, rel]
       additionalProperties: false
       properties:
-        value: {type: number}
-        error: {type: number, minimum: 0}
-        theory: {oneOf: [{$ref: '#/components/schemas/Value'}, {type: 'null'}]}
-        z: {type: [number, 'null']}
-        rel: {type: [number, 'null']}
-        why: {type: string}
+        value: {type: number, description: 'The number (ensemble mean for a simulation), in the unit of the member.'}
+        error: {type: number, minimum: 0, description: 'Absolute error estimate, same unit as the value.'}
+        theory: {oneOf: [{$ref: '#/components/schemas/Value'}, {type: 'null'}], description: 'The theory''s prediction for the same rod, spectrum and time, or null (see why).'}
+        z: {type: [number, 'null'], description: '(simulated − theory)/combined standard error; null when the error is 0.'}
+        rel: {type: [number, 'null'], description: '(simulated − theory)/theory, 1.'}
+        why: {type: string, description: 'Why, in words.'}
     SimProfile:
       type: object
       description: 'Ensemble mean and standard error at the edge midpoints `s`.'
       required: [mean, sem]
       additionalProperties: false
       properties:
-        mean: {$ref: '#/components/schemas/NumberArray'}
-        sem: {$ref: '#/components/schemas/NumberArray'}
+        mean: {$ref: '#/components/schemas/NumberArray', description: 'Ensemble mean.'}
+        sem: {$ref: '#/components/schemas/NumberArray', description: 'Standard error of the ensemble mean.'}
     SimTime:
       type: object
       required: [tau]
       additionalProperties: false
       properties:
-        tau: {type: number}
+        tau: {type: number, description: 'Reduced time τ = κt/ζ⊥ (length⁴).'}
         theory:
+          description: 'The theory''s prediction for the same rod, spectrum and time, or null (see why).'
           type: object
           required: [solver, dropped]
           additionalProperties: false
           properties:
-            solver: {type: string, enum: [adiabatic, confined, discrete bulk, bulk, none]}
+            solver: {type: string, enum: [adiabatic, confined, discrete bulk, bulk, none], description: 'Which of libbuckle''s solvers made the prediction.'}
             dropped: {type: number, minimum: 0, description: 'Relative size of the terms the leading-order theory drops (the stored length per length).'}
             why: {type: string, description: 'Why solver is none.'}
         phi_mean: {$ref: '#/components/schemas/SimScalar'}
@@ -1971,55 +1993,59 @@ components:
       properties:
         meta: {$ref: '#/components/schemas/Meta'}
         rod:
+          description: 'The rod as understood.'
           type: object
           required: [L, M, ds, ends, components, zeta]
           additionalProperties: false
           properties:
-            L: {type: number}
-            M: {type: integer}
-            ds: {type: number}
-            ends: {type: string, enum: [free, hinged]}
-            components: {type: integer, enum: [1, 2]}
-            zeta: {type: number}
-        realisations: {type: integer}
-        seed: {type: integer}
-        tol: {type: number}
+            L: {type: number, description: 'Rod length (reduced length unit, or m for /scene).'}
+            M: {type: integer, description: 'Grid intervals along the rod.'}
+            ds: {type: number, description: 'Grid spacing L/M (length).'}
+            ends: {type: string, enum: [free, hinged], description: 'Boundary conditions at the rod''s ends.'}
+            components: {type: integer, enum: [1, 2], description: 'Transverse components simulated (1 or 2).'}
+            zeta: {type: number, description: 'Friction anisotropy ζ∥/ζ⊥ used, 1.'}
+        realisations: {type: integer, description: 'Number of independent realisations of the ensemble.'}
+        seed: {type: integer, description: 'Seed of the random initial amplitudes (bit-for-bit reproducible).'}
+        tol: {type: number, description: 'The requested relative tolerance.'}
         effects:
+          description: 'Which effects were included or simulated, and which left out and why.'
           type: object
           required: [simulated, left_out]
           additionalProperties: false
           properties:
-            simulated: {type: array, items: {type: string, enum: [anisotropy, two_components]}}
+            simulated: {type: array, items: {type: string, enum: [anisotropy, two_components]}, description: 'Effects the simulation includes.'}
             left_out:
+              description: 'Effects not simulated, each with why.'
               type: array
               items:
                 type: object
                 required: [effect, why]
                 additionalProperties: false
                 properties:
-                  effect: {type: string}
-                  why: {type: string}
+                  effect: {type: string, description: 'The effect''s name.'}
+                  why: {type: string, description: 'Why, in words.'}
         cost:
           type: object
           description: 'The estimate the request was held against the deadline with.'
           required: [estimated_seconds, estimated_steps]
           additionalProperties: false
           properties:
-            estimated_seconds: {type: number}
+            estimated_seconds: {type: number, description: 'Estimated compute time, s.'}
             estimated_steps: {type: number, description: 'Per realisation.'}
         stats:
+          description: 'Integrator statistics.'
           type: object
           required: [steps, rejected, evals, h_min, h_max]
           additionalProperties: false
           properties:
-            steps: {type: integer}
-            rejected: {type: integer}
+            steps: {type: integer, description: 'Accepted time steps.'}
+            rejected: {type: integer, description: 'Rejected time steps.'}
             evals: {type: integer, description: 'Tension solves.'}
-            h_min: {type: number}
-            h_max: {type: number}
-        accuracy: {$ref: '#/components/schemas/Accuracy'}
-        s: {$ref: '#/components/schemas/NumberArray'}
-        times: {type: array, items: {$ref: '#/components/schemas/SimTime'}}
+            h_min: {type: number, description: 'Smallest accepted time step (reduced time).'}
+            h_max: {type: number, description: 'Largest accepted time step (reduced time).'}
+        accuracy: {$ref: '#/components/schemas/Accuracy', description: 'The requested tolerance and the error estimate of the whole answer.'}
+        s: {$ref: '#/components/schemas/NumberArray', description: 'Arc length along the rod (length).'}
+        times: {type: array, items: {$ref: '#/components/schemas/SimTime'}, description: 'One entry per requested time, in the order asked.'}
     SceneVerifyTime:
       type: object
       description: 'The simulation at this time: the theory''s value (the scene''s), the simulated one (ensemble mean, `error` its standard error), z = (simulated − theory)/√(error² + theory.error²) (null with one realisation), rel; and the effects simulated or left out, each with the criterion that decided it.'
@@ -2067,5 +2093,5 @@ components:
       required: [status, version]
       additionalProperties: false
       properties:
-        status: {const: ok}
-        version: {type: string}
+        status: {const: ok, description: 'HTTP status code.'}
+        version: {type: string, description: 'The software version.'}

@@ -11,6 +11,7 @@ add_library(bkapi STATIC
   api_tension.c
   api_scene.c
   api_simulate.c
+  help.c
 )
 target_include_directories(bkapi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bkapi PUBLIC buckle::buckle PkgConfig::JANSSON m)

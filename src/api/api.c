@@ -12,10 +12,22 @@
 #include "args_private.h"
 #include "query_private.h"
 
-static const bkp_endpoint *const endpoints[] = {
+const bkp_endpoint *const bkp_endpoints[] = {
     &bkp_ep_alpha,  &bkp_ep_alpha_curve, &bkp_ep_exponents,
     &bkp_ep_profile, &bkp_ep_amplification, &bkp_ep_bulk, &bkp_ep_modes, &bkp_ep_tension, NULL,
 };
+#define endpoints bkp_endpoints
+
+const char *const bkp_formats_json[] = {"json", NULL};
+const char *const bkp_formats_array[] = {"json", "csv", NULL};
+
+const bkp_endpoint *bkp_endpoint_find(const char *path)
+{
+    for (size_t i = 0; endpoints[i]; i++)
+        if (strcmp(endpoints[i]->path, path) == 0)
+            return endpoints[i];
+    return NULL;
+}
 
 const char *const *bk_api_endpoints(void)
 {
@@ -323,13 +335,59 @@ static char *make_key(const bkp_endpoint *ep, bkp_args *a)
     return key;
 }
 
+/* Edit distance of a and b (both shorter than 64 bytes), case-insensitive
+ * letters counting half: "Beta" is nearer to "beta" than "bets". */
+static double name_distance(const char *a, const char *b)
+{
+    size_t n = strlen(a), m = strlen(b);
+    if (n >= 64 || m >= 64)
+        return 1e9;
+    double d[64][64];
+    for (size_t i = 0; i <= n; i++)
+        d[i][0] = (double)i;
+    for (size_t j = 0; j <= m; j++)
+        d[0][j] = (double)j;
+    for (size_t i = 1; i <= n; i++)
+        for (size_t j = 1; j <= m; j++) {
+            double sub = a[i - 1] == b[j - 1] ? 0.0
+                         : ((a[i - 1] | 0x20) == (b[j - 1] | 0x20) && ((a[i - 1] | 0x20) >= 'a' &&
+                                                                      (a[i - 1] | 0x20) <= 'z'))
+                             ? 0.5
+                             : 1.0;
+            d[i][j] = fmin(fmin(d[i - 1][j] + 1.0, d[i][j - 1] + 1.0), d[i - 1][j - 1] + sub);
+        }
+    return d[n][m];
+}
+
+/* 400 unknown-parameter, naming the nearest known parameter (within two
+ * edits) and listing the endpoint's parameters. */
+static void unknown_parameter(bkp_args *a, const bkp_endpoint *ep, const char *key)
+{
+    const char *best = NULL;
+    double bd = 2.01;
+    char list[400] = "";
+    for (const bkp_param *p = ep->params; p && p->name; p++) {
+        double d = name_distance(key, p->name);
+        if (d < bd)
+            bd = d, best = p->name;
+        strncat(list, list[0] ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, p->name, sizeof list - strlen(list) - 1);
+    }
+    for (const char *const *w = ep->wire_names; w && w[0]; w += 2)
+        if (strcmp(key, w[0]) == 0)
+            best = w[1]; /* a name of before v1 (N -> n_max) */
+    char hint[80] = "";
+    if (best)
+        snprintf(hint, sizeof hint, " -- did you mean %s?", best);
+    bkp_args_problem(a, 400, "unknown-parameter", "Unknown parameter", key,
+                     "%s/%s has no parameter %.40s%s (its parameters: %s)", BK_API_PREFIX,
+                     ep->path, key, hint, list);
+}
+
 int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **out, bk_response *err)
 {
     *out = NULL;
-    const bkp_endpoint *ep = NULL;
-    for (size_t i = 0; endpoints[i]; i++)
-        if (strcmp(endpoints[i]->path, endpoint) == 0)
-            ep = endpoints[i];
+    const bkp_endpoint *ep = bkp_endpoint_find(endpoint);
     if (ep == NULL) {
         char detail[200];
         snprintf(detail, sizeof detail, "no endpoint /%.80s; see /openapi.yaml for the list",
@@ -352,6 +410,10 @@ int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **out, bk
             bkp_args_problem(a, 400, "invalid-parameter", "Invalid parameter", NULL,
                              "empty parameter name");
     }
+    a->params = ep->params;
+    for (size_t i = 0; i < q->n && !a->failed; i++)
+        if (bkp_param_find(ep->params, q->key[i]) == NULL)
+            unknown_parameter(a, ep, q->key[i]);
     if (!a->failed) {
         static const char *const formats[] = {"json", "csv", NULL};
         int fmt = 0;
@@ -367,9 +429,10 @@ int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **out, bk
         ep->parse(a, req->params);
     for (size_t i = 0; i < q->n && !a->failed; i++)
         if (!a->used[i])
-            bkp_args_problem(a, 400, "unknown-parameter", "Unknown parameter", q->key[i],
-                             "/%s takes no parameter %.40s; see /openapi.yaml", ep->path,
-                             q->key[i]);
+            bkp_args_problem(a, 400, "invalid-parameter", "Invalid parameter", q->key[i],
+                             "%.40s does not apply to this request of %s/%s (see `buckle "
+                             "help %s`)",
+                             q->key[i], BK_API_PREFIX, ep->path, ep->path);
     if (!a->failed && (req->key = make_key(ep, a)) == NULL)
         bkp_args_problem(a, 503, "overloaded", "Out of memory", NULL, "out of memory");
     if (a->failed) {

@@ -100,6 +100,16 @@ typedef struct bk_api_options {
 void bk_api_handle_json_ex(const char *endpoint, const char *body, size_t len,
                            const bk_api_options *opt, bk_response *out);
 
+/* Help generated from the endpoint table (src/api/help.c), the one source
+ * of the parameters' names, defaults and domains: bk_api_help writes the
+ * text of `buckle help ENDPOINT` (also "scene", "/v1/alpha") to file (a
+ * FILE *) and returns 0, or -1 for an unknown endpoint; bk_api_help_list
+ * the endpoints with one line each; bk_api_help_json every table as JSON
+ * (malloc'd; NULL on allocation failure). */
+int bk_api_help(const char *endpoint, void *file);
+void bk_api_help_list(void *file);
+char *bk_api_help_json(void);
+
 /* Endpoint names, NULL-terminated (for help texts and the daemon's router). */
 const char *const *bk_api_endpoints(void);
 

@@ -58,8 +58,15 @@ static void alpha_compute(const void *p, bkp_out *o)
     bkp_set_accuracy(o, ap->tol, al.err / al.val);
 }
 
-const bkp_endpoint bkp_ep_alpha = {"alpha", sizeof(alpha_params), alpha_parse, alpha_compute,
-                                   NULL, NULL};
+static const bkp_param alpha_params_t[] = {
+    {"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
+     "exponent beta of the stored-length spectrum eps0(q) ~ q^-beta; 1 < beta < 3 has an alpha_beta"},
+    BKP_P_TOL, BKP_P_FORMAT_JSON, BKP_P_END};
+const bkp_endpoint bkp_ep_alpha = {
+    .path = "alpha", .params_size = sizeof(alpha_params), .parse = alpha_parse,
+    .compute = alpha_compute, .params = alpha_params_t,
+    .summary = "similarity amplitude alpha_beta of the type II bulk tension phi = sqrt(alpha_beta/tau)",
+    .example = "beta=2"};
 
 /* ---- /alpha/curve ------------------------------------------------------ */
 typedef struct {
@@ -120,8 +127,18 @@ static const bkp_column curve_cols[] = {
     {"alpha", "similarity amplitude alpha_beta of phi = sqrt(alpha_beta/tau) [1]"},
     {"sqrt_alpha", "sqrt(alpha_beta) [1]"},
     {NULL, NULL}};
-const bkp_endpoint bkp_ep_alpha_curve = {"alpha/curve", sizeof(curve_params), curve_parse,
-                                         curve_compute, curve_cols, NULL};
+static const bkp_param curve_params_t[] = {
+    {"beta_min", BKP_NUMBER, 0, "1.01", BKP_LO | BKP_XLO, 1.0, 0, NULL, "first beta of the grid, > 1"},
+    {"beta_max", BKP_NUMBER, 0, "2.99", BKP_HI | BKP_XHI, 0, 3.0, NULL,
+     "last beta of the grid, < 3 and >= beta_min"},
+    {"n", BKP_INTEGER, 0, "100", BKP_LO | BKP_HI, 1, BKP_MAX_LIST, NULL,
+     "grid points (beta_min = beta_max needs n = 1)"},
+    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+const bkp_endpoint bkp_ep_alpha_curve = {
+    .path = "alpha/curve", .params_size = sizeof(curve_params), .parse = curve_parse,
+    .compute = curve_compute, .csv_columns = curve_cols, .params = curve_params_t,
+    .summary = "alpha_beta and sqrt(alpha_beta) on a uniform grid of beta",
+    .example = "beta_min=1.1 beta_max=2.9 n=5"};
 
 /* ---- /exponents -------------------------------------------------------- */
 static int exp_parse(bkp_args *a, void *p)
@@ -144,5 +161,12 @@ static void exp_compute(const void *p, bkp_out *o)
     put_exponents(o, o->body, &ex);
 }
 
-const bkp_endpoint bkp_ep_exponents = {"exponents", sizeof(double), exp_parse, exp_compute,
-                                       NULL, NULL};
+static const bkp_param exp_params_t[] = {
+    {"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
+     "exponent beta of the stored-length spectrum eps0(q) ~ q^-beta"},
+    BKP_P_FORMAT_JSON, BKP_P_END};
+const bkp_endpoint bkp_ep_exponents = {
+    .path = "exponents", .params_size = sizeof(double), .parse = exp_parse,
+    .compute = exp_compute, .params = exp_params_t,
+    .summary = "regime and scaling exponents for a spectrum exponent beta",
+    .example = "beta=0.5"};

@@ -24,11 +24,23 @@
 #include "buckle/confined.h"
 
 /* ---- spectrum parameters, shared -------------------------------------- */
+static const char *const spectrum_kinds[] = {"flat", "power", "peaked", NULL};
+#define SPECTRUM_ROWS                                                                        \
+    {"spectrum", BKP_ENUM, 1, NULL, 0, 0, 0, spectrum_kinds,                                 \
+     "shape of the initial stored-length spectrum eps0_n"},                                   \
+        {"n_max", BKP_NUMBER, 1, NULL, BKP_LO | BKP_HI, 1.0, 1e300, NULL,                    \
+         "the highest mode number N (the paper's N): modes n = 1 ... floor(N)"},             \
+        {"beta", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,                                         \
+         "exponent of spectrum=power, eps0_n ~ n^-beta (required there, refused otherwise)"}, \
+        {"n0", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,                                           \
+         "centre mode of spectrum=peaked (required there, refused otherwise)"},              \
+        {"w", BKP_NUMBER, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,                           \
+         "width of spectrum=peaked, > 0 (required there, refused otherwise)"}
+
 static int spectrum_parse(bkp_args *a, bk_spectrum *sp)
 {
-    static const char *const kinds[] = {"flat", "power", "peaked", NULL};
     int kind;
-    if (bkp_arg_enum(a, "spectrum", kinds, -1, &kind) || bkp_arg_double_req(a, "n_max", &sp->N))
+    if (bkp_arg_enum(a, "spectrum", spectrum_kinds, -1, &kind) || bkp_arg_double_req(a, "n_max", &sp->N))
         return -1;
     sp->kind = (enum bk_spectrum_kind)kind;
     if (kind == BK_SPECTRUM_POWER) {
@@ -215,8 +227,23 @@ static const bkp_column bulk_cols[] = {
     {"dominant_mode", "mode number n that carries most stored length [1]"},
     {NULL, NULL}};
 static const char *const spectrum_names[] = {"N", "n_max", NULL};
-const bkp_endpoint bkp_ep_bulk = {"bulk",       sizeof(bulk_params), bulk_parse,
-                                  bulk_compute, bulk_cols,           spectrum_names};
+static const bkp_param bulk_params_t[] = {
+    SPECTRUM_ROWS,
+    {"tau", BKP_LIST, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "list of reduced times tau > 0 (l^4); instead of tau_min, tau_max, n"},
+    {"tau_min", BKP_NUMBER, 0, "1e-12", BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "first tau of the logarithmic grid (without tau)"},
+    {"tau_max", BKP_NUMBER, 0, "1000", 0, 0, 0, NULL,
+     "last tau of the logarithmic grid (without tau), >= tau_min"},
+    {"n", BKP_INTEGER, 0, "200", BKP_LO | BKP_HI, 1, BKP_MAX_GRID, NULL,
+     "points of the logarithmic grid (without tau; tau_min = tau_max needs n = 1)"},
+    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+const bkp_endpoint bkp_ep_bulk = {
+    .path = "bulk", .params_size = sizeof(bulk_params), .parse = bulk_parse,
+    .compute = bulk_compute, .csv_columns = bulk_cols, .wire_names = spectrum_names,
+    .params = bulk_params_t,
+    .summary = "tension history of the confined rod with discrete modes (reduced units, l = 1)",
+    .example = "spectrum=flat n_max=1e20 tau_min=1e-12 tau_max=1e3 n=5"};
 
 /* ---- /modes -------------------------------------------------------------- */
 #define MODES_MAX_ROWS 10000
@@ -304,5 +331,17 @@ static const bkp_column modes_cols[] = {
     {"eps0", "initial stored length eps0_n, normalised to sum 1 [1]"},
     {"log_A", "natural logarithm of the amplification A(q_n, tau) [1]"},
     {NULL, NULL}};
-const bkp_endpoint bkp_ep_modes = {"modes",       sizeof(modes_params), modes_parse,
-                                   modes_compute, modes_cols,           spectrum_names};
+static const bkp_param modes_params_t[] = {
+    SPECTRUM_ROWS,
+    {"tau", BKP_NUMBER, 1, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL, "reduced time tau > 0 (l^4)"},
+    {"rel_min", BKP_NUMBER, 0, "1e-16", BKP_LO | BKP_HI, 1e-300, 1.0, NULL,
+     "list the modes with eps_n >= rel_min * max eps"},
+    {"max_rows", BKP_INTEGER, 0, "10000", BKP_LO | BKP_HI, 1, MODES_MAX_ROWS, NULL,
+     "at most this many rows (sampled with a uniform stride in n)"},
+    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+const bkp_endpoint bkp_ep_modes = {
+    .path = "modes", .params_size = sizeof(modes_params), .parse = modes_parse,
+    .compute = modes_compute, .csv_columns = modes_cols, .wire_names = spectrum_names,
+    .params = modes_params_t,
+    .summary = "mode spectrum eps_n(tau) of the confined rod at one tau",
+    .example = "spectrum=power n_max=1e20 beta=1.5 tau=1e-6 max_rows=20"};

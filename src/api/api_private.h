@@ -97,6 +97,39 @@ json_t *bkp_meta(const char *request);
 void bkp_format_double(char *buf, size_t len, double v);
 void bkp_format_real(char *buf, size_t len, double v);
 
+/* A query parameter as openapi.yaml declares it: the one table that the
+ * CLI's help prints, unknown names are checked against (with the nearest
+ * one suggested), and bounds are enforced from (a value outside them is a
+ * 400 naming the parameter).  tests/server/contract.mjs checks every
+ * table against openapi.yaml. */
+enum bkp_kind { BKP_NUMBER, BKP_INTEGER, BKP_ENUM, BKP_LIST };
+#define BKP_LO 1u  /* lo is a lower bound          */
+#define BKP_XLO 2u /* ... exclusive                */
+#define BKP_HI 4u  /* hi is an upper bound         */
+#define BKP_XHI 8u /* ... exclusive                */
+typedef struct bkp_param {
+    const char *name;
+    enum bkp_kind kind;
+    int required;                /* 1: always; 0: optional, or needed by another's value */
+    const char *def;             /* the default as written on the wire; NULL: none */
+    unsigned bounds;             /* BKP_LO ...; of each item for a list */
+    double lo, hi;
+    const char *const *choices;  /* BKP_ENUM, NULL-terminated */
+    const char *desc;            /* meaning, unit, when it applies */
+} bkp_param;
+
+/* shared rows */
+#define BKP_P_TOL                                                                            \
+    {"tol", BKP_NUMBER, 0, "1e-10", BKP_LO | BKP_HI, 1e-15, 0.1, NULL,                        \
+     "requested accuracy (relative, or absolute for the profiles psi and chi)"}
+extern const char *const bkp_formats_json[], *const bkp_formats_array[];
+#define BKP_P_FORMAT_JSON                                                                    \
+    {"format", BKP_ENUM, 0, "json", 0, 0, 0, bkp_formats_json, "json only (no arrays here)"}
+#define BKP_P_FORMAT_ARRAY                                                                   \
+    {"format", BKP_ENUM, 0, "json", 0, 0, 0, bkp_formats_array,                              \
+     "json, or csv (docs/API.md \"CSV\")"}
+#define BKP_P_END {NULL, BKP_NUMBER, 0, NULL, 0, 0, 0, NULL, NULL}
+
 typedef struct bkp_endpoint {
     const char *path;
     size_t params_size;
@@ -108,10 +141,20 @@ typedef struct bkp_endpoint {
     /* pairs {library name, wire name, ..., NULL}: the param of a problem
      * from libbuckle, renamed to what the request calls it ("N" -> "n_max") */
     const char *const *wire_names;
+    const bkp_param *params;  /* every query parameter, BKP_P_END last */
+    const char *summary;      /* one line for the CLI's help */
+    const char *example;      /* CLI words of a typical request */
 } bkp_endpoint;
 
 /* POST /scene with options (api_scene.c; bk_api_handle_json_ex dispatches). */
 void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out);
+
+/* The row of name in a parameter table, or NULL (args.c). */
+const bkp_param *bkp_param_find(const bkp_param *t, const char *name);
+
+/* The endpoint table, NULL-terminated (api.c). */
+extern const bkp_endpoint *const bkp_endpoints[];
+const bkp_endpoint *bkp_endpoint_find(const char *path);
 
 /* Endpoint tables, one per module (api_<module>.c). */
 extern const bkp_endpoint bkp_ep_alpha, bkp_ep_alpha_curve, bkp_ep_exponents;

@@ -6,6 +6,8 @@
 #include "api_private.h"
 #include "buckle/boundary.h"
 
+static const char *const profile_types[] = {"I", "II", NULL};
+
 typedef struct {
     int type; /* 0: I, 1: II */
     double beta, alpha_inf, tol;
@@ -15,9 +17,8 @@ typedef struct {
 
 static int profile_parse(bkp_args *a, void *p)
 {
-    static const char *const types[] = {"I", "II", NULL};
     profile_params *pp = p;
-    if (bkp_arg_enum(a, "type", types, -1, &pp->type) || bkp_arg_double_req(a, "beta", &pp->beta))
+    if (bkp_arg_enum(a, "type", profile_types, -1, &pp->type) || bkp_arg_double_req(a, "beta", &pp->beta))
         return -1;
     if (pp->type == 0 && bkp_arg_double_req(a, "alpha_inf", &pp->alpha_inf))
         return -1;
@@ -115,5 +116,22 @@ static const bkp_column profile_cols[] = {
     {"chi", "scaled stored length chi(xi) [1]"},
     {"sqrt_alpha_chi", "sqrt(alpha_beta) chi (type II) [1]"},
     {NULL, NULL}};
-const bkp_endpoint bkp_ep_profile = {"profile", sizeof(profile_params), profile_parse,
-                                     profile_compute, profile_cols, NULL};
+static const bkp_param profile_params_t[] = {
+    {"type", BKP_ENUM, 1, NULL, 0, 0, 0, profile_types, "boundary-layer type"},
+    {"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
+     "exponent beta of eps0(q) ~ q^-beta (type II: 1 < beta < 3)"},
+    {"alpha_inf", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,
+     "bulk parameter alpha_inf = Phi_inf^2/(4 tau); required for type I, refused for type II"},
+    BKP_P_TOL,
+    {"xi", BKP_LIST, 0, NULL, BKP_LO, 0.0, 0, NULL,
+     "list of xi >= 0 (1 to 10000 values; xi=a,b or xi=a&xi=b); instead of xi_max and n"},
+    {"xi_max", BKP_NUMBER, 0, "10", BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "end of the uniform grid 0 ... xi_max (without xi)"},
+    {"n", BKP_INTEGER, 0, "201", BKP_LO | BKP_HI, 2, BKP_MAX_GRID, NULL,
+     "points of the uniform grid (without xi)"},
+    BKP_P_FORMAT_ARRAY, BKP_P_END};
+const bkp_endpoint bkp_ep_profile = {
+    .path = "profile", .params_size = sizeof(profile_params), .parse = profile_parse,
+    .compute = profile_compute, .csv_columns = profile_cols, .params = profile_params_t,
+    .summary = "boundary-layer profile psi(xi), chi(xi) of type I or type II",
+    .example = "type=II beta=2 xi=0.5,1,2"};

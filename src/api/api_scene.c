@@ -33,6 +33,7 @@
  * (param names it, e.g. "rod.L"), 404 other endpoint, 422 no time solvable,
  * 503 out of memory.
  */
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -51,6 +52,7 @@
 typedef struct {
     bk_scene sc;
     double *t, *q, *e;
+    const char *slug, *title; /* NULL: invalid-parameter */
     char param[BK_ERROR_PARAM_LEN];
     char detail[BK_ERROR_MSG_LEN + 64];
     json_t *verify;              /* "verify": null when absent (scene_verify.c) */
@@ -96,95 +98,154 @@ static int num_array(scene_in *in, json_t *a, const char *param, double **out, s
     return 0;
 }
 
-static int unpack(scene_in *in, json_t *obj, const char *param, const char *fmt, ...)
+/* ---- members ------------------------------------------------------------
+ * Each object of the body is checked against its list of members, with the
+ * problem types of a GET (issue 13): a member not in the list is
+ * unknown-parameter (the nearest known one suggested), a required one
+ * missing is missing-parameter, a wrong type invalid-parameter; param is
+ * the member's path as the user wrote it ("rod.L", "initial.Lambda"). */
+typedef struct {
+    const char *name;
+    char type;    /* 'n' number (double *), 'i' integer (json_int_t *), 's' string,
+                     'o' object, 'a' array, 'x' any value (json_t **) */
+    int required;
+    void *out;
+} member;
+
+static int problem(scene_in *in, const char *slug, const char *title, const char *path,
+                   const char *name, const char *fmt, ...) BK_PRINTF(6, 7);
+static int problem(scene_in *in, const char *slug, const char *title, const char *path,
+                   const char *name, const char *fmt, ...)
 {
-    json_error_t je;
+    in->slug = slug;
+    in->title = title;
+    snprintf(in->param, sizeof in->param, "%s%s%s", path, *path ? "." : "", name);
     va_list ap;
     va_start(ap, fmt);
-    int r = json_vunpack_ex(obj, &je, JSON_STRICT, fmt, ap);
+    vsnprintf(in->detail, sizeof in->detail, fmt, ap);
     va_end(ap);
-    if (r != 0)
-        return bad(in, param, "%s: %s", param, je.text);
-    return 0;
+    return -1;
 }
 
-/* "verify": "simulate" | {"method": "simulate", "realisations", "seed", "tol"} */
-static int parse_verify(scene_in *in, json_t *v)
+/* the nearest member name within two edits (case counts half), or NULL */
+static const char *nearest(const char *key, const member *m, size_t k)
 {
-    const char *m = NULL;
-    json_t *jr = NULL, *js = NULL;
-    double tol = 0.0;
-    if (v == NULL)
-        return 0;
-    if (json_is_string(v))
-        m = json_string_value(v);
-    else if (json_is_object(v) &&
-             unpack(in, v, "verify", "{s:s, s?o, s?o, s?F}", "method", &m, "realisations", &jr,
-                    "seed", &js, "tol", &tol))
-        return -1;
-    if (m == NULL || strcmp(m, "simulate") != 0)
-        return bad(in, "verify", "verify must be \"simulate\" or {\"method\": \"simulate\", "
-                                 "\"realisations\", \"seed\", \"tol\"}");
-    double R = jr ? json_number_value(jr) : 0.0, seed = js ? json_number_value(js) : 1.0;
-    if (jr && (!json_is_number(jr) || R != floor(R) || !(R >= 1 && R <= 10000)))
-        return bad(in, "verify.realisations", "verify.realisations must be a whole number in "
-                                              "[1, 10000]");
-    if (js && (!json_is_number(js) || seed != floor(seed) || !(seed >= 0 && seed <= 9e15)))
-        return bad(in, "verify.seed", "verify.seed must be a whole number in [0, 9e15]");
-    in->vopt.realisations = (size_t)R;
-    in->vopt.seed = (unsigned long)seed;
-    in->vopt.tol = tol;
-    return 0;
-}
-
-static int parse(scene_in *in, json_t *root)
-{
-    json_t *rod, *solv, *ini, *times, *obs;
-    json_int_t n = 21;
-    double tol = SCENE_DEFAULT_TOL;
-    memset(&in->sc, 0, sizeof in->sc);
-    if (!json_is_object(root))
-        return bad(in, "", "the body must be a JSON object");
-    json_t *jn = NULL;
-    if (unpack(in, root, "scene", "{s:o, s:o, s:o, s:o, s:o, s?o, s?F, s?o}", "rod", &rod,
-               "solvent", &solv, "initial", &ini, "times", &times, "observables", &obs, "n", &jn,
-               "tol", &tol, "verify", &in->verify) ||
-        parse_verify(in, in->verify))
-        return -1;
-    if (jn != NULL) {
-        /* an integer; 21.0 is one too (JSON does not tell them apart) */
-        double v = json_number_value(jn);
-        if (!json_is_number(jn) || !(v == floor(v)) || !(fabs(v) <= 1e9))
-            return bad(in, "n", "n must be an integer between 2 and %d", SCENE_MAX_N);
-        n = (json_int_t)v;
+    const char *best = NULL;
+    double bd = 2.01;
+    for (size_t i = 0; i < k; i++) {
+        size_t n = strlen(key), l = strlen(m[i].name);
+        if (n >= 32 || l >= 32)
+            continue;
+        double d[32][32];
+        for (size_t x = 0; x <= n; x++)
+            d[x][0] = (double)x;
+        for (size_t y = 0; y <= l; y++)
+            d[0][y] = (double)y;
+        for (size_t x = 1; x <= n; x++)
+            for (size_t y = 1; y <= l; y++) {
+                char a = key[x - 1], b = m[i].name[y - 1];
+                double sub = a == b ? 0.0 : (a | 0x20) == (b | 0x20) ? 0.5 : 1.0;
+                d[x][y] = fmin(fmin(d[x - 1][y] + 1.0, d[x][y - 1] + 1.0), d[x - 1][y - 1] + sub);
+            }
+        if (d[n][l] < bd)
+            bd = d[n][l], best = m[i].name;
     }
-    bk_scene *sc = &in->sc;
-    sc->rod.kappa = sc->rod.lp = 0.0;
-    if (unpack(in, rod, "rod", "{s:F, s?F, s?F, s?F}", "L", &sc->rod.L, "lp", &sc->rod.lp,
-               "kappa", &sc->rod.kappa, "d", &sc->rod.d))
-        return -1;
-    if (sc->rod.lp != 0.0 && sc->rod.kappa != 0.0)
-        return bad(in, "rod.kappa", "give rod.lp or rod.kappa, not both");
-    if (json_object_get(rod, "d") != NULL && !(sc->rod.d > 0.0))
-        return bad(in, "rod.d", "rod.d, the diameter, must be > 0 (m)");
-    if (unpack(in, solv, "solvent", "{s:F, s:F, s?F, s?F, s?F}", "eta", &sc->solvent.eta, "T",
-               &sc->solvent.T, "zeta_perp", &sc->solvent.zeta_perp, "zeta_hat",
-               &sc->solvent.zeta_hat, "rho", &sc->solvent.rho))
-        return -1;
-    if (json_object_get(solv, "zeta_hat") != NULL && !(sc->solvent.zeta_hat > 0.0))
-        return bad(in, "solvent.zeta_hat", "solvent.zeta_hat must be in (0, 1]");
-    if (json_object_get(solv, "rho") != NULL && !(sc->solvent.rho > 0.0))
-        return bad(in, "solvent.rho", "solvent.rho, the density, must be > 0 (kg/m^3)");
+    return best;
+}
+
+static const char *json_kind(const json_t *v)
+{
+    return json_is_object(v) ? "an object" : json_is_array(v) ? "an array"
+           : json_is_string(v) ? "a string" : json_is_number(v) ? "a number"
+           : json_is_boolean(v) ? "a boolean" : "null";
+}
+
+static int take_member(scene_in *in, const char *path, const member *m, json_t *v)
+{
+    static const char *const want[] = {"a number", "an integer", "a string", "an object",
+                                       "an array"};
+    if (m->type == 'x') { /* any JSON value, checked by its reader */
+        *(json_t **)m->out = v;
+        return 0;
+    }
+    int t = m->type == 'n' ? 0 : m->type == 'i' ? 1 : m->type == 's' ? 2 : m->type == 'o' ? 3 : 4;
+    int ok = t == 0 ? json_is_number(v)
+             : t == 1 ? json_is_number(v) && json_number_value(v) == floor(json_number_value(v)) &&
+                            fabs(json_number_value(v)) <= 1e9
+             : t == 2 ? json_is_string(v) : t == 3 ? json_is_object(v) : json_is_array(v);
+    if (!ok)
+        return problem(in, "invalid-parameter", "Invalid parameter", path, m->name,
+                       "%s%s%s must be %s, got %s", path, *path ? "." : "", m->name, want[t],
+                       json_kind(v));
+    if (t == 0)
+        *(double *)m->out = json_number_value(v);
+    else if (t == 1)
+        *(json_int_t *)m->out = (json_int_t)json_number_value(v);
+    else if (t == 2)
+        *(const char **)m->out = json_string_value(v);
+    else
+        *(json_t **)m->out = v;
+    return 0;
+}
+
+static int members(scene_in *in, json_t *obj, const char *path, const member *m, size_t k)
+{
+    if (!json_is_object(obj))
+        return bad(in, path, "%s must be an object, got %s", *path ? path : "the body",
+                   json_kind(obj));
+    const char *key;
+    json_t *v;
+    json_object_foreach(obj, key, v) {
+        size_t i = 0;
+        while (i < k && strcmp(key, m[i].name) != 0)
+            i++;
+        if (i < k)
+            continue;
+        const char *near = nearest(key, m, k);
+        char known[200] = "";
+        for (size_t j = 0; j < k; j++) {
+            strncat(known, j ? ", " : "", sizeof known - strlen(known) - 1);
+            strncat(known, m[j].name, sizeof known - strlen(known) - 1);
+        }
+        return problem(in, "unknown-parameter", "Unknown parameter", path, key,
+                       "%s has no member %.40s%s%s%s (its members: %s)", *path ? path : "the body",
+                       key, near ? " -- did you mean " : "", near ? near : "", near ? "?" : "",
+                       known);
+    }
+    for (size_t i = 0; i < k; i++) {
+        json_t *x = json_object_get(obj, m[i].name);
+        if (x == NULL && m[i].required)
+            return problem(in, "missing-parameter", "Missing parameter", path, m[i].name,
+                           "%s%s%s is required", path, *path ? "." : "", m[i].name);
+        if (x != NULL && take_member(in, path, &m[i], x) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+#define NMEM(m) (sizeof m / sizeof m[0])
+
+static int parse_initial(scene_in *in, json_t *ini)
+{
     const char *kind = NULL;
-    json_error_t je;
-    if (!json_is_object(ini) || json_unpack_ex(ini, &je, 0, "{s:s}", "spectrum", &kind) != 0)
-        return bad(in, "initial.spectrum",
-                   "initial.spectrum must be \"thermal\", \"power\" or \"table\"");
-    if (strcmp(kind, "thermal") == 0) {
-        double lp = 0.0, qmin = 0.0, qmax = 0.0;
-        json_int_t dims = 3;
-        if (unpack(in, ini, "initial", "{s:s, s?F, s?I, s?F, s?F}", "spectrum", &kind, "lp", &lp,
-                   "dims", &dims, "qmin", &qmin, "qmax", &qmax))
+    json_t *jq = NULL, *jeps = NULL;
+    double lp = 0.0, qmin = 0.0, qmax = 0.0, beta = 0.0, Lambda = 0.0;
+    json_int_t dims = 3;
+    bk_scene *sc = &in->sc;
+    const member thermal[] = {{"spectrum", 's', 1, &kind}, {"lp", 'n', 0, &lp},
+                              {"dims", 'i', 0, &dims},     {"qmin", 'n', 0, &qmin},
+                              {"qmax", 'n', 0, &qmax}};
+    const member power[] = {{"spectrum", 's', 1, &kind}, {"beta", 'n', 1, &beta},
+                            {"Lambda", 'n', 1, &Lambda}, {"qmin", 'n', 0, &qmin},
+                            {"qmax", 'n', 0, &qmax}};
+    const member table[] = {{"spectrum", 's', 1, &kind}, {"q", 'a', 1, &jq}, {"eps", 'a', 1, &jeps}};
+    json_t *js = json_object_get(ini, "spectrum");
+    const char *k0 = json_string_value(js);
+    if (json_is_object(ini) && js == NULL)
+        return problem(in, "missing-parameter", "Missing parameter", "initial", "spectrum",
+                       "initial.spectrum is required: \"thermal\", \"power\" or \"table\"");
+    if (k0 && strcmp(k0, "thermal") == 0) {
+        if (members(in, ini, "initial", thermal, NMEM(thermal)))
             return -1;
         if (dims != 2 && dims != 3)
             return bad(in, "initial.dims",
@@ -195,38 +256,36 @@ static int parse(scene_in *in, json_t *root)
             sc->initial.Lambda = 0.0; /* the rod's own lp */
         else if (!(lp > 0.0))
             return bad(in, "initial.lp", "initial.lp must be > 0 (m)");
-        sc->initial.qmin = qmin;
-        sc->initial.qmax = qmax;
-    } else if (strcmp(kind, "power") == 0) {
-        double beta, Lambda, qmin = 0.0, qmax = 0.0;
-        if (unpack(in, ini, "initial", "{s:s, s:F, s:F, s?F, s?F}", "spectrum", &kind, "beta",
-                   &beta, "Lambda", &Lambda, "qmin", &qmin, "qmax", &qmax))
+    } else if (k0 && strcmp(k0, "power") == 0) {
+        if (members(in, ini, "initial", power, NMEM(power)))
             return -1;
         sc->initial = bk_eps0_power(beta, Lambda);
-        sc->initial.qmin = qmin;
-        sc->initial.qmax = qmax;
-    } else if (strcmp(kind, "table") == 0) {
-        json_t *jq, *jeps;
+    } else if (k0 && strcmp(k0, "table") == 0) {
         size_t nq, ne;
-        if (unpack(in, ini, "initial", "{s:s, s:o, s:o}", "spectrum", &kind, "q", &jq, "eps",
-                   &jeps))
-            return -1;
-        if (num_array(in, jq, "initial.q", &in->q, &nq, SCENE_MAX_N) ||
+        if (members(in, ini, "initial", table, NMEM(table)) ||
+            num_array(in, jq, "initial.q", &in->q, &nq, SCENE_MAX_N) ||
             num_array(in, jeps, "initial.eps", &in->e, &ne, SCENE_MAX_N))
             return -1;
         if (nq != ne)
             return bad(in, "initial.eps", "initial.q and initial.eps differ in length (%zu, %zu)",
                        nq, ne);
         sc->initial = bk_eps0_table(in->q, in->e, nq);
+        return 0;
     } else {
+        if (!json_is_object(ini))
+            return bad(in, "initial", "initial must be an object, got %s", json_kind(ini));
         return bad(in, "initial.spectrum",
-                   "initial.spectrum must be \"thermal\", \"power\" or \"table\", got \"%.40s\"",
-                   kind);
+                   "initial.spectrum must be \"thermal\", \"power\" or \"table\", got %s%.40s%s",
+                   k0 ? "\"" : "", k0 ? k0 : json_kind(js), k0 ? "\"" : "");
     }
-    if (num_array(in, times, "times", &in->t, &sc->nt, SCENE_MAX_TIMES))
-        return -1;
-    sc->t = in->t;
-    if (!json_is_array(obs) || json_array_size(obs) == 0)
+    sc->initial.qmin = qmin;
+    sc->initial.qmax = qmax;
+    return 0;
+}
+
+static int parse_observables(scene_in *in, json_t *obs)
+{
+    if (json_array_size(obs) == 0)
         return bad(in, "observables", "observables must be a non-empty array of names");
     for (size_t i = 0; i < json_array_size(obs); i++) {
         const char *s = json_string_value(json_array_get(obs, i));
@@ -237,8 +296,80 @@ static int parse(scene_in *in, json_t *root)
                        "delta_R, delta_RG, release_profile, mode_spectrum, w2, "
                        "bending_energy, dissipation",
                        i);
-        sc->observables |= bit;
+        in->sc.observables |= bit;
     }
+    return 0;
+}
+
+/* "verify": "simulate" | {"method": "simulate", "realisations", "seed", "tol"} */
+static int parse_verify(scene_in *in, json_t *v)
+{
+    const char *m = NULL;
+    json_int_t R = 0, seed = 1;
+    double tol = 0.0;
+    const member vm[] = {{"method", 's', 1, &m},
+                         {"realisations", 'i', 0, &R},
+                         {"seed", 'i', 0, &seed},
+                         {"tol", 'n', 0, &tol}};
+    if (v == NULL)
+        return 0;
+    if (json_is_string(v))
+        m = json_string_value(v);
+    else if (members(in, v, "verify", vm, NMEM(vm)))
+        return -1;
+    if (m == NULL || strcmp(m, "simulate") != 0)
+        return bad(in, json_is_object(v) ? "verify.method" : "verify",
+                   "verify must be \"simulate\" or {\"method\": \"simulate\", "
+                   "\"realisations\", \"seed\", \"tol\"}");
+    if (json_object_get(v, "realisations") && !(R >= 1 && R <= 10000))
+        return bad(in, "verify.realisations", "verify.realisations must be a whole number in "
+                                              "[1, 10000]");
+    if (json_object_get(v, "seed") && !(seed >= 0 && (double)seed <= 9e15))
+        return bad(in, "verify.seed", "verify.seed must be a whole number in [0, 9e15]");
+    in->vopt.realisations = (size_t)R;
+    in->vopt.seed = (unsigned long)seed;
+    in->vopt.tol = tol;
+    return 0;
+}
+
+static int parse(scene_in *in, json_t *root)
+{
+    json_t *rod = NULL, *solv = NULL, *ini = NULL, *times = NULL, *obs = NULL;
+    json_int_t n = 21;
+    double tol = SCENE_DEFAULT_TOL;
+    memset(&in->sc, 0, sizeof in->sc);
+    bk_scene *sc = &in->sc;
+    const member top[] = {{"rod", 'o', 1, &rod},         {"solvent", 'o', 1, &solv},
+                          {"initial", 'o', 1, &ini},     {"times", 'a', 1, &times},
+                          {"observables", 'a', 1, &obs}, {"n", 'i', 0, &n},
+                          {"tol", 'n', 0, &tol},         {"verify", 'x', 0, &in->verify}};
+    const member rodm[] = {{"L", 'n', 1, &sc->rod.L},
+                           {"lp", 'n', 0, &sc->rod.lp},
+                           {"kappa", 'n', 0, &sc->rod.kappa},
+                           {"d", 'n', 0, &sc->rod.d}};
+    const member solvm[] = {{"eta", 'n', 1, &sc->solvent.eta},
+                            {"T", 'n', 1, &sc->solvent.T},
+                            {"zeta_perp", 'n', 0, &sc->solvent.zeta_perp},
+                            {"zeta_hat", 'n', 0, &sc->solvent.zeta_hat},
+                            {"rho", 'n', 0, &sc->solvent.rho}};
+    if (members(in, root, "", top, NMEM(top)) || parse_verify(in, in->verify) ||
+        members(in, rod, "rod", rodm, NMEM(rodm)))
+        return -1;
+    if (sc->rod.lp != 0.0 && sc->rod.kappa != 0.0)
+        return bad(in, "rod.kappa", "give rod.lp or rod.kappa, not both");
+    if (json_object_get(rod, "d") != NULL && !(sc->rod.d > 0.0))
+        return bad(in, "rod.d", "rod.d, the diameter, must be > 0 (m)");
+    if (members(in, solv, "solvent", solvm, NMEM(solvm)))
+        return -1;
+    if (json_object_get(solv, "zeta_hat") != NULL && !(sc->solvent.zeta_hat > 0.0))
+        return bad(in, "solvent.zeta_hat", "solvent.zeta_hat must be in (0, 1]");
+    if (json_object_get(solv, "rho") != NULL && !(sc->solvent.rho > 0.0))
+        return bad(in, "solvent.rho", "solvent.rho, the density, must be > 0 (kg/m^3)");
+    if (parse_initial(in, ini) ||
+        num_array(in, times, "times", &in->t, &sc->nt, SCENE_MAX_TIMES) ||
+        parse_observables(in, obs))
+        return -1;
+    sc->t = in->t;
     if (n < 2 || n > SCENE_MAX_N)
         return bad(in, "n", "n must be between 2 and %d", SCENE_MAX_N);
     if ((sc->observables & BK_OBS_TENSION_PROFILE) && (double)n * (double)sc->nt > SCENE_MAX_POINTS)
@@ -314,15 +445,27 @@ static void put_arrays(bkp_out *o, json_t *j, const bk_scene *sc, const bk_scene
         put_block(o, j, "mode_spectrum", n, "q", T->q, "eps", T->eq, T->eq_err, T->e0q);
 }
 
+/* tau = kappa t/zeta_perp below the smallest normal double (t = 1e-300 s):
+ * its digits and every error estimate derived from it are lost, so such a
+ * time is refused (issue 13: never silently altered), and a scene whose
+ * every time is such gets a 422 naming "times". */
+#define TAU_UNDERFLOW_DETAIL                                                                 \
+    "tau = kappa t/zeta_perp underflows below the smallest normal double (2.2e-308 m^4) at "   \
+    "this t; ask a later time"
+static int tau_underflows(const bk_scene_time *T)
+{
+    return T->status == BK_OK && !(fabs(T->tau) >= DBL_MIN);
+}
+
 static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene_time *T)
 {
     json_t *j = json_object();
     bkp_set_real(o, j, "t", T->t);
     bkp_set_real(o, j, "tau", T->tau);
-    if (T->status != BK_OK) {
+    if (T->status != BK_OK || tau_underflows(T)) {
         json_t *e = json_object();
-        bkp_set_str(o, e, "type", bkp_status_slug(T->status));
-        bkp_set_str(o, e, "detail", T->message);
+        bkp_set_str(o, e, "type", T->status != BK_OK ? bkp_status_slug(T->status) : "out-of-range");
+        bkp_set_str(o, e, "detail", T->status != BK_OK ? T->message : TAU_UNDERFLOW_DETAIL);
         json_object_set_new(j, "error", e);
         json_array_append_new(arr, j);
         return;
@@ -578,8 +721,8 @@ void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_
     scene_in in;
     memset(&in, 0, sizeof in);
     if (parse(&in, root) != 0) {
-        bk_response_problem(out, 400, "invalid-parameter", "Invalid parameter", in.param,
-                            in.detail);
+        bk_response_problem(out, 400, in.slug ? in.slug : "invalid-parameter",
+                            in.title ? in.title : "Invalid parameter", in.param, in.detail);
         json_decref(root);
         free(in.t);
         free(in.q);
@@ -603,8 +746,19 @@ void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_
         if (p != NULL && p != err.param)
             snprintf(err.param, sizeof err.param, "%s", p);
         bkp_out_fail(&o, st, &err);
-    } else if ((st = encode_all(&o, &in, r, opt, t0, &err)) != BK_OK) {
-        bkp_out_fail(&o, st, &err);
+    } else {
+        size_t under = 0;
+        for (size_t i = 0; i < r->nt; i++)
+            under += tau_underflows(&r->times[i]);
+        if (under == r->nt) {
+            o.status = 422;
+            o.slug = "out-of-range";
+            o.title = "Result out of range";
+            snprintf(o.param, sizeof o.param, "times");
+            snprintf(o.detail, sizeof o.detail, "%s", TAU_UNDERFLOW_DETAIL);
+        } else if ((st = encode_all(&o, &in, r, opt, t0, &err)) != BK_OK) {
+            bkp_out_fail(&o, st, &err);
+        }
     }
     if (o.status != 200) {
         bk_response_problem(out, o.status, o.slug, o.title, o.param, o.detail);

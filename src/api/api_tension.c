@@ -41,11 +41,14 @@ typedef struct {
 
 #define TENSION_NK_MAX 1000
 
+static const char *const tension_kinds[] = {"power", "thermal", "table", NULL};
+static const char *const tension_modes[] = {"continuum", "discrete", "free", "hinged", NULL};
+static const char *const tension_dims[] = {"2", "3", NULL};
+
 /* spectrum=power|thermal|table and its own parameters */
 static int parse_kind(bkp_args *a, tension_params *tp, int *kind)
 {
-    static const char *const kinds[] = {"power", "thermal", "table", NULL};
-    if (bkp_arg_enum(a, "spectrum", kinds, -1, kind))
+    if (bkp_arg_enum(a, "spectrum", tension_kinds, -1, kind))
         return -1;
     if (*kind == 0) {
         double beta, Lambda;
@@ -107,12 +110,11 @@ static int parse_foreign(bkp_args *a, tension_params *tp, int kind)
 /* modes, zeta_hat, nk, L, tau, tol */
 static int parse_rod(bkp_args *a, tension_params *tp)
 {
-    static const char *const modes[] = {"continuum", "discrete", "free", "hinged", NULL};
     static const enum bk_eps0_modes mode_of[] = {BK_EPS0_CONTINUUM, BK_EPS0_DISCRETE,
                                                  BK_EPS0_FREE, BK_EPS0_DISCRETE};
     int md;
     long nk;
-    if (bkp_arg_enum(a, "modes", modes, 0, &md))
+    if (bkp_arg_enum(a, "modes", tension_modes, 0, &md))
         return -1;
     tp->sp.modes = mode_of[md];
     if (bkp_arg_double(a, "zeta_hat", BK_ZETA_HAT, &tp->sp.zeta_hat) ||
@@ -373,5 +375,40 @@ static const bkp_column tension_cols[] = {
     {"tension", "tension phi(s, tau) = f/kappa [1/L^2]"},
     {"release", "released stored length Delta eps(s) = Phi''/zeta_hat [1]"},
     {NULL, NULL}};
-const bkp_endpoint bkp_ep_tension = {"tension", sizeof(tension_params), tension_parse,
-                                     tension_compute, tension_cols, NULL};
+static const bkp_param tension_params_t[] = {
+    {"spectrum", BKP_ENUM, 1, NULL, 0, 0, 0, tension_kinds, "kind of initial spectrum eps0(q)"},
+    {"beta", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,
+     "exponent beta of spectrum=power (required there, refused otherwise)"},
+    {"Lambda", BKP_NUMBER, 0, "1", BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "length Lambda of spectrum=power (refused otherwise)"},
+    {"lp", BKP_NUMBER, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "persistence length of spectrum=thermal (required there, refused otherwise)"},
+    {"dims", BKP_INTEGER, 0, "3", 0, 0, 0, tension_dims,
+     "transverse components of a thermal contour: 3 (rod in space) or 2 (in a plane)"},
+    {"q", BKP_LIST, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "wave numbers of spectrum=table, increasing, > 0 (with eps, at least 2)"},
+    {"eps", BKP_LIST, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "stored length eps0 > 0 at each q of spectrum=table"},
+    {"qmin", BKP_NUMBER, 0, "0", BKP_LO, 0.0, 0, NULL,
+     "lower cutoff of power or thermal (0: none); refused for table"},
+    {"qmax", BKP_NUMBER, 0, "0", BKP_LO, 0.0, 0, NULL,
+     "upper cutoff of power or thermal (0: none; else > qmin); refused for table"},
+    {"modes", BKP_ENUM, 0, "continuum", 0, 0, 0, tension_modes,
+     "the integral over q, or the sum over the free rod's modes (free) or q_n = n pi/L (hinged)"},
+    {"zeta_hat", BKP_NUMBER, 0, "0.5", BKP_LO | BKP_XLO | BKP_HI, 0.0, 1.0, NULL,
+     "friction anisotropy zeta_par/zeta_perp in (0, 1]"},
+    {"nk", BKP_INTEGER, 0, "41", BKP_LO | BKP_HI, 2, TENSION_NK_MAX, NULL,
+     "wave numbers of the mode spectrum at L/2"},
+    {"L", BKP_NUMBER, 1, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL, "rod length > 0 (reduced units)"},
+    {"tau", BKP_NUMBER, 1, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,
+     "reduced time tau = kappa t/zeta_perp > 0"},
+    {"s", BKP_LIST, 0, NULL, BKP_LO, 0.0, 0, NULL,
+     "arc lengths in [0, L] (1 to 10000 values); instead of n"},
+    {"n", BKP_INTEGER, 0, "201", BKP_LO | BKP_HI, 2, BKP_MAX_GRID, NULL,
+     "points of the uniform grid on [0, L] (without s)"},
+    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+const bkp_endpoint bkp_ep_tension = {
+    .path = "tension", .params_size = sizeof(tension_params), .parse = tension_parse,
+    .compute = tension_compute, .csv_columns = tension_cols, .params = tension_params_t,
+    .summary = "whole-rod tension profile of a free rod at time tau (adiabatic solver, reduced units)",
+    .example = "spectrum=thermal lp=1 L=10 tau=1 n=5"};

@@ -111,7 +111,10 @@ static int canon_add(bkp_args *a, const char *key, const char *val)
 }
 
 /* A finite decimal number as strtod reads it, but only in decimal
- * notation: no leading space, no hex float (0x1p1), no inf/nan words. */
+ * notation: no leading space, no hex float (0x1p1), no inf/nan words.
+ * Returns 0, -1 if it is not such a number, or 1 if it is one that no
+ * double holds: it overflows, or underflows to a subnormal or zero (*out
+ * is then what strtod made of it). */
 static int parse_double(const char *s, double *out)
 {
     if (*s == '\0' || strspn(s, "0123456789+-.eE") != strlen(s))
@@ -119,12 +122,68 @@ static int parse_double(const char *s, double *out)
     char *end;
     errno = 0;
     double v = strtod(s, &end);
-    if (*end != '\0' || !isfinite(v))
-        return -1;
-    if (errno == ERANGE && v != 0.0)
+    if (*end != '\0')
         return -1;
     *out = v;
-    return 0;
+    if (errno == ERANGE)
+        return 1;
+    return isfinite(v) ? 0 : -1;
+}
+
+/* The problem for a value that is not a finite decimal number, with the
+ * reason a query most often has: '+' decodes to a space. */
+static int not_a_number(bkp_args *a, const char *key, const char *what, const char *s)
+{
+    const char *plus = strchr(s, ' ') ? "; a '+' in a query is a space (form encoding): write "
+                                        "1e3 or 1e%2B3, not 1e+3"
+                                      : "";
+    return bkp_arg_fail(a, key, "%s must be %s, got \"%.40s\"%s", key, what, s, plus);
+}
+
+/* 422 for a number no double holds (issue 13: never silently altered). */
+static int unrepresentable(bkp_args *a, const char *key, const char *s, double v)
+{
+    return bkp_args_problem(
+        a, 422, "out-of-range", "Result out of range", key,
+        "%s = %.40s is not representable as a double: it %s (doubles hold magnitudes from "
+        "2.2e-308 to 1.8e308); ask a value in that range, or 0",
+        key, s, isfinite(v) ? "underflows to a subnormal or zero" : "overflows");
+}
+
+const bkp_param *bkp_param_find(const bkp_param *t, const char *name)
+{
+    for (; t && t->name; t++)
+        if (strcmp(t->name, name) == 0)
+            return t;
+    return NULL;
+}
+
+/* The bounds of openapi.yaml (the endpoint's table): outside them a 400. */
+static int check_bounds(bkp_args *a, const char *key, double v, const char *item)
+{
+    const bkp_param *p = bkp_param_find(a->params, key);
+    if (p == NULL || p->bounds == 0)
+        return 0;
+    int lo_bad = (p->bounds & BKP_LO) && ((p->bounds & BKP_XLO) ? !(v > p->lo) : !(v >= p->lo));
+    int hi_bad = (p->bounds & BKP_HI) && ((p->bounds & BKP_XHI) ? !(v < p->hi) : !(v <= p->hi));
+    if (!lo_bad && !hi_bad)
+        return 0;
+    char lo[32] = "", hi[32] = "";
+    if (p->bounds & BKP_LO)
+        bkp_format_double(lo, sizeof lo, p->lo);
+    if (p->bounds & BKP_HI)
+        bkp_format_double(hi, sizeof hi, p->hi);
+    char range[96];
+    if ((p->bounds & BKP_LO) && (p->bounds & BKP_HI))
+        snprintf(range, sizeof range, "in %s%s, %s%s", (p->bounds & BKP_XLO) ? "(" : "[", lo, hi,
+                 (p->bounds & BKP_XHI) ? ")" : "]");
+    else if (p->bounds & BKP_LO)
+        snprintf(range, sizeof range, "%s %s", (p->bounds & BKP_XLO) ? ">" : ">=", lo);
+    else
+        snprintf(range, sizeof range, "%s %s", (p->bounds & BKP_XHI) ? "<" : "<=", hi);
+    char got[32];
+    bkp_format_double(got, sizeof got, v);
+    return bkp_arg_fail(a, key, "%s must be %s%s, got %s", key, range, item, got);
 }
 
 /* The value of a single-valued key (marked used), NULL if absent or given
@@ -180,8 +239,15 @@ int bkp_arg_double(bkp_args *a, const char *key, double def, double *out)
     double v = def;
     if (a->failed)
         return -1;
-    if (s != NULL && parse_double(s, &v) != 0)
-        return bkp_arg_fail(a, key, "%s must be a finite decimal number, got \"%.40s\"", key, s);
+    if (s != NULL) {
+        int r = parse_double(s, &v);
+        if (r < 0)
+            return not_a_number(a, key, "a finite decimal number", s);
+        if (r > 0)
+            return unrepresentable(a, key, s, v);
+        if (check_bounds(a, key, v, ""))
+            return -1;
+    }
     char buf[40];
     bkp_format_double(buf, sizeof buf, v);
     *out = v;
@@ -205,7 +271,7 @@ int bkp_arg_long(bkp_args *a, const char *key, long def, long lo, long hi, long 
     if (s != NULL) {
         double d;
         if (parse_double(s, &d) != 0 || d != floor(d))
-            return bkp_arg_fail(a, key, "%s must be a whole number, got \"%.40s\"", key, s);
+            return not_a_number(a, key, "a whole number", s);
         if (d < (double)lo || d > (double)hi)
             return bkp_arg_fail(a, key, "%s must be between %ld and %ld, got %.40s", key, lo, hi,
                                 s);
@@ -275,13 +341,16 @@ int bkp_arg_list(bkp_args *a, const char *key, double **out, size_t *n)
         char *comma = strchr(p, ',');
         if (comma)
             *comma = '\0';
-        if (parse_double(p, &v[i]) != 0) {
-            int r = bkp_arg_fail(a, key,
-                                 "%s must be a comma-separated list of finite numbers; item %zu "
-                                 "is \"%.40s\"",
-                                 key, i + 1, p);
+        int pr = parse_double(p, &v[i]);
+        if (pr != 0 || check_bounds(a, key, v[i], " (each item)")) {
+            char what[80];
+            snprintf(what, sizeof what, "a list of finite numbers (item %zu is not)", i + 1);
+            if (pr < 0)
+                not_a_number(a, key, what, p);
+            else if (pr > 0)
+                unrepresentable(a, key, p, v[i]);
             free(tmp);
-            return r;
+            return -1;
         }
         char buf[40];
         bkp_format_double(buf, sizeof buf, v[i]);

@@ -10,6 +10,7 @@
 
 struct bkp_args {
     const bk_query *q;
+    const bkp_param *params;  /* the endpoint's table (api_private.h) */
     unsigned char *used;      /* per pair of q                       */
     struct {
         char *key, *val;

@@ -833,7 +833,9 @@ static enum MHD_Result serve_api(bks_server *s, struct MHD_Connection *c, req_st
         ret = send_problem(c, rs, 400, "invalid-parameter", "Invalid parameter", detail, NULL,
                            NULL);
     } else if (bk_api_prepare(endpoint, a.q, &req, &b) != 0) {
-        ret = send_bk(c, rs, &b, CC_NONE, b.status == 503 ? "Retry-After" : NULL, "1");
+        /* a 422 of the request itself (a number no double holds) is a domain error */
+        ret = send_bk(c, rs, &b, b.status == 422 ? CC_DOMAIN_ERROR : CC_NONE,
+                      b.status == 503 ? "Retry-After" : NULL, "1");
     } else if ((j = calloc(1, sizeof *j)) == NULL) {
         bk_request_free(req);
         ret = send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",

@@ -522,14 +522,14 @@ static void test_json(void)
         {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5, \"color\": 1}, \"solvent\": {\"eta\": 1e-3, "
          "\"T\": 300}, \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], "
          "\"observables\": [\"lambda\"]}",
-         400, "rod"},
+         400, "rod.color"},
         {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
          "[\"lambda\"], \"extra\": 1}",
-         400, "scene"},
+         400, "extra"},
         {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"thermal\"}, \"observables\": [\"lambda\"]}",
-         400, "scene"},
+         400, "times"},
         {"{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
          "[\"color\"]}",
@@ -537,7 +537,7 @@ static void test_json(void)
         {"{\"rod\": {\"L\": \"long\", \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
          "[\"lambda\"]}",
-         400, "rod"},
+         400, "rod.L"},
         {"{\"rod\": {\"L\": -1, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300}, "
          "\"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], \"observables\": "
          "[\"lambda\"]}",

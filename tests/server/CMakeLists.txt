@@ -44,6 +44,16 @@ add_test(NAME server_schema
 set_tests_properties(server_schema PROPERTIES
   FIXTURES_REQUIRED "server_node;server_responses" TIMEOUT 300 LABELS server)
 
+# The API contract v1 (issue 13): vocabulary, Ajv strict, the CLI's tables
+# against openapi.yaml, every error row of the issue, lists both ways, the
+# version header; node and the validators from server_npm.
+add_test(NAME server_contract
+  COMMAND ${PROJECT_SOURCE_DIR}/deploy/if-node-modules.sh ${CMAKE_CURRENT_SOURCE_DIR}
+          node ${CMAKE_CURRENT_SOURCE_DIR}/contract.mjs ${PROJECT_SOURCE_DIR}/openapi.yaml
+          $<TARGET_FILE:buckled> $<TARGET_FILE:buckle_cli> ${PROJECT_SOURCE_DIR}/docs/API.md)
+set_tests_properties(server_contract PROPERTIES FIXTURES_REQUIRED server_node TIMEOUT 300
+  LABELS server SKIP_RETURN_CODE 77)
+
 # Hostile clients (issue 11): the bad-input matrix, threshold sweeps, the
 # slow-client DoS test and the saturated pool; tests/server/test_hostile.py
 # (python3 standard library only) starts its own daemon on 127.0.0.1.

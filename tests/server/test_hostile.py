@@ -351,14 +351,19 @@ def matrix_rows():
     bad_numbers = ["NaN", "nan", "inf", "-inf", "Infinity", "1e309", "-1e309", "0x1p1", "0x10",
                    "", "%202", "2%20", "2,3", "1e", "--1", "+", "1_0", "%EF%BC%92", "%ff",
                    "1e-320", "4.9e-324", "%2", "1..2", "2e3e4", "0b1"]
+    # decimal numbers that no double holds: 422, never silently altered (issue 13)
+    unrepresentable = {"1e309", "-1e309", "1e-320", "4.9e-324"}
     for v in bad_numbers:
-        rows.append((f"/alpha?beta={v}", request("GET", f"/alpha?beta={v}"), 400, P, "beta"))
+        want = (422, "out-of-range") if v in unrepresentable else (400, P)
+        rows.append((f"/alpha?beta={v}", request("GET", f"/alpha?beta={v}"), want[0], want[1], "beta"))
     for key in ["n_max", "tau", "tol", "beta", "n0", "w"]:
         for v in ["NaN", "inf", "1e309", "0x1p3", "4.9e-324"]:
             base = {"spectrum": "peaked", "n_max": "1e6", "n0": "100", "w": "10", "tau": "1e-3"}
             base[key] = v
             q = "&".join(f"{k}={x}" for k, x in base.items())
-            rows.append((f"/bulk {key}={v}", request("GET", "/bulk?" + q), 400, P, key))
+            # beta does not belong to spectrum=peaked: refused before its value is read
+            want = (422, "out-of-range") if v in unrepresentable and key != "beta" else (400, P)
+            rows.append((f"/bulk {key}={v}", request("GET", "/bulk?" + q), want[0], want[1], key))
     # keys: empty, repeated, unknown, no '=', percent tricks
     rows += [
         ("empty key", request("GET", "/alpha?=2"), 400, P, None),
@@ -486,7 +491,7 @@ def matrix_rows():
         ("scene NaN", request("POST", "/scene", [JSON], scene().replace(b"293.15", b"NaN")), 400, "malformed-body", None),
         ("scene 1e999", request("POST", "/scene", [JSON], scene().replace(b"293.15", b"1e999")), 400, "malformed-body", None),
         ("scene 2 MiB announced", request("POST", "/scene", [JSON, "Content-Length: 2097152"], b""), 413, "payload-too-large", None),
-        ("scene unknown member", request("POST", "/scene", [JSON], scene(colour="red")), 400, P, "scene"),
+        ("scene unknown member", request("POST", "/scene", [JSON], scene(colour="red")), 400, "unknown-parameter", "colour"),
         ("scene rod.L=1e-5 n=50 (clamp)", request("POST", "/scene", [JSON], scene(**{"rod.L": 1e-5, "n": 50, "observables": ["tension_profile"]})), 200, None, None),
         ("scene n=100000 x 40 times", request("POST", "/scene", [JSON], scene(n=100000, times=[1e-3 * (i + 1) for i in range(40)], observables=["tension_profile"])), 400, P, "n"),
         ("scene n=100001", request("POST", "/scene", [JSON], scene(n=100001)), 400, P, "n"),

@@ -789,7 +789,7 @@ static void group_errors(void)
         {"/alpha?=2", 400, "invalid-parameter"},
         {"/alpha?beta=2&format=csv", 400, "invalid-parameter"},
         {"/alpha?beta=2&tol=1", 400, "invalid-parameter"},
-        {"/alpha?beta=1e%2B400", 400, "invalid-parameter"},
+        {"/alpha?beta=1e%2B400", 422, "out-of-range"},
         {"/alpha?beta=%ff%fe", 400, "invalid-parameter"},
         {"/alpha?beta=a%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9"
          "%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9%C3%A9",
@@ -1227,15 +1227,18 @@ static void group_shutdown(void)
 }
 
 /* Run the CLI with words; its stdout into out. */
-static int run_cli(const char *endpoint, char **words, int nwords, buf *out)
+/* The CLI's stdout into out (its stderr into err, if not NULL). */
+static int run_cli_err(const char *endpoint, char **words, int nwords, buf *out, buf *err)
 {
     int pfd[2];
+    char errpath[1100];
+    snprintf(errpath, sizeof errpath, "%s/cli.stderr", gdir);
     if (pipe(pfd) != 0)
         return -1;
     pid_t pid = fork();
     if (pid == 0) {
         dup2(pfd[1], STDOUT_FILENO);
-        int dn = open("/dev/null", O_WRONLY);
+        int dn = err ? open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644) : open("/dev/null", O_WRONLY);
         dup2(dn, STDERR_FILENO);
         close(pfd[0]);
         const char *argv[40] = {buckle_cli, endpoint};
@@ -1255,7 +1258,22 @@ static int run_cli(const char *endpoint, char **words, int nwords, buf *out)
     waitpid(pid, &st, 0);
     if (out->data == NULL)
         out->data = calloc(1, 1);
+    if (err) {
+        FILE *f = fopen(errpath, "rb");
+        size_t m;
+        while (f && (m = fread(chunk, 1, sizeof chunk, f)) > 0)
+            on_data(chunk, 1, m, err);
+        if (f)
+            fclose(f);
+        if (err->data == NULL)
+            err->data = calloc(1, 1);
+    }
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int run_cli(const char *endpoint, char **words, int nwords, buf *out)
+{
+    return run_cli_err(endpoint, words, nwords, out, NULL);
 }
 
 static char *slurp(const char *path)
@@ -1358,12 +1376,21 @@ static void group_identity(void)
         int k = snprintf(target, sizeof target, "/%s", endpoint);
         for (int j = 0; j < n; j++)
             k += snprintf(target + k, sizeof target - (size_t)k, "%c%s", j ? '&' : '?', words[j]);
-        buf out = {0, 0};
-        int code = run_cli(endpoint, words, n, &out);
+        buf out = {0, 0}, err = {0, 0};
+        int code = run_cli_err(endpoint, words, n, &out, &err);
         resp r = get(target);
-        bkt_ok(r.body.len == out.len && memcmp(r.body.data, out.data, out.len) == 0,
-               "`buckle %s` and GET %s: identical bytes (%zu vs %zu)", lines[i], target, out.len,
-               r.body.len);
+        if (code != 0 && strstr(lines[i], "format=csv")) {
+            /* CSV asked: the problem goes to stderr, stdout stays empty (issue 13) */
+            bkt_ok(out.len == 0 && err.len > r.body.len &&
+                       memcmp(r.body.data, err.data, r.body.len) == 0,
+                   "`buckle %s`: nothing on stdout, GET %s's problem on stderr (%zu, %zu)",
+                   lines[i], target, out.len, err.len);
+        } else {
+            bkt_ok(r.body.len == out.len && memcmp(r.body.data, out.data, out.len) == 0,
+                   "`buckle %s` and GET %s: identical bytes (%zu vs %zu)", lines[i], target,
+                   out.len, r.body.len);
+        }
+        free(err.data);
         bkt_ok(bk_api_exit_code((int)r.status) == code, "%s: CLI exit %d matches HTTP %ld",
                lines[i], code, r.status);
         free(out.data);

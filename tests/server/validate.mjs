@@ -21,8 +21,16 @@ if (!specPath || !dir) {
   process.exit(2);
 }
 const spec = YAML.parse(readFileSync(specPath, "utf8"));
-const ajv = new Ajv2020({ strict: false, allErrors: true });
-ajv.addSchema({ ...spec, $id: "openapi" });
+// strict (issue 13), with OpenAPI's own keywords declared; strictRequired off
+// for the if/then idiom, and the discriminators' `mapping` (which Ajv does
+// not take; each branch's const says the same) left out of the compiled copy
+const ajv = new Ajv2020({ strict: true, strictRequired: false, allErrors: true, discriminator: true,
+                          allowUnionTypes: true });
+for (const k of ["openapi", "info", "servers", "security", "tags", "paths", "components", "x-columns", "example"])
+  ajv.addKeyword(k);
+const compiledSpec = JSON.parse(JSON.stringify(spec));
+for (const sch of Object.values(compiledSpec.components.schemas)) if (sch.discriminator) delete sch.discriminator.mapping;
+ajv.addSchema({ ...compiledSpec, $id: "openapi" });
 
 const esc = (s) => s.replace(/~/g, "~0").replace(/\//g, "~1");
 const get = (ptr) =>
