@@ -51,6 +51,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)
   add_subdirectory(server)
 endif()
 add_subdirectory(browser)
+add_subdirectory(client)
 add_subdirectory(install)
 add_subdirectory(deploy)
 

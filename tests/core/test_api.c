@@ -115,7 +115,13 @@ static void test_errors(void)
     expect("alpha", (const char *[]){"beta=", NULL}, 400, "invalid-parameter", "beta");
     expect("alpha", (const char *[]){"beta=nan", NULL}, 400, "invalid-parameter", "beta");
     expect("alpha", (const char *[]){"beta=inf", NULL}, 400, "invalid-parameter", "beta");
-    expect("alpha", (const char *[]){"beta=1e999", NULL}, 400, "invalid-parameter", "beta");
+    /* a number no double holds: 422, never silently infinite or 0 (issue 13) */
+    expect("alpha", (const char *[]){"beta=1e999", NULL}, 422, "out-of-range", "beta");
+    expect("alpha", (const char *[]){"beta=1e-400", NULL}, 422, "out-of-range", "beta");
+    /* an unknown name: the nearest known one is suggested, before "required" */
+    expect("alpha", (const char *[]){"Beta=2", NULL}, 400, "unknown-parameter", "Beta");
+    expect("bulk", (const char *[]){"spectrum=flat", "N=100", "tau=1", NULL}, 400,
+           "unknown-parameter", "N");
     expect("alpha", (const char *[]){"beta=2 ", NULL}, 400, "invalid-parameter", "beta");
     expect("alpha", (const char *[]){"beta=2", "beta=2", NULL}, 400, "duplicate-parameter",
            "beta");
@@ -129,8 +135,11 @@ static void test_errors(void)
     expect("alpha", (const char *[]){"beta=0.8", NULL}, 422, "outside-domain", "beta");
     expect("alpha", (const char *[]){"beta=3", NULL}, 422, "outside-domain", "beta");
     expect("nope", (const char *[]){NULL}, 404, "not-found", NULL);
-    expect("alpha/curve", (const char *[]){"beta_min=0.5", NULL}, 422, "outside-domain",
-           "beta");
+    /* outside the bounds of openapi.yaml: 400 naming what was sent (issue 13) */
+    expect("alpha/curve", (const char *[]){"beta_min=0.5", NULL}, 400, "invalid-parameter",
+           "beta_min");
+    expect("alpha/curve", (const char *[]){"beta_min=2", "beta_max=3.5", NULL}, 400,
+           "invalid-parameter", "beta_max");
     expect("alpha/curve", (const char *[]){"beta_min=2", "beta_max=1.5", NULL}, 400,
            "invalid-parameter", "beta_max");
     expect("alpha/curve", (const char *[]){"n=0", NULL}, 400, "invalid-parameter", "n");
@@ -158,7 +167,9 @@ static void test_errors(void)
            "no-solution", "alpha_inf");
     expect("profile", (const char *[]){"type=I", "beta=1.5", "alpha_inf=1", NULL}, 422,
            "outside-domain", "beta");
-    expect("amplification", (const char *[]){"alpha=400", NULL}, 422, "out-of-range", "alpha");
+    /* the advice names what this endpoint can take: a smaller u_max */
+    expect("amplification", (const char *[]){"alpha=400", NULL}, 422, "out-of-range", "u_max");
+    expect("amplification", (const char *[]){"alpha=400", "u_max=0.8", NULL}, 200, NULL, NULL);
     expect("amplification", (const char *[]){"alpha=-1", NULL}, 400, "invalid-parameter",
            "alpha");
     expect("amplification", (const char *[]){"alpha=2", "n=5", NULL}, 200, NULL, NULL);

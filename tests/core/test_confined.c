@@ -673,7 +673,7 @@ static void test_api(void)
         {"bulk", {"spectrum=cosine", "n_max=100", NULL}, 400, "spectrum"},
         {"bulk", {"spectrum=flat", NULL}, 400, "n_max"},
         {"bulk", {"spectrum=flat", "n_max=0.5", NULL}, 400, "n_max"},
-        {"bulk", {"spectrum=flat", "n_max=1e301", NULL}, 422, "n_max"},
+        {"bulk", {"spectrum=flat", "n_max=1e301", NULL}, 400, "n_max"}, /* the schema's bound */
         {"bulk", {"spectrum=flat", "n_max=100", "tau=1e-301", NULL}, 422, "tau"},
         {"bulk", {"spectrum=flat", "n_max=100", "tau_min=1", "tau_max=0.1", NULL}, 400, "tau_max"},
         {"bulk", {"spectrum=flat", "n_max=100", "n=100001", NULL}, 400, "n"},
