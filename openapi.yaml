@@ -804,6 +804,7 @@ paths:
         - name: endpoint
           in: path
           required: true
+          description: 'The API path whose cache key is asked, without the leading slash (`v1/alpha`).'
           schema: {type: string}
           example: v1/alpha
       responses:
