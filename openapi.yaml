@@ -1193,9 +1193,9 @@ components:
                 tol: 1.0e-07
                 effects: {"simulated": [], "left_out": [{"effect": "thermal_noise", "why": "thermal noise during relaxation is not simulated by this version (docs/SIMULATION.md)"}, {"effect": "longitudinal_bending", "why": "the longitudinal bending terms are O(eps Q^2) against the bulk tension (Eq. tension-integral-eq) and are not simulated"}]}
                 cost: {"estimated_seconds": 0.17242670223681106, "estimated_steps": 334.16027565273464}
-                stats: {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007930626213922961}
+                stats: {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007935553170059142}
                 accuracy: {"tol": 1.0e-07, "error_estimate": 1.0e-06}
-                times: [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1.0e-08}, "phi_mean": {"value": 97.09405266200588, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174671208082964e-06}, "Phi_mid": {"value": 0.015510508432739767, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.0002491261970196015}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1.0e-08}, "phi_mean": {"value": 9.869113287283596, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.0192162655761916e-05}, "Phi_mid": {"value": 0.20404217096071897, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.9094833341558668e-06}}]
+                times: [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1.0e-08}, "phi_mean": {"value": 97.09405266298387, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174661135530053e-06}, "Phi_mid": {"value": 0.015510508432759511, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.000249126195746935}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1.0e-08}, "phi_mean": {"value": 9.869113287285472, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.01921624657004e-05}, "Phi_mid": {"value": 0.20404217097025876, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.909530088235179e-06}}]
     SimulateUnprocessable:
       description: 'Valid, but not simulable as asked: the estimated cost exceeds the compute deadline (`/problems/cost-exceeds-deadline`: `detail` says how many realisations or grid points would fit, `param` names which), the run was stopped at the deadline or its client left (`/problems/deadline-exceeded`), an effect that is not simulated, a state that is not weakly bending (`/problems/outside-domain`), or the step limit (`/problems/not-converged`).'
       headers: *problemHeaders
@@ -1635,9 +1635,9 @@ components:
               required: [method]
               additionalProperties: false
               properties:
-                method: {const: simulate}
-                realisations: {type: integer, minimum: 1, maximum: 10000, default: 16}
-                seed: {type: integer, minimum: 0, default: 1}
+                method: {const: simulate, description: 'The method (see the enum), in words.'}
+                realisations: {type: integer, minimum: 1, maximum: 10000, default: 16, description: 'Number of independent realisations of the ensemble.'}
+                seed: {type: integer, minimum: 0, default: 1, description: 'Seed of the random initial amplitudes (bit-for-bit reproducible).'}
                 tol: {type: number, minimum: 1.0e-12, maximum: 0.1, default: 1.0e-4, description: 'The integrator''s local tolerance.'}
     Value:
       type: object
@@ -1838,10 +1838,11 @@ components:
           required: [method, seed, tol, runs]
           additionalProperties: false
           properties:
-            method: {const: simulate}
-            seed: {type: integer}
-            tol: {type: number}
+            method: {const: simulate, description: 'The method (see the enum), in words.'}
+            seed: {type: integer, description: 'Seed of the random initial amplitudes (bit-for-bit reproducible).'}
+            tol: {type: number, description: 'The requested relative tolerance.'}
             runs:
+              description: 'One entry per set of simulated effects.'
               type: array
               items:
                 type: object
@@ -1850,13 +1851,13 @@ components:
                 properties:
                   M: {type: integer, description: 'Grid intervals: resolving 8 τ_min^{−1/4} and a simulated qmax (at most 8192).'}
                   realisations: {type: integer, description: 'As asked, or fewer to fit the deadline (0: not one fits).'}
-                  components: {type: integer, enum: [1, 2]}
-                  anisotropy: {type: boolean}
+                  components: {type: integer, enum: [1, 2], description: 'Transverse components simulated (1 or 2).'}
+                  anisotropy: {type: boolean, description: 'Whether friction anisotropy was simulated.'}
                   qmin: {type: [number, 'null'], description: '1/m of the simulated spectrum; null: none (the rod''s lowest mode).'}
                   qmax: {type: [number, 'null'], description: '1/m; null: none (the grid''s cutoff).'}
-                  times: {type: integer}
-                  estimated_seconds: {type: number}
-                  steps: {type: integer}
+                  times: {type: integer, description: 'One entry per requested time, in the order asked.'}
+                  estimated_seconds: {type: number, description: 'Estimated compute time, s.'}
+                  steps: {type: integer, description: 'Accepted time steps.'}
                   status: {type: string, description: 'ok, or the problem type of its failure.'}
     SimulateRequest:
       type: object
@@ -2052,43 +2053,46 @@ components:
       description: 'The simulation at this time: the theory''s value (the scene''s), the simulated one (ensemble mean, `error` its standard error), z = (simulated − theory)/√(error² + theory.error²) (null with one realisation), rel; and the effects simulated or left out, each with the criterion that decided it.'
       additionalProperties: false
       properties:
-        run: {type: integer}
+        run: {type: integer, description: 'Index of the simulation run in verification.runs.'}
         values:
+          description: 'Each observable: theory beside simulation.'
           type: array
           items:
             type: object
             required: [observable, compared]
             additionalProperties: false
             properties:
-              observable: {type: string}
-              compared: {type: boolean}
+              observable: {type: string, description: 'The observable compared.'}
+              compared: {type: boolean, description: 'Whether a comparison was made (else why says why).'}
               theory: {$ref: '#/components/schemas/Value'}
               simulated: {$ref: '#/components/schemas/Value'}
-              z: {type: [number, 'null']}
-              rel: {type: number}
-              why: {type: string}
+              z: {type: [number, 'null'], description: '(simulated − theory)/combined standard error; null when the error is 0.'}
+              rel: {type: number, description: '(simulated − theory)/theory, 1.'}
+              why: {type: string, description: 'Why, in words.'}
         effects:
+          description: 'Which effects were included or simulated, and which left out and why.'
           type: object
           required: [simulated, left_out]
           additionalProperties: false
           properties:
-            simulated: {type: array, items: {$ref: '#/components/schemas/VerifyEffect'}}
-            left_out: {type: array, items: {$ref: '#/components/schemas/VerifyEffect'}}
+            simulated: {type: array, items: {$ref: '#/components/schemas/VerifyEffect'}, description: 'Effects the simulation includes.'}
+            left_out: {type: array, items: {$ref: '#/components/schemas/VerifyEffect'}, description: 'Effects not simulated, each with why.'}
         error:
+          description: 'Absolute error estimate, same unit as the value.'
           type: object
           required: [type, detail]
           additionalProperties: false
           properties:
-            type: {type: string}
-            detail: {type: string}
+            type: {type: string, description: 'The problem type of the run that failed.'}
+            detail: {type: string, description: 'What went wrong, in words.'}
     VerifyEffect:
       type: object
       required: [effect, size, criterion]
       additionalProperties: false
       properties:
-        effect: {type: string, enum: [free ends, end interaction, discreteness, upper cutoff, lower cutoff, anisotropy, two components, thermal noise, longitudinal bending]}
-        size: {type: number}
-        criterion: {type: string}
+        effect: {type: string, enum: [free ends, end interaction, discreteness, upper cutoff, lower cutoff, anisotropy, two components, thermal noise, longitudinal bending], description: 'The effect''s name.'}
+        size: {type: number, description: 'Estimated relative size on the observables.'}
+        criterion: {type: string, description: 'The numbers that decided it, in words.'}
     Health:
       type: object
       required: [status, version]

@@ -504,7 +504,7 @@ def matrix_rows():
         ("scene duplicate member", request("POST", "/scene", [JSON], scene()[:-1] + b', "tol": 1e-6}'), 400, "malformed-body", None),
         ("scene verify bogus", request("POST", "/scene", [JSON], scene(verify="simulated")), 400, P, "verify"),
         ("scene verify number", request("POST", "/scene", [JSON], scene(verify=1)), 400, P, "verify"),
-        ("scene verify member", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "M": 8})), 400, P, "verify"),
+        ("scene verify member", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "M": 8})), 400, "unknown-parameter", "verify.M"),
         ("scene verify realisations 0", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "realisations": 0})), 400, P, "verify.realisations"),
         ("scene verify seed -1", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "seed": -1})), 400, P, "verify.seed"),
         ("scene verify tol 1", request("POST", "/scene", [JSON], scene(verify={"method": "simulate", "tol": 1})), 400, P, "verify.tol"),
