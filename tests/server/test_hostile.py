@@ -297,42 +297,47 @@ def most_expensive_simulation(port):
     return fit, body
 
 
+def workers_busy(port):
+    st, _, b, _ = get(port, "/metrics")
+    m = re.search(rb"^buckled_workers_busy (\d+)", b, re.M)
+    return int(m.group(1)) if st == 200 and m else -1
+
+
 def simulation_cancelled(d, fit, body):
-    """A simulation whose client leaves stops: the daemon's CPU in a window
-    after the client left, against the same window of a client that stays
-    (the control, under the same load)."""
-    def window(seed, leave):
+    """A simulation whose client leaves stops: the daemon's busy-worker gauge
+    with a client that stays (the control: busy while it computes) and after
+    a client left (idle within 0.25 s).  The gauge does not depend on how much
+    CPU the loaded machine gives the daemon."""
+    def start(seed):
         s = socket.socket()
         s.connect(("127.0.0.1", d.port))
         b = json.loads(body(fit))
         b["seed"] = seed  # not cached
         s.sendall(request("POST", "/simulate", [JSON], json.dumps(b).encode()))
-        time.sleep(0.2)
-        if leave:
-            s.close()
-        time.sleep(0.2)
-        c0 = cpu_seconds(d.p.pid)
-        time.sleep(1.0)
-        c1 = cpu_seconds(d.p.pid)
-        if not leave:
-            s.settimeout(10)
-            try:
-                while s.recv(1 << 16):
-                    pass
-            except OSError:
-                pass
-            s.close()
-        return c1 - c0
-    for attempt in range(3):  # a control starved of CPU by the machine's load says nothing
-        stay = window(101 + 2 * attempt, False)
-        gone = window(102 + 2 * attempt, True)
-        if stay > 0.05:
+        time.sleep(0.3)
+        return s
+    s = start(101)
+    stay = workers_busy(d.port)
+    s.settimeout(10)
+    try:
+        while s.recv(1 << 16):
+            pass
+    except OSError:
+        pass
+    s.close()
+    s = start(102)
+    s.close()
+    t0, gone = time.monotonic(), -1
+    while time.monotonic() - t0 < 0.25 * SLACK:  # the run itself lasts > 0.5 s more
+        gone = workers_busy(d.port)
+        if gone == 0:
             break
-    print(f"simulate: daemon CPU in 1 s after the client left {gone:.3f} s, "
-          f"with the client staying {stay:.3f} s")
-    # under a load of 10 on two cores the control got 0.1 s of CPU per second
-    ok(stay > 0.05 and gone < 0.25 * stay, f"simulate: a client that leaves cancels its "
-                                          f"simulation ({gone:.3f} s vs {stay:.3f} s CPU)")
+        time.sleep(0.02)
+    dt = time.monotonic() - t0
+    print(f"simulate: busy workers with the client staying {stay}; {gone} within {dt:.2f} s "
+          f"after the client left")
+    ok(stay >= 1 and gone == 0, f"simulate: a client that leaves cancels its simulation "
+                                f"(busy {stay} staying, {gone} {dt:.2f} s after leaving)")
 
 
 def matrix_rows():
