@@ -812,7 +812,11 @@ paths:
           description: The key in Buckle-Cache-Key, or no such header.
           headers:
             Buckle-Cache-Key:
-              description: The normalised request, e.g. `alpha?beta=2&tol=1e-10`.
+              description: >-
+                The software version, a space and the normalised request,
+                e.g. `0.1.0 alpha?beta=2&tol=1e-10`: after an upgrade every
+                key is new.  The answer itself may be cached for 60 s
+                (Cache-Control: public, max-age=60).
               schema: {type: string}
         '405':
           $ref: '#/components/responses/MethodNotAllowed'

@@ -55,6 +55,7 @@ extern const size_t bks_favicon_svg_len;
 
 #define CC_IMMUTABLE "public, max-age=31536000, immutable"
 #define CC_DOMAIN_ERROR "public, max-age=60"
+#define CC_KEY "public, max-age=60" /* a cache key: it changes with the version */
 #define CC_NONE "no-store"
 #define CC_REVALIDATE "no-cache"
 #define ALLOW "GET, HEAD, OPTIONS"
@@ -959,7 +960,9 @@ static enum route classify(bks_server *s, const char *url, int *label)
  * keeps one home.  Nothing is computed.  No header when that GET is
  * not a valid API request (its answer is a no-store problem: nothing to
  * key) or its key would be longer than KEY_HEADER_MAX; 503 when out of
- * memory.  Immutable: the key is a pure function of the target. */
+ * memory.  The key starts with the software version, so that a cache
+ * in front never serves an old version's result after an upgrade; the
+ * answer may be kept 60 s (CC_KEY). */
 static enum MHD_Result serve_key(bks_server *s, struct MHD_Connection *c, req_state *rs,
                                  const char *inner)
 {
@@ -984,10 +987,15 @@ static enum MHD_Result serve_key(bks_server *s, struct MHD_Connection *c, req_st
         return send_problem(c, rs, 503, "overloaded", "Out of memory", "out of memory",
                             "Retry-After", "1");
     }
-    if (key && strlen(key) <= KEY_HEADER_MAX && printable(key))
-        MHD_add_response_header(r, "Buckle-Cache-Key", key);
+    char vkey[KEY_HEADER_MAX + 64];
+    if (key && strlen(key) <= KEY_HEADER_MAX && printable(key)) {
+        /* the version first: after an upgrade every key is new, so a cache
+         * in front never serves a result of the old version as the new */
+        snprintf(vkey, sizeof vkey, "%s %s", BK_VERSION, key);
+        MHD_add_response_header(r, "Buckle-Cache-Key", vkey);
+    }
     bk_request_free(req);
-    MHD_add_response_header(r, "Cache-Control", CC_IMMUTABLE);
+    MHD_add_response_header(r, "Cache-Control", CC_KEY);
     add_common(r);
     return queue(c, rs, 200, r, 0, 1);
 }
