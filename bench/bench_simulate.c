@@ -95,6 +95,10 @@ static void cost_per_step(int quick)
             p.method = mth ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
             double tau[1] = {4e-6}, ts[3];
             bk_sim_stats st;
+            if (mth && Ms[k] > 4096) { /* ARK's explicit part: unstable at h = 1e-7 here */
+                printf("| %zu | ARK | unstable at this fixed h | |\n", Ms[k]);
+                continue;
+            }
             for (int r = 0; r < 3; r++)
                 run_cpu(&p, tau, 1, 1, NULL, &st, NULL, &ts[r]);
             double t = bkb_median(ts, 3) / (double)st.steps;

@@ -135,7 +135,13 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
         enum bk_status s = st->ark ? bkp_sim_attempt_ark(st, H, tol, &e)
                                    : bkp_sim_attempt_extrap(st, H, tol, &e);
         (*steps_left)--;
-        if (p->h_fixed > 0.0 && s == BK_OK)
+        if (p->h_fixed > 0.0 && s != BK_OK) /* a fixed step cannot shrink: say so */
+            return bk_error_set(err, BK_ETOL, "h_fixed",
+                                "the fixed step %.3g failed at tau = %.6g (the state or its "
+                                "tension stopped being finite): ask a smaller h_fixed or "
+                                "adaptive steps",
+                                H, *tau);
+        if (p->h_fixed > 0.0)
             e = 0.0; /* fixed steps: always accepted */
         if (s != BK_OK || e > 1.0) {
             st->rejected++;
