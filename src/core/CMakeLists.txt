@@ -30,7 +30,7 @@ endfunction()
 
 bk_core_module(status        status.c)
 bk_core_module(amplification amplification.c)
-bk_core_module(numeric       fbeta.c chebpanel.c sums.c)
+bk_core_module(numeric       fbeta.c chebpanel.c sums.c newton.c)
 bk_core_module(similarity    similarity.c)
 bk_core_module(boundary      energy.c boundary_type2.c boundary_type1.c)
 bk_core_module(adiabatic     adiabatic_model.c adiabatic_power.c adiabatic_table.c

@@ -17,6 +17,7 @@
 
 #include "adiabatic_private.h"
 #include "buckle/units.h"
+#include "newton.h"
 #include "regime.h"
 #include "tolerance.h"
 
@@ -435,25 +436,10 @@ static enum bk_status bulk_root(bkp_adia_model *m, bk_error *err)
                                 BKP_ADIA_ALPHA_MAX, m->tau);
     }
     gsl_function_fdf fdf = {rf, rdf, rfdf, m};
-    gsl_root_fdfsolver *s = gsl_root_fdfsolver_alloc(gsl_root_fdfsolver_newton);
-    if (s == NULL)
+    double x, x0;
+    int iter, status = bkp_newton_right(&fdf, psi, 200, &x, &x0, &iter);
+    if (status == GSL_ENOMEM)
         return bk_error_set(err, BK_ENOMEM, "", "out of memory");
-    gsl_root_fdfsolver_set(s, &fdf, psi);
-    double x = psi, x0 = psi;
-    int status = GSL_CONTINUE, iter = 0;
-    while (status == GSL_CONTINUE && iter++ < 200) {
-        x0 = x;
-        if (gsl_root_fdfsolver_iterate(s) != GSL_SUCCESS)
-            break;
-        x = gsl_root_fdfsolver_root(s);
-        if (!(x < x0)) { /* monotone from the right: a step up is rounding */
-            x = x0;
-            status = GSL_SUCCESS;
-            break;
-        }
-        status = gsl_root_test_delta(x, x0, 0.0, 2.0 * DBL_EPSILON);
-    }
-    gsl_root_fdfsolver_free(s);
     if (status != GSL_SUCCESS || !isfinite(x) || !(x > 0.0))
         return bk_error_set(err, BK_EMAXITER, "tau",
                             "Newton's method for the bulk value did not converge at tau = %g",

@@ -349,6 +349,20 @@ static void type1_point(const t1ctx *t, bkp_energy *E, double xi, double dpsi0, 
     *chi_out = u - 0.5 * xi * sp;
 }
 
+/* type1_point as a bkp_point_fn */
+typedef struct {
+    const t1ctx *t;
+    bkp_energy *E;
+    double dpsi0;
+} t1point;
+
+static void t1_point(const void *ctx, double xi, double *u, double *sp, double *c, double *ep,
+                     double *ec)
+{
+    const t1point *p = ctx;
+    type1_point(p->t, p->E, xi, p->dpsi0, u, sp, c, ep, ec);
+}
+
 enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi, size_t n,
                                  double tol, double *psi, double *dpsi, double *chi,
                                  bk_profile_info *info, bk_error *err)
@@ -376,19 +390,9 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
                             beta, alpha_inf);
     }
     double dpsi0 = 2.0 * sqrt(t.K0);
-    double max_ep = 0.0, max_ec = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        double u, sp, c, ep, ec;
-        type1_point(&t, &E, xi[i], dpsi0, &u, &sp, &c, &ep, &ec);
-        if (psi)
-            psi[i] = u;
-        if (dpsi)
-            dpsi[i] = sp;
-        if (chi)
-            chi[i] = c;
-        max_ep = fmax(max_ep, ep);
-        max_ec = fmax(max_ec, ec);
-    }
+    double max_ep, max_ec;
+    t1point pc = {&t, &E, dpsi0};
+    bkp_profile_fill(t1_point, &pc, &E, xi, n, psi, dpsi, chi, info, &max_ep, &max_ec);
     if (info) {
         info->alpha = alpha_inf;
         info->alpha_err = 0.0;
@@ -396,11 +400,7 @@ enum bk_status bk_boundary_type1(double beta, double alpha_inf, const double *xi
         info->delta = 0.5;
         info->psi_prime_0 = dpsi0;
         info->psi_prime_0_err = t.K0_err / sqrt(t.K0) + 2.0 * DBL_EPSILON * dpsi0;
-        info->err_psi = max_ep;
-        info->err_chi = max_ec;
         info->alpha_c = alpha_c;
-        info->evals = E.P.evals;
-        info->panels = E.P.n;
     }
     bkp_energy_free(&E);
     if (fmax(max_ep, max_ec) > tol)

@@ -88,18 +88,12 @@ static enum bk_status type2_check_args(double beta, const double *xi, size_t n, 
     enum bk_status st;
     if ((st = bkp_check_tol(tol, err)) != BK_OK)
         return st;
-    if (!isfinite(beta))
-        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
-    if (bkp_regime_of(beta) == BK_REGIME_I)
-        return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.16g is type I: the type II profile needs 1 < beta < 3; "
-                            "ask for the type I profile with its alpha_inf",
-                            beta);
-    if (bkp_regime_of(beta) == BK_REGIME_GROUND)
-        return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.16g is the ground state: no boundary layer forms for "
-                            "beta >= 3; ask for 1 < beta < 3",
-                            beta);
+    if ((st = bkp_check_regime_II(beta,
+                                  "the type II profile needs 1 < beta < 3; ask for the type I "
+                                  "profile with its alpha_inf",
+                                  "no boundary layer forms for beta >= 3; ask for 1 < beta < 3",
+                                  err)) != BK_OK)
+        return st;
     return check_grid(xi, n, err);
 }
 
@@ -129,6 +123,21 @@ static void type2_point(const bkp_fbeta *fb, bkp_energy *E, const bk_value *pinf
     *ps_out = ps;
     *sp_out = sp;
     *chi_out = c;
+}
+
+/* type2_point as a bkp_point_fn */
+typedef struct {
+    const bkp_fbeta *fb;
+    bkp_energy *E;
+    const bk_value *pinf;
+    double delta;
+} t2point;
+
+static void t2_point(const void *ctx, double xi, double *ps, double *sp, double *c, double *ep,
+                     double *ec)
+{
+    const t2point *p = ctx;
+    type2_point(p->fb, p->E, p->pinf, p->delta, xi, ps, sp, c, ep, ec);
 }
 
 enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double tol,
@@ -170,19 +179,9 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
     }
 
     double rel_pinf = pinf.err / psi_inf;
-    double max_ep = 0.0, max_ec = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        double ps, sp, c, ep, ec;
-        type2_point(&fb, &E, &pinf, delta, xi[i], &ps, &sp, &c, &ep, &ec);
-        if (psi)
-            psi[i] = ps;
-        if (dpsi)
-            dpsi[i] = sp;
-        if (chi)
-            chi[i] = c;
-        max_ep = fmax(max_ep, ep);
-        max_ec = fmax(max_ec, ec);
-    }
+    double max_ep, max_ec;
+    t2point pc = {&fb, &E, &pinf, delta};
+    bkp_profile_fill(t2_point, &pc, &E, xi, n, psi, dpsi, chi, info, &max_ep, &max_ec);
     if (info) {
         info->alpha = alpha;
         info->alpha_err = 0.5 * psi_inf * pinf.err + DBL_EPSILON * alpha;
@@ -190,11 +189,7 @@ enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double
         info->delta = delta;
         info->psi_prime_0 = dpsi0;
         info->psi_prime_0_err = dpsi0 * (8.0 * DBL_EPSILON + 2.0 * rel_pinf);
-        info->err_psi = max_ep;
-        info->err_chi = max_ec;
         info->alpha_c = 0.0;
-        info->evals = E.P.evals;
-        info->panels = E.P.n;
     }
     bkp_energy_free(&E);
     double worst = fmax(max_ep / psi_inf, max_ec);

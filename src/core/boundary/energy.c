@@ -86,3 +86,28 @@ void bkp_energy_solve(const bkp_energy *E, double xi, double *y_out, double *spe
     /* the integral error accumulates from y to Y0: bounded by the total */
     *xi_err = E->P.err + fabs(f) + 4.0 * DBL_EPSILON * (fabs(xi) + fabs(lnY0 / E->k));
 }
+
+void bkp_profile_fill(bkp_point_fn f, const void *ctx, const bkp_energy *E, const double *xi,
+                      size_t n, double *psi, double *dpsi, double *chi, bk_profile_info *info,
+                      double *max_ep, double *max_ec)
+{
+    *max_ep = *max_ec = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double ps, sp, c, ep, ec;
+        f(ctx, xi[i], &ps, &sp, &c, &ep, &ec);
+        if (psi)
+            psi[i] = ps;
+        if (dpsi)
+            dpsi[i] = sp;
+        if (chi)
+            chi[i] = c;
+        *max_ep = fmax(*max_ep, ep);
+        *max_ec = fmax(*max_ec, ec);
+    }
+    if (info) {
+        info->err_psi = *max_ep;
+        info->err_chi = *max_ec;
+        info->evals = E->P.evals;
+        info->panels = E->P.n;
+    }
+}

@@ -10,6 +10,7 @@
 #ifndef BUCKLE_ENERGY_H
 #define BUCKLE_ENERGY_H
 
+#include "buckle/boundary.h"
 #include "chebpanel.h"
 
 typedef struct bkp_energy {
@@ -34,5 +35,17 @@ double bkp_energy_xi(const bkp_energy *E, double y);
  * the caller adds the rounding noise of its own h at that point). */
 void bkp_energy_solve(const bkp_energy *E, double xi, double *y, double *speed, double *xi_err,
                       double *speed_err);
+
+/* One point xi of a profile: psi, psi', chi and the error estimates ep of
+ * psi and ec of chi. */
+typedef void (*bkp_point_fn)(const void *ctx, double xi, double *psi, double *dpsi, double *chi,
+                             double *ep, double *ec);
+
+/* The profile at xi[0..n-1] by f into psi[], dpsi[], chi[] (any may be
+ * NULL); the largest error estimates into *max_ep, *max_ec and, if info is
+ * not NULL, into its err_psi and err_chi, with evals and panels of E. */
+void bkp_profile_fill(bkp_point_fn f, const void *ctx, const bkp_energy *E, const double *xi,
+                      size_t n, double *psi, double *dpsi, double *chi, bk_profile_info *info,
+                      double *max_ep, double *max_ec);
 
 #endif

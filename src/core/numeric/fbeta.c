@@ -9,6 +9,7 @@
  * Every term with k >= 1 is positive for psi > 0: no cancellation inside the series.
  */
 #include "fbeta.h"
+#include "newton.h"
 
 #include "regime.h"
 
@@ -151,26 +152,10 @@ enum bk_status bkp_fbeta_root(const bkp_fbeta *fb, bk_value *psi_inf, int *evals
     }
 
     gsl_function_fdf fdf = {root_f, root_df, root_fdf, (void *)fb};
-    gsl_root_fdfsolver *s = gsl_root_fdfsolver_alloc(gsl_root_fdfsolver_newton);
-    if (s == NULL)
+    double x, x0;
+    int iter, status = bkp_newton_right(&fdf, psi0, 100, &x, &x0, &iter);
+    if (status == GSL_ENOMEM)
         return bk_error_set(err, BK_ENOMEM, "", "out of memory");
-    gsl_root_fdfsolver_set(s, &fdf, psi0);
-    double x = psi0, x0 = psi0;
-    int status = GSL_CONTINUE, iter = 0;
-    while (status == GSL_CONTINUE && iter++ < 100) {
-        x0 = x;
-        if (gsl_root_fdfsolver_iterate(s) != GSL_SUCCESS)
-            break;
-        x = gsl_root_fdfsolver_root(s);
-        /* monotone from the right: a step that goes up is rounding noise */
-        if (!(x < x0)) {
-            x = x0;
-            status = GSL_SUCCESS;
-            break;
-        }
-        status = gsl_root_test_delta(x, x0, 0.0, 2.0 * DBL_EPSILON);
-    }
-    gsl_root_fdfsolver_free(s);
     nev += iter + 1; /* one fdf per Newton step, and the final check */
     if (evals)
         *evals = nev;

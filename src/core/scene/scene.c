@@ -85,53 +85,61 @@ void bk_scene_result_free(bk_scene_result *r)
         return;
     for (size_t i = 0; i < r->nt; i++) {
         bk_scene_time *T = &r->times[i];
-        free(T->s);
-        free(T->f);
-        free(T->f_err);
-        free(T->deps);
-        free(T->deps_err);
-        free(T->q);
-        free(T->eq);
-        free(T->eq_err);
-        free(T->e0q);
+        double *owned[] = {T->s, T->f, T->f_err, T->deps, T->deps_err, T->q, T->eq, T->eq_err,
+                           T->e0q};
+        for (size_t k = 0; k < sizeof owned / sizeof owned[0]; k++)
+            free(owned[k]);
     }
     free(r->times);
     free(r);
 }
 
-static void add_effect(bk_scene_time *T, const char *name, int included, double size,
-                       const char *fmt, ...) BK_PRINTF(5, 6);
+/* One row of an effect or check list: its name, flag and number (DBL_MAX
+ * when not finite) and the criterion text, printf-style. */
+typedef struct {
+    const char **name;
+    int *flag;
+    double *num;
+    char *text;
+    size_t ntext;
+} row_t;
 
+__attribute__((format(printf, 5, 0))) static void fill_row(row_t r, const char *name, int flag,
+                                                            double num, const char *fmt,
+                                                            va_list ap)
+{
+    *r.name = name;
+    *r.flag = flag;
+    *r.num = isfinite(num) ? num : DBL_MAX;
+    vsnprintf(r.text, r.ntext, fmt, ap);
+}
+
+BK_PRINTF(5, 6)
 static void add_effect(bk_scene_time *T, const char *name, int included, double size,
                        const char *fmt, ...)
 {
     if (T->neff >= BK_SCENE_MAX_EFFECTS)
         return;
     bk_scene_effect *e = &T->effects[T->neff++];
-    e->name = name;
-    e->included = included;
-    e->size = isfinite(size) ? size : DBL_MAX;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(e->criterion, sizeof e->criterion, fmt, ap);
+    fill_row((row_t){&e->name, &e->included, &e->size, e->criterion, sizeof e->criterion}, name,
+             included, size, fmt, ap);
     va_end(ap);
 }
 
-static void add_check(bk_scene_time *T, const char *name, int holds, double value,
-                      const char *fmt, ...) BK_PRINTF(5, 6);
+BK_PRINTF(5, 6)
 static void add_check(bk_scene_time *T, const char *name, int holds, double value,
                       const char *fmt, ...)
 {
-    if (T->nchecks >= BK_SCENE_MAX_CHECKS)
-        return;
-    bk_scene_check *c = &T->checks[T->nchecks++];
-    c->name = name;
-    c->holds = holds;
-    c->value = isfinite(value) ? value : DBL_MAX;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(c->criterion, sizeof c->criterion, fmt, ap);
-    va_end(ap);
+    if (T->nchecks < BK_SCENE_MAX_CHECKS) {
+        bk_scene_check *c = &T->checks[T->nchecks++];
+        va_list ap;
+        va_start(ap, fmt);
+        fill_row((row_t){&c->name, &c->holds, &c->value, c->criterion, sizeof c->criterion},
+                 name, holds, value, fmt, ap);
+        va_end(ap);
+    }
 }
 
 /* zeta(s) for real s != 1 (GSL), 0 on failure */

@@ -54,19 +54,13 @@ enum bk_status bk_similarity_alpha_ex(double beta, double tol, bk_value *alpha, 
     enum bk_status st;
     if ((st = bkp_check_tol(tol, err)) != BK_OK)
         return st;
-    if (!isfinite(beta))
-        return bk_error_set(err, BK_EINVAL, "beta", "beta must be a finite number");
-    if (bkp_regime_of(beta) == BK_REGIME_I)
-        return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.16g is type I: no finite similarity amplitude, the "
-                            "stored length needs an upper cutoff; use the type I profile "
-                            "with its alpha_inf instead",
-                            beta);
-    if (bkp_regime_of(beta) == BK_REGIME_GROUND)
-        return bk_error_set(err, BK_EDOM, "beta",
-                            "beta = %.16g is the ground state: no bulk power law exists for "
-                            "beta >= 3; ask for 1 < beta < 3",
-                            beta);
+    if ((st = bkp_check_regime_II(beta,
+                                  "no finite similarity amplitude, the stored length needs an "
+                                  "upper cutoff; use the type I profile with its alpha_inf "
+                                  "instead",
+                                  "no bulk power law exists for beta >= 3; ask for 1 < beta < 3",
+                                  err)) != BK_OK)
+        return st;
     bkp_fbeta fb;
     if ((st = bkp_fbeta_init(&fb, beta, BKP_FBETA_K_ROOT, err)) != BK_OK)
         return st;
