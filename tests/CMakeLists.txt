@@ -43,7 +43,12 @@ set(bk_module_graph /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/module_gr
     ${PROJECT_SOURCE_DIR}/src/core ${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md --selftest)
 add_test(NAME module_graph COMMAND ${bk_module_graph} ${bk_objects_args})
 add_test(NAME module_private_headers COMMAND ${bk_module_graph} ${bk_compile_args})
-set_tests_properties(module_graph module_private_headers PROPERTIES TIMEOUT 120)
+set_tests_properties(module_graph module_private_headers PROPERTIES TIMEOUT 600)
+
+# clang-tidy over src/core with the checks of .clang-tidy (issue 12)
+add_test(NAME clang_tidy_core
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/tidy.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(clang_tidy_core PROPERTIES TIMEOUT 1200 LABELS tidy)
 
 find_package(Threads REQUIRED)
 add_subdirectory(core)

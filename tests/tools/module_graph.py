@@ -25,6 +25,7 @@ usage: module_graph.py SRC_CORE DOC [--objects MODULE=OBJ,OBJ,...]...
 include, an undeclared use, a cycle and a too-wide include path, and
 fails unless all four are found.  Prints the module graph, lowest layer first.
 """
+import concurrent.futures
 import os
 import re
 import subprocess
@@ -208,28 +209,29 @@ def check_compile(src, cc, incdirs):
     mods = modules_of(src)
     headers = {m: sorted(f for f in os.listdir(os.path.join(src, m)) if f.endswith('.h'))
                for m in mods}
-    probes = 0
+    jobs = [(m, n, h) for m in sorted(incdirs) for n in mods for h in headers[n]]
     with tempfile.TemporaryDirectory() as tmp:
-        probe = os.path.join(tmp, 'probe.c')
-        for m, dirs in sorted(incdirs.items()):
-            flags = ['-I' + d for d in dirs if d]
-            for n in mods:
-                for h in headers[n]:
-                    with open(probe, 'w') as f:
-                        f.write('#include "%s"\nint bk_probe_unused;\n' % h)
-                    p = subprocess.run([cc, '-fsyntax-only', '-std=c11',
-                                        '-D_POSIX_C_SOURCE=200809L'] + flags + [probe],
-                                       capture_output=True, text=True)
-                    probes += 1
-                    visible = n in (m, SHARED)
-                    if visible and p.returncode != 0:
-                        errs.append('%s cannot include its own or a shared header %s/%s:\n%s'
-                                    % (m, n, h, p.stderr))
-                    if not visible and (p.returncode == 0 or 'No such file' not in p.stderr):
-                        errs.append('%s can include %s/%s, private to %s (%s)'
-                                    % (m, n, h, n, 'compiled' if p.returncode == 0
-                                       else p.stderr.strip()))
-    return errs, probes
+
+        def probe(job):
+            m, n, h = job
+            path = os.path.join(tmp, '%s__%s.c' % (m, h))
+            with open(path, 'w') as f:
+                f.write('#include "%s"\nint bk_probe_unused;\n' % h)
+            flags = ['-I' + d for d in incdirs[m] if d]
+            return subprocess.run([cc, '-fsyntax-only', '-std=c11', '-D_POSIX_C_SOURCE=200809L']
+                                  + flags + [path], capture_output=True, text=True)
+
+        with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+            results = list(pool.map(probe, jobs))
+    for (m, n, h), p in zip(jobs, results):
+        visible = n in (m, SHARED)
+        if visible and p.returncode != 0:
+            errs.append('%s cannot include its own or a shared header %s/%s:\n%s'
+                        % (m, n, h, p.stderr))
+        if not visible and (p.returncode == 0 or 'No such file' not in p.stderr):
+            errs.append('%s can include %s/%s, private to %s (%s)'
+                        % (m, n, h, n, 'compiled' if p.returncode == 0 else p.stderr.strip()))
+    return errs, len(jobs)
 
 
 def selftest(cc):
