@@ -14,4 +14,5 @@ add_library(bkapi STATIC
   help.c
 )
 target_include_directories(bkapi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bkapi PUBLIC buckle::buckle PkgConfig::JANSSON m)
+find_package(Threads REQUIRED)
+target_link_libraries(bkapi PUBLIC buckle::buckle PkgConfig::JANSSON m Threads::Threads)

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* api.c — dispatch, normalised query, JSON / CSV / problem encoding. */
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,13 +30,21 @@ const bkp_endpoint *bkp_endpoint_find(const char *path)
     return NULL;
 }
 
+static const char *endpoint_names[sizeof endpoints / sizeof endpoints[0]];
+static pthread_once_t endpoint_names_once = PTHREAD_ONCE_INIT;
+
+static void endpoint_names_fill(void)
+{
+    for (size_t i = 0; endpoints[i]; i++)
+        endpoint_names[i] = endpoints[i]->path;
+}
+
+/* Filled once under pthread_once: callers on several threads (the daemon's
+ * I/O threads, the tests) see the whole table, never a half-filled one. */
 const char *const *bk_api_endpoints(void)
 {
-    static const char *names[sizeof endpoints / sizeof endpoints[0]];
-    if (names[0] == NULL)
-        for (size_t i = 0; endpoints[i]; i++)
-            names[i] = endpoints[i]->path;
-    return names;
+    pthread_once(&endpoint_names_once, endpoint_names_fill);
+    return endpoint_names;
 }
 
 struct bk_request {

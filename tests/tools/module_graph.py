@@ -228,7 +228,9 @@ def check_compile(src, cc, incdirs):
         if visible and p.returncode != 0:
             errs.append('%s cannot include its own or a shared header %s/%s:\n%s'
                         % (m, n, h, p.stderr))
-        if not visible and (p.returncode == 0 or 'No such file' not in p.stderr):
+        # gcc: "No such file or directory"; clang: "file not found"
+        missing = 'No such file' in p.stderr or 'file not found' in p.stderr
+        if not visible and (p.returncode == 0 or not missing):
             errs.append('%s can include %s/%s, private to %s (%s)'
                         % (m, n, h, n, 'compiled' if p.returncode == 0 else p.stderr.strip()))
     return errs, len(jobs)
