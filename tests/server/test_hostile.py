@@ -736,15 +736,29 @@ def group_saturate(exe):
         sts = sorted(r[0] for r in results)
         n503 = sts.count(503)
         n422 = sts.count(422)
-        ok(n503 >= 1 and n503 + n422 == 12,
-           f"saturate: 12 heavy requests: {n422} deadline 422, {n503} 503 (queue full): {sts}")
+        # a 422 is the deadline, or (when a worker gets enough of the CPU to
+        # finish inside it) the domain answer of this request: its
+        # tolerance cannot be met, cacheable like any domain error
+        def slug(r):
+            try:
+                return json.loads(r[2]).get("type", "").rsplit("/", 1)[-1]
+            except ValueError:
+                return ""
+        kinds = sorted(set(slug(r) for r in results if r[0] == 422))
+        ok(n503 >= 1 and n503 + n422 == 12 and
+           set(kinds) <= {"deadline-exceeded", "tolerance-not-met"},
+           f"saturate: 12 heavy requests: {n422} 422 ({kinds}), {n503} 503 (queue full): {sts}")
         ok(all(r[0] != 503 or r[1].get("retry-after") == "1" for r in results),
            "saturate: every 503 has Retry-After")
         # load-dependent answers are stored by nobody (nginx would keep a
         # public 422 for max-age)
-        ok(all(r[1].get("cache-control") == "no-store" for r in results),
+        load_dep = [r for r in results if r[0] == 503 or slug(r) == "deadline-exceeded"]
+        ok(len(load_dep) >= 1 and all(r[1].get("cache-control") == "no-store" for r in load_dep),
            f"saturate: every deadline 422 and 503 is no-store "
-           f"({sorted(set(r[1].get('cache-control') for r in results))})")
+           f"({sorted(set(r[1].get('cache-control') for r in load_dep))})")
+        ok(all(r[1].get("cache-control") == "public, max-age=60"
+               for r in results if slug(r) == "tolerance-not-met"),
+           "saturate: a tolerance-not-met 422 is a cacheable domain answer (max-age=60)")
         ok(all(r[3] <= 3 * 3 + 1 for r in results), "saturate: heavy answers within 10 s")
         # a client that goes away cancels its computation
         s = socket.socket()
