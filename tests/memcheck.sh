@@ -20,8 +20,8 @@ cli=$b/src/cli/buckle
   # the CLI: results, CSV, problems, scene files, stdin, an unreadable and an endless input
   echo "$cli alpha beta=2"
   echo "$cli profile type=II beta=2 xi=0.5,1,2 format=csv"
-  echo "$cli bulk spectrum=peaked N=1e20 n0=1e16 w=1e16 tau=1e-12,1"
-  echo "$cli modes spectrum=power beta=2 N=1e6 tau=1e-4 max_rows=20"
+  echo "$cli bulk spectrum=peaked n_max=1e20 n0=1e16 w=1e16 tau=1e-12,1"
+  echo "$cli modes spectrum=power beta=2 n_max=1e6 tau=1e-4 max_rows=20"
   echo "$cli tension spectrum=thermal lp=1 L=10 tau=1 n=5"
   echo "$cli scene $src/docs/scene-actin.json"
   echo "$cli scene - <$src/docs/scene-microtubule.json"

@@ -3,6 +3,7 @@
  * of beta in /alpha?beta=..., of tol and of the list xi of /profile.
  * A value is accepted only if it reads as a finite decimal number; the
  * normalised key then holds a round-trip spelling of it. */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -28,7 +29,18 @@ static void one(const char *ep, const char *key, const char *val, const char *ex
         }
     } else {
         bkf_check(&r);
-        if (r.status != 400)
+        /* 400, or 422 out-of-range for a decimal number no double holds
+         * (strtod overflows or underflows: issue 13, never silently altered) */
+        int erange = 0;
+        for (const char *p = val; *p;) { /* any item of a list */
+            char *end;
+            errno = 0;
+            (void)strtod(p, &end);
+            erange |= errno == ERANGE && (*end == '\0' || *end == ',');
+            p = *end == ',' ? end + 1 : (end > p ? end : p + 1);
+        }
+        if (!(r.status == 400 || (r.status == 422 && erange &&
+                                  strcmp(r.problem_type, "out-of-range") == 0)))
             __builtin_trap();
     }
     bk_request_free(req);
