@@ -314,10 +314,15 @@ def simulation_cancelled(d, fit, body):
         b = json.loads(body(fit))
         b["seed"] = seed  # not cached
         s.sendall(request("POST", "/simulate", [JSON], json.dumps(b).encode()))
-        time.sleep(0.3)
         return s
     s = start(101)
-    stay = workers_busy(d.port)
+    # the control: the gauge shows the run while its client stays (polled
+    # from the start, so a quiet machine that runs it in well under a
+    # second is still seen computing)
+    stay, t0 = workers_busy(d.port), time.monotonic()
+    while stay < 1 and time.monotonic() - t0 < 1.0 * SLACK:
+        time.sleep(0.01)
+        stay = workers_busy(d.port)
     s.settimeout(10)
     try:
         while s.recv(1 << 16):
@@ -326,6 +331,9 @@ def simulation_cancelled(d, fit, body):
         pass
     s.close()
     s = start(102)
+    t1 = time.monotonic()  # leave once the run has started
+    while workers_busy(d.port) < 1 and time.monotonic() - t1 < 1.0 * SLACK:
+        time.sleep(0.01)
     s.close()
     t0, gone = time.monotonic(), -1
     while time.monotonic() - t0 < 0.25 * SLACK:  # the run itself lasts > 0.5 s more
