@@ -74,7 +74,7 @@ GROUPS = [
 NOKEY = [("/v1/alpha?beta=x", 400), ("/v1/alpha?beta=2&beta=3", 400), ("/v1/alpha?bogus=1&beta=2", 400),
          ("/v1/nope?x=1", 404)]
 LEGACY = "/alpha?beta=2"  # a path of before v1: 308 to /v1/alpha?beta=2
-HEAVY = "/v1/bulk?spectrum=flat&n_max=7e298&tau_min=1e-12&tau_max=1e3&n=1000"
+HEAVY = "/v1/bulk?spectrum=flat&n_max=7e298&tau_min=1e-12&tau_max=1e3&n=100000"
 SLOW = "/v1/bulk?spectrum=flat&n_max=%de298&tau_min=1e-12&tau_max=1e3&n=30000"  # ~1 s each
 
 
