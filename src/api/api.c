@@ -234,6 +234,19 @@ char *bkp_json_dump(json_t *j)
     return w.s;
 }
 
+json_t *bkp_json_body(const char *body, size_t len, bk_response *out)
+{
+    json_error_t je;
+    json_t *root = json_loadb(body ? body : "", len, JSON_REJECT_DUPLICATES, &je);
+    if (root == NULL) {
+        char d[BK_ERROR_MSG_LEN];
+        snprintf(d, sizeof d, "malformed JSON at line %d, column %d: %s", je.line, je.column,
+                 je.text);
+        bk_response_problem(out, 400, "malformed-body", "Malformed JSON body", NULL, d);
+    }
+    return root;
+}
+
 /* json_string, or, if s is not valid UTF-8 (a value echoed from the query,
  * or one cut inside a character by a %.40s), a copy with every non-ASCII
  * byte replaced by '?', so a problem always has all its members. */

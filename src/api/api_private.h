@@ -148,6 +148,9 @@ typedef struct bkp_endpoint {
 
 /* POST /scene with options (api_scene.c; bk_api_handle_json_ex dispatches). */
 void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out);
+/* A POST body parsed as JSON (duplicate members refused), or NULL with a 400
+ * malformed-body problem in out naming the line and column. */
+json_t *bkp_json_body(const char *body, size_t len, bk_response *out);
 
 /* The row of name in a parameter table, or NULL (args.c). */
 const bkp_param *bkp_param_find(const bkp_param *t, const char *name);

@@ -709,15 +709,9 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
 void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out)
 {
     memset(out, 0, sizeof *out);
-    json_error_t je;
-    json_t *root = json_loadb(body ? body : "", len, JSON_REJECT_DUPLICATES, &je);
-    if (root == NULL) {
-        char d[BK_ERROR_MSG_LEN];
-        snprintf(d, sizeof d, "malformed JSON at line %d, column %d: %s", je.line, je.column,
-                 je.text);
-        bk_response_problem(out, 400, "malformed-body", "Malformed JSON body", NULL, d);
+    json_t *root = bkp_json_body(body, len, out);
+    if (root == NULL)
         return;
-    }
     scene_in in;
     memset(&in, 0, sizeof in);
     if (parse(&in, root) != 0) {

@@ -605,15 +605,9 @@ static void respond(bk_response *out, bkp_out *o)
 
 static void simulate(const char *body, size_t len, const bk_api_options *opt, bk_response *out)
 {
-    json_error_t je;
-    json_t *root = json_loadb(body ? body : "", len, JSON_REJECT_DUPLICATES, &je);
-    if (root == NULL) {
-        char d[BK_ERROR_MSG_LEN];
-        snprintf(d, sizeof d, "malformed JSON at line %d, column %d: %s", je.line, je.column,
-                 je.text);
-        bk_response_problem(out, 400, "malformed-body", "Malformed JSON body", NULL, d);
+    json_t *root = bkp_json_body(body, len, out);
+    if (root == NULL)
         return;
-    }
     sim_in in;
     memset(&in, 0, sizeof in);
     if (parse(&in, root) != 0) {
