@@ -2,7 +2,8 @@
 /* fuzz_query — the query parser: the input is a query string
  * "k=v&k=v..." (split at '&' as the daemon does, no percent-decoding) for
  * an endpoint chosen by its first byte; bk_api_prepare must answer every
- * input with a request or a 400/404 problem, and a prepared request's
+ * input with a request or a 400/404 problem (or the 422 out-of-range of a
+ * number no double holds, docs/API.md), and a prepared request's
  * normalised key must prepare again to the same key. */
 #include <stdlib.h>
 
@@ -47,7 +48,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(k2);
     } else {
         bkf_check(&r);
-        if (r.status != 400 && r.status != 404 && r.status != 503)
+        int range = r.status == 422 && r.problem_type &&
+                    strcmp(r.problem_type, "out-of-range") == 0;
+        if (r.status != 400 && r.status != 404 && r.status != 503 && !range)
             __builtin_trap();
     }
     bk_request_free(req);
