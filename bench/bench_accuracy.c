@@ -214,8 +214,7 @@ int main(int argc, char **argv)
             char ts[32];
             fmt_time(ts, sizeof ts, t);
             fprintf(md, "| %s | %s | 1e-%d | %.2g | %.2g | %s | %zu | %s | %s |\n", k->solver,
-                    k->name, d, r.true_err, r.est, ts, r.evals, st,
-                    methods[0] ? methods : "-");
+                    k->name, d, r.true_err, r.est, ts, r.evals, st, methods[0] ? methods : "-");
             printf("%-8s %-24s tol=1e-%-2d true=%-9.2g est=%-9.2g time=%-10s evals=%-6zu %s\n",
                    k->solver, k->name, d, r.true_err, r.est, ts, r.evals, st);
             fflush(stdout);

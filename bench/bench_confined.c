@@ -44,16 +44,16 @@ static double cpu_now(void)
 
 /* median over batches of the process CPU time of one call */
 #define CPU_MEDIAN_TIME(batches, reps, stmt)                                                     \
-    ({                                                                                       \
-        double cs_[batches];                                                                 \
-        for (int b_ = 0; b_ < (batches); b_++) {                                             \
-            double t0_ = cpu_now();                                                          \
-            for (int r_ = 0; r_ < (reps); r_++) {                                            \
-                stmt;                                                                        \
-            }                                                                                \
-            cs_[b_] = (cpu_now() - t0_) / (reps);                                            \
-        }                                                                                    \
-        bkb_median(cs_, (batches));                                                          \
+    ({                                                                                           \
+        double cs_[batches];                                                                     \
+        for (int b_ = 0; b_ < (batches); b_++) {                                                 \
+            double t0_ = cpu_now();                                                              \
+            for (int r_ = 0; r_ < (reps); r_++) {                                                \
+                stmt;                                                                            \
+            }                                                                                    \
+            cs_[b_] = (cpu_now() - t0_) / (reps);                                                \
+        }                                                                                        \
+        bkb_median(cs_, (batches));                                                              \
     })
 
 static bk_confined_point *pts;
@@ -143,10 +143,10 @@ int main(int argc, char **argv)
     }
     printf("ratio N=1e20 / N=100: wall %.2f, cpu %.2f (goal <= 3);  N=1e20: wall %.3f ms, "
            "cpu %.3f ms (goal <= 5 ms);  N=1e300 / N=100: cpu %.2f\n",
-           tmed[3] / tmed[0], cmed[3] / cmed[0], 1e3 * tmed[3], 1e3 * cmed[3],
-           cmed[4] / cmed[0]);
-    printf("(wall = CLOCK_MONOTONIC, cpu = CLOCK_PROCESS_CPUTIME_ID: on a loaded machine the\n"
-           " wall time includes waiting for a core; methods = points using direct / continuum)\n");
+           tmed[3] / tmed[0], cmed[3] / cmed[0], 1e3 * tmed[3], 1e3 * cmed[3], cmed[4] / cmed[0]);
+    printf(
+        "(wall = CLOCK_MONOTONIC, cpu = CLOCK_PROCESS_CPUTIME_ID: on a loaded machine the\n"
+        " wall time includes waiting for a core; methods = points using direct / continuum)\n");
     free(tau);
 
     printf("\n== side by side with the SciPy baseline (peer_scipy.py bulk, 200 points, "

@@ -105,9 +105,8 @@ static void bench_profiles(void)
         for (int k = 0; k < 201; k++)
             xi[k] = 8.0 * k / 200.0;
         enum bk_status st = BK_OK;
-        double tm = BKB_MEDIAN_TIME(21, 5,
-                                st = bk_boundary_type2(b2[i], xi, 201, 1e-10, psi, NULL, chi,
-                                                       NULL, NULL));
+        double tm = BKB_MEDIAN_TIME(
+            21, 5, st = bk_boundary_type2(b2[i], xi, 201, 1e-10, psi, NULL, chi, NULL, NULL));
         bkb_check(st, BK_OK, "type II profile");
         double c3[3], err = 0.0;
         bkb_check(bk_boundary_type2(b2[i], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL), BK_OK,
@@ -128,8 +127,8 @@ static void bench_profiles(void)
             xi[k] = 12.0 * k / 200.0;
         enum bk_status st = BK_OK;
         double tm = BKB_MEDIAN_TIME(21, 5,
-                                st = bk_boundary_type1(c1[i][0], c1[i][1], xi, 201, 1e-10, psi,
-                                                       NULL, chi, NULL, NULL));
+                                    st = bk_boundary_type1(c1[i][0], c1[i][1], xi, 201, 1e-10,
+                                                           psi, NULL, chi, NULL, NULL));
         bkb_check(st, BK_OK, "type I profile");
         double c3[3], err = 0.0;
         bkb_check(bk_boundary_type1(c1[i][0], c1[i][1], at, 3, 1e-10, NULL, NULL, c3, NULL, NULL),

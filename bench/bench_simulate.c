@@ -83,7 +83,8 @@ static double run_cpu(const bk_sim_params *p, const double *tau, size_t n, size_
 
 static void cost_per_step(int quick)
 {
-    printf("## Cost per step against the grid (hinged, flat N = 8, fixed h = 1e-7, 40 steps)\n\n");
+    printf(
+        "## Cost per step against the grid (hinged, flat N = 8, fixed h = 1e-7, 40 steps)\n\n");
     printf("CPU time (CLOCK_PROCESS_CPUTIME_ID), median of 3; extrapolation (the default) and "
            "ARK.\n\n");
     printf("| M | method | s per step | ns per step and grid point |\n|---|---|---|---|\n");
@@ -115,7 +116,8 @@ static int peer(int M, int N, double eps0, double rtol, const double *tau, size_
 {
     char cmd[2048], list[512] = "";
     for (size_t i = 0; i < n; i++)
-        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%.17g", i ? "," : "", tau[i]);
+        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%.17g", i ? "," : "",
+                 tau[i]);
     snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/bench/peer/sim_peer.py %d %d %g %g %s %s",
              BK_SOURCE_DIR, M, N, eps0, rtol, list, jac);
     FILE *f = popen(cmd, "r");
@@ -177,10 +179,13 @@ static void versus_peer(void)
            "(the peer's time.process_time of solve_ivp; buckle's median of 5 runs, "
            "CLOCK_PROCESS_CPUTIME_ID), so the load of the shared machine does not enter.  "
            "Jacobian: the peer's finite-difference Jacobian, dense or with jac_sparsity the "
-           "pentadiagonal band.  buckle runs at the loosest tol (quarter decades) that is at least as "
+           "pentadiagonal band.  buckle runs at the loosest tol (quarter decades) that is at "
+           "least as "
            "accurate as the peer; the ratio is against the faster of the two peers.\n\n");
-    printf("| M | peer rtol | peer dense s | peer band s | peer error (band) | buckle method | tol "
-           "| buckle s | buckle error | steps | ratio |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    printf(
+        "| M | peer rtol | peer dense s | peer band s | peer error (band) | buckle method | tol "
+        "| buckle s | buckle error | steps | ratio "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     const double rtols[2] = {1e-6, 1e-8};
     for (int g = 0; g < 2; g++) {
         double ref[NT];
@@ -188,7 +193,8 @@ static void versus_peer(void)
         run(&p, tau, NT, 1, ref, NULL, NULL);
         for (int k = 0; k < 2; k++) {
             double pd[NT], pb[NT], sd = NAN, sb = NAN;
-            int okd = Ms[g] <= 128 && peer(Ms[g], N, eps0, rtols[k], tau, NT, pd, &sd, "dense") == 0;
+            int okd =
+                Ms[g] <= 128 && peer(Ms[g], N, eps0, rtols[k], tau, NT, pd, &sd, "dense") == 0;
             int okb = peer(Ms[g], N, eps0, rtols[k], tau, NT, pb, &sb, "band") == 0;
             if (!okb) {
                 printf("| %d | %g | peer failed | | | | | | | | |\n", Ms[g], rtols[k]);
@@ -265,7 +271,8 @@ static void checks(int quick)
         p.seed = 11;
         bk_sim *s;
         double cs, ts = run_cpu(&p, tt, 5, Rs[k], NULL, NULL, &s, &cs);
-        double v = jack_slope(s, Rs[k], tt, 5, (size_t)-1), m = 0, var = 0, *jk = malloc(Rs[k] * 8);
+        double v = jack_slope(s, Rs[k], tt, 5, (size_t)-1), m = 0, var = 0,
+               *jk = malloc(Rs[k] * 8);
         for (size_t r = 0; r < Rs[k]; r++)
             m += (jk[r] = jack_slope(s, Rs[k], tt, 5, r)) / (double)Rs[k];
         for (size_t r = 0; r < Rs[k]; r++)
@@ -279,7 +286,6 @@ static void checks(int quick)
     }
     printf("\n");
 }
-
 
 /* ---- data for docs/simulation.png (bench/simulate.sh) ---------------------- */
 
@@ -311,8 +317,8 @@ static void dump_exactness(const char *dir)
         fprintf(f, "%s\"flat N = %g\"\n", k ? "\n\n" : "", N);
         for (int i = 0; i < NT; i++)
             fprintf(f, "%.6e %.6e %.6e %.6e %.10g\n", tau[i], fabs(a[i] / ref[i] - 1),
-                    fabs(b[i] / ref[i] - 1), fmax(fabs((4 * b[i] - a[i]) / 3 / ref[i] - 1), 1e-12),
-                    ref[i]);
+                    fabs(b[i] / ref[i] - 1),
+                    fmax(fabs((4 * b[i] - a[i]) / 3 / ref[i] - 1), 1e-12), ref[i]);
     }
     fclose(f);
 }

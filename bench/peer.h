@@ -42,17 +42,17 @@ static double bkb_median(double *v, int n)
 }
 
 /* Median over `batches` of the time of one call, each batch `reps` calls. */
-#define BKB_MEDIAN_TIME(batches, reps, stmt)                                                        \
-    ({                                                                                          \
-        double ts_[batches];                                                                    \
-        for (int b_ = 0; b_ < (batches); b_++) {                                                \
-            double t0_ = bkb_now();                                                                 \
-            for (int r_ = 0; r_ < (reps); r_++) {                                               \
-                stmt;                                                                           \
-            }                                                                                   \
-            ts_[b_] = (bkb_now() - t0_) / (reps);                                                   \
-        }                                                                                       \
-        bkb_median(ts_, (batches));                                                                 \
+#define BKB_MEDIAN_TIME(batches, reps, stmt)                                                     \
+    ({                                                                                           \
+        double ts_[batches];                                                                     \
+        for (int b_ = 0; b_ < (batches); b_++) {                                                 \
+            double t0_ = bkb_now();                                                              \
+            for (int r_ = 0; r_ < (reps); r_++) {                                                \
+                stmt;                                                                            \
+            }                                                                                    \
+            ts_[b_] = (bkb_now() - t0_) / (reps);                                                \
+        }                                                                                        \
+        bkb_median(ts_, (batches));                                                              \
     })
 
 static const char *bkb_peer_dir;
@@ -120,6 +120,5 @@ __attribute__((unused)) static int bkb_peer_chi_at(const char *out, double xi, d
     *chi = strtod(p + 4, NULL);
     return 0;
 }
-
 
 #endif

@@ -152,8 +152,8 @@ typedef struct bk_eps0 {
     const double *q, *eps; /* table: n points                               */
     size_t n;
     enum bk_eps0_modes modes;
-    int dims;              /* thermal: 3 (default, also 0) or 2             */
-    double zeta_hat;       /* zeta_par/zeta_perp; 0: BK_ZETA_HAT (see above) */
+    int dims;        /* thermal: 3 (default, also 0) or 2             */
+    double zeta_hat; /* zeta_par/zeta_perp; 0: BK_ZETA_HAT (see above) */
 } bk_eps0;
 
 /* Constructors (no cutoffs, continuum modes, zeta_hat 1/2).  bk_eps0_thermal
@@ -182,7 +182,7 @@ BK_API double bk_eps0_eval(const bk_eps0 *sp, double q);
  * needed then), or 0 when it diverges (no lower cutoff with beta >= 1 or no
  * upper one with beta <= 1 ... reported in *finite).  Statuses: BK_EINVAL. */
 BK_API enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_total,
-                                                int *finite, bk_error *err) BK_WUR;
+                                            int *finite, bk_error *err) BK_WUR;
 
 /* Check a spectrum (and L > 0 finite when its modes are discrete).
  * Statuses: BK_EINVAL (malformed), BK_EDOM (no adiabatic solution exists:
@@ -219,7 +219,8 @@ BK_API const char *bk_lambda_def_name(enum bk_lambda_def def); /* "lambda-beta",
 /* lambda(tau) (relative error in ->err), and which definition was used.
  * Statuses as bk_adiabatic_bulk. */
 BK_API enum bk_status bk_adiabatic_lambda(const bk_eps0 *sp, double L, double tau, double tol,
-                                          bk_value *lambda, enum bk_lambda_def *def, bk_error *err) BK_WUR;
+                                          bk_value *lambda, enum bk_lambda_def *def,
+                                          bk_error *err) BK_WUR;
 
 /* Crossover time tau_f: lambda(tau_f) = L (Eq. tension-rel-time).  Closed
  * form for lambda-beta; otherwise a root in ln tau (GSL Brent) of the bulk
@@ -244,16 +245,16 @@ BK_API void bk_adiabatic_free(bk_adiabatic *a);
  * and the deficit it holds.  The scene classifier
  * (scene.h) sizes the effects of the ends from these. */
 typedef struct bk_adiabatic_end {
-    double psi_b;              /* Phi_b / sqrt(tau)                               */
-    double v_b;                /* sqrt(tau) phi_b                                 */
-    double dF_b;               /* F'(psi_b) > 0                                   */
-    double k;                  /* sqrt(dF_b): the tail's decay rate in x          */
-    double ell;                /* the similarity length: s = ell x                */
-    bk_value lambda;           /* the boundary-layer width, as bk_adiabatic_lambda */
+    double psi_b;    /* Phi_b / sqrt(tau)                               */
+    double v_b;      /* sqrt(tau) phi_b                                 */
+    double dF_b;     /* F'(psi_b) > 0                                   */
+    double k;        /* sqrt(dF_b): the tail's decay rate in x          */
+    double ell;      /* the similarity length: s = ell x                */
+    bk_value lambda; /* the boundary-layer width, as bk_adiabatic_lambda */
     enum bk_lambda_def lambda_def;
     /* with_end only (else lnY = -inf, D = {0, 0}): */
-    double lnY;                /* ln Y of the tail                                */
-    bk_value D;                /* int_0^inf (psi_b - psi) dx                      */
+    double lnY; /* ln Y of the tail                                */
+    bk_value D; /* int_0^inf (psi_b - psi) dx                      */
 } bk_adiabatic_end;
 
 /* Fill *out at time tau for the spectrum sp (L for discrete modes only, as
@@ -265,7 +266,6 @@ BK_API enum bk_status bk_adiabatic_end_solve(bk_adiabatic *a, const bk_eps0 *sp,
                                              double tau, double tol, int with_end,
                                              bk_adiabatic_end *out, bk_error *err) BK_WUR;
 
-
 /* Solve at time tau > 0 on a rod of length L > 0 (finite).  The spectrum is
  * copied (tables: the interpolant is built here, the arrays are not kept).
  * Statuses: BK_EINVAL, BK_EDOM, BK_ETOL, BK_ERANGE, BK_EMAXITER, BK_ENOMEM. */
@@ -276,9 +276,9 @@ BK_API enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_eps0 *sp, dou
  * phi(s) = dPhi/dtau, each with an absolute error estimate.  Any output
  * pointer may be NULL (phi costs two more quadratures, done once per solve).
  * Statuses: BK_EINVAL (s outside [0, L], no solve yet), BK_ETOL. */
-BK_API enum bk_status bk_adiabatic_profile(bk_adiabatic *a, const double *s, size_t n, double *Phi,
-                                           double *phi, double *Phi_err, double *phi_err,
-                                           bk_error *err) BK_WUR;
+BK_API enum bk_status bk_adiabatic_profile(bk_adiabatic *a, const double *s, size_t n,
+                                           double *Phi, double *phi, double *Phi_err,
+                                           double *phi_err, bk_error *err) BK_WUR;
 
 /* Scalars of a solved rod.  All values finite; errors absolute. */
 typedef struct bk_adiabatic_result {
@@ -290,18 +290,18 @@ typedef struct bk_adiabatic_result {
     bk_value lambda;             /* boundary-layer width (see lambda_def)       */
     enum bk_lambda_def lambda_def;
     double lambda_over_L;
-    double ell;                  /* the similarity length sqrt(sqrt(tau)/(zeta eps_s)) */
-    double mid_deficit;          /* (Phi_b - Phi_m)/Phi_b: how much the ends reach the middle */
-    int ends_independent;        /* mid_deficit below 1e-280: a semi-infinite end */
-    bk_value Phi_prime_0;        /* dPhi/ds at s = 0                             */
+    double ell;           /* the similarity length sqrt(sqrt(tau)/(zeta eps_s)) */
+    double mid_deficit;   /* (Phi_b - Phi_m)/Phi_b: how much the ends reach the middle */
+    int ends_independent; /* mid_deficit below 1e-280: a semi-infinite end */
+    bk_value Phi_prime_0; /* dPhi/ds at s = 0                             */
     /* delta R_par(tau) = 2 Phi'(0)/zeta = -int_0^L I(Phi(s), tau) ds: the stored
      * length released (Eqs. del-r-exact, del-r-exact2, rparsum, with the signs
      * corrected as above; exact here, since the release integrates to the end
      * slopes by Eq. classical-mech-ode-for-Phi) */
     bk_value delta_R;
-    size_t evals;                /* integrand evaluations so far               */
-    int panels;                  /* Chebyshev panels of s(Phi)                  */
-    int K;                       /* moments C_k used                            */
+    size_t evals; /* integrand evaluations so far               */
+    int panels;   /* Chebyshev panels of s(Phi)                  */
+    int K;        /* moments C_k used                            */
 } bk_adiabatic_result;
 
 /* Statuses: BK_EINVAL (no solve yet). */
@@ -315,7 +315,8 @@ BK_API enum bk_status bk_adiabatic_get(const bk_adiabatic *a, bk_adiabatic_resul
  * paper's R_G dR_G/dtau = phi_inf, with the factor 1/zeta it drops).  One more
  * quadrature, done once per solve.  Statuses: BK_EINVAL, BK_ETOL, BK_ERANGE,
  * BK_ENOMEM. */
-BK_API enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG, bk_error *err) BK_WUR;
+BK_API enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG,
+                                            bk_error *err) BK_WUR;
 
 /* ---- further observables of a solved rod (paper Secs. adiabatic_approximation
  * and simulation) ------------------------------------------------------------ */
@@ -326,8 +327,8 @@ BK_API enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG,
  * ends), 0 in a bulk that is still confined.  At n arc lengths s[i] in [0, L],
  * with absolute errors (deps_err may be NULL).  Statuses: BK_EINVAL (s outside
  * [0, L], no solve yet), BK_ETOL, BK_ERANGE. */
-BK_API enum bk_status bk_adiabatic_release(bk_adiabatic *a, const double *s, size_t n, double *deps,
-                                           double *deps_err, bk_error *err) BK_WUR;
+BK_API enum bk_status bk_adiabatic_release(bk_adiabatic *a, const double *s, size_t n,
+                                           double *deps, double *deps_err, bk_error *err) BK_WUR;
 
 /* The local mode spectrum eps(q, tau; s) = eps0(q) exp[2 q^2 (Phi(s) - q^2 tau)]
  * (Eq. amplific-fac with the local Phi, Fig. terminal-relaxation) at arc length

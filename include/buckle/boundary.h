@@ -31,17 +31,17 @@ extern "C" {
 
 /* Facts about a computed profile. */
 typedef struct bk_profile_info {
-    double alpha;        /* type II: alpha_beta; type I: alpha_inf            */
-    double alpha_err;    /* its absolute error (0 when it is an input)        */
-    double psi_inf;      /* bulk value of psi: 2 sqrt(alpha_beta), type I 1   */
-    double delta;        /* type II: (3-beta)/8; type I: 1/2 (chi = psi - xi psi'/2) */
-    double psi_prime_0;  /* psi'(0)                                           */
+    double alpha;       /* type II: alpha_beta; type I: alpha_inf            */
+    double alpha_err;   /* its absolute error (0 when it is an input)        */
+    double psi_inf;     /* bulk value of psi: 2 sqrt(alpha_beta), type I 1   */
+    double delta;       /* type II: (3-beta)/8; type I: 1/2 (chi = psi - xi psi'/2) */
+    double psi_prime_0; /* psi'(0)                                           */
     double psi_prime_0_err;
-    double err_psi;      /* largest absolute error estimate of psi[] over xi  */
-    double err_chi;      /* largest absolute error estimate of chi[] over xi  */
-    double alpha_c;      /* type I: existence bound on alpha_inf (0 if none)   */
-    size_t evals;        /* evaluations of the energy integrand               */
-    int panels;          /* Chebyshev panels used                              */
+    double err_psi; /* largest absolute error estimate of psi[] over xi  */
+    double err_chi; /* largest absolute error estimate of chi[] over xi  */
+    double alpha_c; /* type I: existence bound on alpha_inf (0 if none)   */
+    size_t evals;   /* evaluations of the energy integrand               */
+    int panels;     /* Chebyshev panels used                              */
 } bk_profile_info;
 
 /* Type II (Eqs. ode-chi, identify-alfa), 1 < beta < 3:
@@ -56,8 +56,7 @@ typedef struct bk_profile_info {
  * beta = 1 or 3), BK_EMAXITER (the root psi_inf did not converge). */
 BK_API enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double tol,
                                         double *psi, double *dpsi, double *chi,
-                                        bk_profile_info *info,
-                                        bk_error *err) BK_WUR;
+                                        bk_profile_info *info, bk_error *err) BK_WUR;
 
 /* Type I (Sec. ass, corrected form of Eqs. eq-giving-b-of-t and chi-equation;
  * DESIGN 1.5), beta < 1, alpha_inf > 0, p = (1+beta)/2, c = 2 alpha_inf:

@@ -131,18 +131,18 @@ BK_API const char *bk_spectrum_name(enum bk_spectrum_kind kind);
 
 typedef struct bk_confined_point {
     double tau;
-    bk_value Phi;           /* int_0^tau phi                                  */
-    bk_value phi;           /* tension, Eq. (2), length^-2                     */
-    bk_value phi_over_phi1; /* phi / pi^2                                      */
-    bk_value Q;             /* sqrt(Phi / (2 tau))                            */
-    bk_value alpha;         /* tau Q^4 = Phi^2 / (4 tau)                       */
-    bk_value w2;            /* 2 sum (eps_n / eps0) / q_n^2                    */
-    double dominant_mode;   /* argmax_n eps_n (integer-valued)                 */
-    double dominant_err;    /* 0, or |n1 - n2| when two modes tie within the error */
+    bk_value Phi;            /* int_0^tau phi                                  */
+    bk_value phi;            /* tension, Eq. (2), length^-2                     */
+    bk_value phi_over_phi1;  /* phi / pi^2                                      */
+    bk_value Q;              /* sqrt(Phi / (2 tau))                            */
+    bk_value alpha;          /* tau Q^4 = Phi^2 / (4 tau)                       */
+    bk_value w2;             /* 2 sum (eps_n / eps0) / q_n^2                    */
+    double dominant_mode;    /* argmax_n eps_n (integer-valued)                 */
+    double dominant_err;     /* 0, or |n1 - n2| when two modes tie within the error */
     double live_lo, live_hi; /* lowest and highest mode summed                 */
-    double live_modes;      /* modes in the window (direct + continuum)        */
-    unsigned method;        /* BK_CONFINED_* bits                              */
-    double rel_err;         /* largest relative error estimate of the above    */
+    double live_modes;       /* modes in the window (direct + continuum)        */
+    unsigned method;         /* BK_CONFINED_* bits                              */
+    double rel_err;          /* largest relative error estimate of the above    */
 } bk_confined_point;
 
 typedef struct bk_confined bk_confined;
@@ -180,8 +180,7 @@ BK_API double bk_confined_log_total(const bk_confined *c);
  * internal error); BK_ECANCELED (the calling thread's interrupt hook,
  * status.h).  No allocation: the workspace holds the solver's state. */
 BK_API enum bk_status bk_confined_solve(bk_confined *c, double tau, double tol,
-                                        bk_confined_point *out,
-                                        bk_error *err) BK_WUR;
+                                        bk_confined_point *out, bk_error *err) BK_WUR;
 
 /* bk_confined_solve at tau[0..n-1].  Stops at the first failure; the message
  * names that tau.  out[] must hold n points.

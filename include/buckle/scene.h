@@ -53,11 +53,11 @@ enum bk_observable {
     BK_OBS_LAMBDA = 4,          /* boundary-layer width, m                     */
     BK_OBS_DELTA_R = 8,         /* delta R_par, m (Eqs. del-r-exact, rparsum)  */
     BK_OBS_DELTA_RG = 16,       /* delta R_G_par, m (Eq. dtrg2)                */
-    BK_OBS_RELEASE = 32,        /* Delta eps_l(s) on the profile points, 1 (Eq. coarse-graining) */
-    BK_OBS_SPECTRUM = 64,       /* eps(q, tau) at L/2 on n_profile wave numbers, m */
-    BK_OBS_W2 = 128,            /* w^2, m^2 (Eq. golubo1, the free rod's modes) */
-    BK_OBS_ENERGY = 256,        /* bending energy, J                           */
-    BK_OBS_DISSIPATION = 512    /* dissipation rate -dE/dt, W                  */
+    BK_OBS_RELEASE = 32,     /* Delta eps_l(s) on the profile points, 1 (Eq. coarse-graining) */
+    BK_OBS_SPECTRUM = 64,    /* eps(q, tau) at L/2 on n_profile wave numbers, m */
+    BK_OBS_W2 = 128,         /* w^2, m^2 (Eq. golubo1, the free rod's modes) */
+    BK_OBS_ENERGY = 256,     /* bending energy, J                           */
+    BK_OBS_DISSIPATION = 512 /* dissipation rate -dE/dt, W                  */
 };
 #define BK_OBS_ALL 1023u
 /* "tension_mid", ... ; and the reverse (0 if unknown). */
@@ -65,15 +65,15 @@ BK_API const char *bk_observable_name(enum bk_observable o);
 BK_API unsigned bk_observable_from_name(const char *name);
 
 typedef struct bk_scene {
-    bk_rod rod;            /* with d: slender-body friction (units.h)      */
+    bk_rod rod; /* with d: slender-body friction (units.h)      */
     bk_solvent solvent;
-    bk_eps0 initial;       /* SI; thermal with Lambda = 0: the rod's lp,
+    bk_eps0 initial; /* SI; thermal with Lambda = 0: the rod's lp,
                               and qmax = 0 with a diameter: pi/d           */
-    const double *t;       /* times, s (> 0, borrowed)                     */
+    const double *t; /* times, s (> 0, borrowed)                     */
     size_t nt;
-    unsigned observables;  /* BK_OBS_* bits                                */
-    size_t n_profile;      /* points of a profile or spectrum (>= 2)       */
-    double tol;            /* relative                                     */
+    unsigned observables; /* BK_OBS_* bits                                */
+    size_t n_profile;     /* points of a profile or spectrum (>= 2)       */
+    double tol;           /* relative                                     */
 } bk_scene;
 
 #define BK_SCENE_MAX_EFFECTS 8
@@ -100,70 +100,70 @@ typedef struct bk_scene {
 #define BK_SCENE_MUCH 10.0
 
 typedef struct bk_scene_effect {
-    const char *name;      /* "free ends", "end interaction", ...         */
+    const char *name; /* "free ends", "end interaction", ...         */
     int included;
-    double size;           /* estimated relative size (raw: skipped when 10 x size < tol) */
-    char criterion[200];   /* the number that decided it                   */
+    double size;         /* estimated relative size (raw: skipped when 10 x size < tol) */
+    char criterion[200]; /* the number that decided it                   */
 } bk_scene_effect;
 
 /* A validity check of the theory at one time: holds is 1 (holds), 0 (fails:
  * the time is still answered, but outside the theory's scope) or -1 (cannot
  * be checked: a quantity is missing, named in the criterion). */
 typedef struct bk_scene_check {
-    const char *name;      /* "weakly bending", "length-scale separation",
+    const char *name; /* "weakly bending", "length-scale separation",
                               "overdamped", "continuum", "quench", "friction" */
     int holds;
-    double value;          /* the ratio that decided it (0 when unknown)   */
+    double value; /* the ratio that decided it (0 when unknown)   */
     char criterion[200];
 } bk_scene_check;
 
 enum bk_scene_regime {
-    BK_SCENE_BULK,         /* bulk power law only: lambda << L                 */
-    BK_SCENE_LAYERS,       /* independent boundary layers at the two ends      */
-    BK_SCENE_OVERLAP,      /* overlapping layers, tau < tau_f                  */
-    BK_SCENE_TERMINAL      /* terminal relaxation, tau > tau_f                 */
+    BK_SCENE_BULK,    /* bulk power law only: lambda << L                 */
+    BK_SCENE_LAYERS,  /* independent boundary layers at the two ends      */
+    BK_SCENE_OVERLAP, /* overlapping layers, tau < tau_f                  */
+    BK_SCENE_TERMINAL /* terminal relaxation, tau > tau_f                 */
 };
 BK_API const char *bk_scene_regime_name(enum bk_scene_regime r);
 
 typedef struct bk_scene_time {
-    double t, tau;                 /* s, m^4                                  */
+    double t, tau; /* s, m^4                                  */
     enum bk_scene_regime regime;
-    const char *type;              /* "I", "II", "ground", "cutoff", "transient" */
-    char type_criterion[200];      /* the numbers that decided the type      */
-    double beta_eff;               /* local exponent of eps0 at q ~ tau^(-1/4)  */
-    const char *modes;             /* "continuum" or "discrete" (live modes)   */
-    const char *method;            /* the cheapest valid method used           */
+    const char *type;         /* "I", "II", "ground", "cutoff", "transient" */
+    char type_criterion[200]; /* the numbers that decided the type      */
+    double beta_eff;          /* local exponent of eps0 at q ~ tau^(-1/4)  */
+    const char *modes;        /* "continuum" or "discrete" (live modes)   */
+    const char *method;       /* the cheapest valid method used           */
     double lambda_over_L, tau_over_tau_f, live_modes, alpha_bulk;
-    double alpha_c;                /* type I existence bound (beta < 1), else 0 */
-    bk_value lambda;               /* m                                        */
-    bk_value tension_mid;          /* N                                        */
-    bk_value tension_bulk;         /* N (L -> infinity)                        */
-    bk_value delta_R, delta_RG;    /* m                                        */
+    double alpha_c;                   /* type I existence bound (beta < 1), else 0 */
+    bk_value lambda;                  /* m                                        */
+    bk_value tension_mid;             /* N                                        */
+    bk_value tension_bulk;            /* N (L -> infinity)                        */
+    bk_value delta_R, delta_RG;       /* m                                        */
     bk_value w2, energy, dissipation; /* m^2, J, W                           */
-    double *s, *f, *f_err;         /* profile (n_profile), m and N; owned      */
-    double *deps, *deps_err;       /* release on s (n_profile), 1; owned       */
-    double *q, *eq, *eq_err, *e0q; /* spectrum (n_profile): 1/m, m, m, m; owned */
-    unsigned computed;             /* BK_OBS_* bits actually filled            */
+    double *s, *f, *f_err;            /* profile (n_profile), m and N; owned      */
+    double *deps, *deps_err;          /* release on s (n_profile), 1; owned       */
+    double *q, *eq, *eq_err, *e0q;    /* spectrum (n_profile): 1/m, m, m, m; owned */
+    unsigned computed;                /* BK_OBS_* bits actually filled            */
     int neff;
     bk_scene_effect effects[BK_SCENE_MAX_EFFECTS];
     int nchecks;
     bk_scene_check checks[BK_SCENE_MAX_CHECKS];
-    enum bk_status status;         /* BK_OK, or why this time has no values    */
+    enum bk_status status; /* BK_OK, or why this time has no values    */
     char message[BK_ERROR_MSG_LEN];
 } bk_scene_time;
 
 typedef struct bk_scene_result {
     bk_units units;
-    bk_eps0 spectrum;              /* as used (Lambda, qmax, zeta_hat filled in) */
+    bk_eps0 spectrum; /* as used (Lambda, qmax, zeta_hat filled in) */
     double tol;
-    bk_value tau_f;                /* m^4 (0 with tau_f_found = 0)             */
-    bk_value t_f;                  /* s                                        */
+    bk_value tau_f; /* m^4 (0 with tau_f_found = 0)             */
+    bk_value t_f;   /* s                                        */
     int tau_f_found;
     char tau_f_detail[BK_ERROR_MSG_LEN]; /* why there is none              */
-    const char *lambda_def;        /* "lambda-beta", "b-of-t", "general"      */
-    double eps_total;              /* stored length of the spectrum within the rod's modes */
+    const char *lambda_def;              /* "lambda-beta", "b-of-t", "general"      */
+    double eps_total; /* stored length of the spectrum within the rod's modes */
     size_t nt;
-    bk_scene_time *times;          /* nt entries, owned                         */
+    bk_scene_time *times; /* nt entries, owned                         */
 } bk_scene_result;
 
 /* Run a scene.  *out is allocated (free with bk_scene_result_free, NULL-safe).
@@ -173,7 +173,8 @@ typedef struct bk_scene_result {
  * scene: the parameter is named), BK_EDOM, BK_ENOSOL, BK_ETOL, BK_ERANGE,
  * BK_EMAXITER (from the solvers, when no time is solved), BK_ENOMEM,
  * BK_ECANCELED (bk_interrupted()). */
-BK_API enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out, bk_error *err) BK_WUR;
+BK_API enum bk_status bk_scene_run(const bk_scene *sc, bk_scene_result **out,
+                                   bk_error *err) BK_WUR;
 BK_API void bk_scene_result_free(bk_scene_result *r);
 
 /* ---- Scenes that simulate (scene_verify.c; issue 16) -----------------------
@@ -223,22 +224,22 @@ BK_API void bk_scene_result_free(bk_scene_result *r);
 #define BK_SCENE_VERIFY_NOBS 4
 
 typedef struct bk_scene_verify_opts {
-    size_t realisations;   /* 0: 16                                         */
+    size_t realisations; /* 0: 16                                         */
     unsigned long seed;
-    double tol;            /* 0: 1e-4                                       */
-    double budget_s;       /* 0: no budget                                  */
+    double tol;      /* 0: 1e-4                                       */
+    double budget_s; /* 0: no budget                                  */
 } bk_scene_verify_opts;
 
 typedef struct bk_scene_verify_value {
     const char *observable; /* bk_observable_name                          */
     int compared;
-    bk_value theory, sim;   /* SI; sim.err the standard error of the mean   */
+    bk_value theory, sim; /* SI; sim.err the standard error of the mean   */
     double z, rel;
-    const char *why;        /* compared = 0                                 */
+    const char *why; /* compared = 0                                 */
 } bk_scene_verify_value;
 
 typedef struct bk_scene_verify_time {
-    int run;                /* index into runs[], -1 if none                */
+    int run; /* index into runs[], -1 if none                */
     int nvalues;
     bk_scene_verify_value values[BK_SCENE_VERIFY_NOBS];
     int neff;
@@ -250,8 +251,8 @@ typedef struct bk_scene_verify_time {
 typedef struct bk_scene_verify_run {
     size_t M, realisations, times;
     int components;
-    unsigned effects;       /* BK_SIM_* bits                                */
-    double qmin, qmax;      /* of the simulated spectrum, 1/m (0: none)     */
+    unsigned effects;  /* BK_SIM_* bits                                */
+    double qmin, qmax; /* of the simulated spectrum, 1/m (0: none)     */
     double estimated_seconds;
     size_t steps;
     enum bk_status status;
@@ -259,7 +260,7 @@ typedef struct bk_scene_verify_run {
 
 typedef struct bk_scene_verify {
     size_t nt;
-    bk_scene_verify_time *times;   /* nt entries (the scene's order), owned */
+    bk_scene_verify_time *times; /* nt entries (the scene's order), owned */
     int nruns;
     bk_scene_verify_run runs[BK_SCENE_VERIFY_MAX_RUNS];
     unsigned long seed;
@@ -267,8 +268,8 @@ typedef struct bk_scene_verify {
 } bk_scene_verify;
 
 BK_API enum bk_status bk_scene_verify_simulate(const bk_scene *sc, const bk_scene_result *r,
-                                          const bk_scene_verify_opts *opt, bk_scene_verify **out,
-                                          bk_error *err) BK_WUR;
+                                               const bk_scene_verify_opts *opt,
+                                               bk_scene_verify **out, bk_error *err) BK_WUR;
 BK_API void bk_scene_verify_free(bk_scene_verify *v);
 
 #ifdef __cplusplus

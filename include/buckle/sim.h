@@ -127,12 +127,12 @@ enum bk_sim_init { BK_SIM_INIT_MODES = 0, BK_SIM_INIT_EPS0, BK_SIM_INIT_CONTOUR 
 typedef int (*bk_sim_progress_fn)(void *ctx, double fraction);
 
 typedef struct bk_sim_params {
-    double L;              /* rod length, finite, > 0                          */
-    size_t M;              /* grid intervals, BK_SIM_M_MIN .. BK_SIM_M_MAX     */
-    int components;        /* transverse components, 1 or 2                    */
+    double L;       /* rod length, finite, > 0                          */
+    size_t M;       /* grid intervals, BK_SIM_M_MIN .. BK_SIM_M_MAX     */
+    int components; /* transverse components, 1 or 2                    */
     enum bk_sim_ends ends;
-    double zeta;           /* zeta_par / zeta_perp, 0 < zeta <= 1              */
-    unsigned effects;      /* BK_SIM_* bits                                     */
+    double zeta;      /* zeta_par / zeta_perp, 0 < zeta <= 1              */
+    unsigned effects; /* BK_SIM_* bits                                     */
     enum bk_sim_init init;
     bk_spectrum modes;     /* INIT_MODES: shape, modes n = 1 .. N (N < M)       */
     double eps0;           /* INIT_MODES: stored length per length, 0 < eps0 < 0.1 */
@@ -140,9 +140,9 @@ typedef struct bk_sim_params {
     bk_eps0 spectrum;      /* INIT_EPS0: eps0(q); tables borrowed during alloc  */
     const double *contour; /* INIT_CONTOUR: r[j * components + c], copied       */
     unsigned long seed;
-    double tol;            /* local relative error per step, 1e-12 .. 0.1       */
-    size_t max_steps;      /* per realisation, 0: BK_SIM_STEPS_DEFAULT          */
-    double h_fixed;        /* > 0: fixed steps of this size (convergence studies;
+    double tol;       /* local relative error per step, 1e-12 .. 0.1       */
+    size_t max_steps; /* per realisation, 0: BK_SIM_STEPS_DEFAULT          */
+    double h_fixed;   /* > 0: fixed steps of this size (convergence studies;
                               tol is then not used), 0: adaptive              */
     bk_sim_progress_fn progress;
     void *progress_ctx;
@@ -199,13 +199,13 @@ BK_API double bk_sim_edge_s(const bk_sim *s, size_t e);
 /* Ensemble mean and standard error (sem may be NULL; 0 for one realisation)
  * of a profile at time index it; arrays of bk_sim_edges() values.
  * Statuses: BK_EINVAL (no run, it out of range, bad field). */
-BK_API enum bk_status bk_sim_profile(const bk_sim *s, size_t it, enum bk_sim_field f, double *mean,
-                                     double *sem, bk_error *err);
+BK_API enum bk_status bk_sim_profile(const bk_sim *s, size_t it, enum bk_sim_field f,
+                                     double *mean, double *sem, bk_error *err);
 
 /* Ensemble mean (val) and standard error of the mean (err) of a scalar.
  * Statuses: BK_EINVAL. */
-BK_API enum bk_status bk_sim_scalar(const bk_sim *s, size_t it, enum bk_sim_scalar k, bk_value *out,
-                                    bk_error *err);
+BK_API enum bk_status bk_sim_scalar(const bk_sim *s, size_t it, enum bk_sim_scalar k,
+                                    bk_value *out, bk_error *err);
 
 /* One realisation's value (NAN outside the run's range). */
 BK_API double bk_sim_sample(const bk_sim *s, size_t realisation, size_t it, enum bk_sim_scalar k);
@@ -214,12 +214,12 @@ BK_API double bk_sim_sample(const bk_sim *s, size_t realisation, size_t it, enum
  * anything, for a front end that must refuse a request its compute deadline
  * cannot hold.  O(log M_MAX) work, no allocation. */
 typedef struct bk_sim_cost {
-    double steps;          /* estimated time steps per realisation (attempted) */
-    double point_steps;    /* steps x (M + 1) x components x realisations     */
-    double seconds;        /* estimated run time on one core (a cost per
+    double steps;            /* estimated time steps per realisation (attempted) */
+    double point_steps;      /* steps x (M + 1) x components x realisations     */
+    double seconds;          /* estimated run time on one core (a cost per
                               point-step measured by bench/bench_simulate) */
     size_t realisations_fit; /* most realisations within budget_s (0: not one) */
-    size_t M_fit;          /* largest grid (M, BK_SIM_M_MIN .. the M asked) that fits
+    size_t M_fit;            /* largest grid (M, BK_SIM_M_MIN .. the M asked) that fits
                               budget_s with the realisations asked; 0: none */
 } bk_sim_cost;
 
@@ -232,20 +232,19 @@ typedef struct bk_sim_cost {
  * bk_sim_alloc checks the grid, tol and effects; the times and realisations
  * as bk_sim_run checks them).  The initial state is not checked here. */
 BK_API enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, size_t n,
-                                           size_t realisations, double budget_s,
-                                           bk_sim_cost *out, bk_error *err);
+                                           size_t realisations, double budget_s, bk_sim_cost *out,
+                                           bk_error *err);
 
 typedef struct bk_sim_stats {
     size_t realisations, times;
-    size_t steps;      /* accepted steps, all realisations   */
-    size_t rejected;   /* rejected steps                     */
-    size_t evals;      /* tension solves (right-hand sides)   */
+    size_t steps;    /* accepted steps, all realisations   */
+    size_t rejected; /* rejected steps                     */
+    size_t evals;    /* tension solves (right-hand sides)   */
     double h_min, h_max;
-    double ds;         /* grid spacing                        */
+    double ds; /* grid spacing                        */
     size_t M;
 } bk_sim_stats;
 BK_API void bk_sim_stats_get(const bk_sim *s, bk_sim_stats *out);
-
 
 /* ---- The theory side by side (sim_theory.c) -------------------------------
  * The asymptotic theory's prediction for the rod, spectrum and times of a
@@ -291,17 +290,17 @@ BK_API void bk_sim_stats_get(const bk_sim *s, bk_sim_stats *out);
 #define BK_SIM_THEORY_GRID 8192
 
 typedef struct bk_sim_versus {
-    int available;          /* 1: a prediction exists                       */
-    bk_value sim;           /* ensemble mean, standard error of the mean    */
-    bk_value theory;        /* value, absolute error estimate               */
-    double z, rel;          /* see above                                    */
-    const char *why;        /* available = 0: the reason                    */
+    int available;   /* 1: a prediction exists                       */
+    bk_value sim;    /* ensemble mean, standard error of the mean    */
+    bk_value theory; /* value, absolute error estimate               */
+    double z, rel;   /* see above                                    */
+    const char *why; /* available = 0: the reason                    */
 } bk_sim_versus;
 
 typedef struct bk_sim_theory {
     double tau;
-    const char *solver;     /* "adiabatic", "confined", "discrete bulk", "none" */
-    double dropped;         /* relative size of the terms the theory drops  */
+    const char *solver; /* "adiabatic", "confined", "discrete bulk", "none" */
+    double dropped;     /* relative size of the terms the theory drops  */
     bk_sim_versus scalar[BK_SIM_NSCALAR];
     char why[BK_ERROR_MSG_LEN]; /* solver "none": why                       */
 } bk_sim_theory;

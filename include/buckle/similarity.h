@@ -53,8 +53,7 @@ BK_API enum bk_status bk_similarity_alpha(double beta, double tol, bk_value *alp
 
 /* The same, also counting the evaluations of the F_beta series (may be NULL). */
 BK_API enum bk_status bk_similarity_alpha_ex(double beta, double tol, bk_value *alpha,
-                                             size_t *evals,
-                                             bk_error *err) BK_WUR;
+                                             size_t *evals, bk_error *err) BK_WUR;
 
 /* Regime of a roughness exponent beta (DESIGN 1.3, Fig. critical-alphas). */
 enum bk_regime {
@@ -87,7 +86,8 @@ typedef struct bk_exponents {
 } bk_exponents;
 
 /* Exponent table of any finite beta.  Statuses: BK_EINVAL for non-finite beta. */
-BK_API enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error *err) BK_WUR;
+BK_API enum bk_status bk_similarity_exponents(double beta, bk_exponents *out,
+                                              bk_error *err) BK_WUR;
 
 #ifdef __cplusplus
 }

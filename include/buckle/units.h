@@ -99,10 +99,10 @@ typedef struct bk_units {
 BK_API enum bk_status bk_units_init(bk_units *u, const bk_rod *rod, const bk_solvent *solvent,
                                     bk_error *err) BK_WUR;
 
-BK_API double bk_units_tau(const bk_units *u, double t_seconds);   /* kappa t / zeta_perp, m^4 */
-BK_API double bk_units_seconds(const bk_units *u, double tau);     /* tau zeta_perp / kappa, s */
-BK_API double bk_units_newtons(const bk_units *u, double phi);     /* kappa phi, N            */
-BK_API double bk_units_phi(const bk_units *u, double f_newtons);   /* f / kappa, m^-2         */
+BK_API double bk_units_tau(const bk_units *u, double t_seconds); /* kappa t / zeta_perp, m^4 */
+BK_API double bk_units_seconds(const bk_units *u, double tau);   /* tau zeta_perp / kappa, s */
+BK_API double bk_units_newtons(const bk_units *u, double phi);   /* kappa phi, N            */
+BK_API double bk_units_phi(const bk_units *u, double f_newtons); /* f / kappa, m^-2         */
 
 /* Slender-body friction per length of a cylinder of length L and diameter
  * d in a solvent of viscosity eta (the formulas above; L/d >= 10).  Any

@@ -9,13 +9,14 @@
 #include <time.h>
 
 #include "api_private.h"
-#include "buckle/buckle.h"
 #include "args_private.h"
+#include "buckle/buckle.h"
 #include "query_private.h"
 
 const bkp_endpoint *const bkp_endpoints[] = {
-    &bkp_ep_alpha,  &bkp_ep_alpha_curve, &bkp_ep_exponents,
-    &bkp_ep_profile, &bkp_ep_amplification, &bkp_ep_bulk, &bkp_ep_modes, &bkp_ep_tension, NULL,
+    &bkp_ep_alpha,   &bkp_ep_alpha_curve,   &bkp_ep_exponents,
+    &bkp_ep_profile, &bkp_ep_amplification, &bkp_ep_bulk,
+    &bkp_ep_modes,   &bkp_ep_tension,       NULL,
 };
 #define endpoints bkp_endpoints
 
@@ -145,7 +146,8 @@ static void w_str(wbuf *w, const char *s)
         char e[7] = {'\\', (char)c, 0};
         size_t n = 2;
         switch (c) {
-        case '"': case '\\': break;
+        case '"':
+        case '\\': break;
         case '\n': e[1] = 'n'; break;
         case '\t': e[1] = 't'; break;
         case '\r': e[1] = 'r'; break;
@@ -186,7 +188,8 @@ static void w_value(wbuf *w, json_t *j, int depth)
         json_t *v;
         int first = 1;
         w_put(w, "{", 1);
-        json_object_foreach(j, k, v) {
+        json_object_foreach(j, k, v)
+        {
             if (!first)
                 w_put(w, ",", 1);
             first = 0;
@@ -372,8 +375,8 @@ static double name_distance(const char *a, const char *b)
     for (size_t i = 1; i <= n; i++)
         for (size_t j = 1; j <= m; j++) {
             double sub = a[i - 1] == b[j - 1] ? 0.0
-                         : ((a[i - 1] | 0x20) == (b[j - 1] | 0x20) && ((a[i - 1] | 0x20) >= 'a' &&
-                                                                      (a[i - 1] | 0x20) <= 'z'))
+                         : ((a[i - 1] | 0x20) == (b[j - 1] | 0x20) &&
+                            ((a[i - 1] | 0x20) >= 'a' && (a[i - 1] | 0x20) <= 'z'))
                              ? 0.5
                              : 1.0;
             d[i][j] = fmin(fmin(d[i - 1][j] + 1.0, d[i][j - 1] + 1.0), d[i - 1][j - 1] + sub);
@@ -442,8 +445,9 @@ int bk_api_prepare(const char *endpoint, const bk_query *q, bk_request **out, bk
         if (bkp_arg_present(a, "format") || ep->csv_columns)
             bkp_arg_enum(a, "format", formats, 0, &fmt);
         if (!a->failed && fmt == 1 && ep->csv_columns == NULL)
-            bkp_arg_fail(a, "format", "format=csv is offered by array endpoints only; /%s "
-                                      "returns JSON",
+            bkp_arg_fail(a, "format",
+                         "format=csv is offered by array endpoints only; /%s "
+                         "returns JSON",
                          ep->path);
         req->csv = fmt == 1;
     }
@@ -477,8 +481,7 @@ typedef struct {
     int err;
 } csv_col;
 
-static size_t csv_pick(json_t *body, const bkp_column *cols, csv_col *c, size_t max,
-                       size_t *nrow)
+static size_t csv_pick(json_t *body, const bkp_column *cols, csv_col *c, size_t max, size_t *nrow)
 {
     size_t n = 0;
     *nrow = 0;
@@ -579,7 +582,8 @@ void bk_api_execute(const bk_request *req, bk_response *out)
         json_decref(o.body);
         return;
     }
-    char *s = req->csv ? encode_csv(o.body, req->ep->csv_columns, request) : bkp_json_dump(o.body);
+    char *s =
+        req->csv ? encode_csv(o.body, req->ep->csv_columns, request) : bkp_json_dump(o.body);
     json_decref(o.body);
     if (s == NULL) {
         bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
@@ -640,8 +644,12 @@ const char *bkp_cost_param(const char *endpoint)
 {
     static const struct {
         const char *ep, *param;
-    } cost[] = {{"alpha/curve", "n"}, {"profile", "xi"}, {"bulk", "tau"},
-                {"modes", "tol"},     {"tension", "n"}, {"scene", "times"},
+    } cost[] = {{"alpha/curve", "n"},
+                {"profile", "xi"},
+                {"bulk", "tau"},
+                {"modes", "tol"},
+                {"tension", "n"},
+                {"scene", "times"},
                 {"simulate", "realisations"}};
     for (size_t i = 0; i < sizeof cost / sizeof cost[0]; i++)
         if (strcmp(endpoint, cost[i].ep) == 0)

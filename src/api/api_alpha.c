@@ -58,14 +58,20 @@ static void alpha_compute(const void *p, bkp_out *o)
     bkp_set_accuracy(o, ap->tol, al.err / al.val);
 }
 
-static const bkp_param alpha_params_t[] = {
-    {"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
-     "exponent beta of the stored-length spectrum eps0(q) ~ q^-beta; 1 < beta < 3 has an alpha_beta"},
-    BKP_P_TOL, BKP_P_FORMAT_JSON, BKP_P_END};
+static const bkp_param alpha_params_t[] = {{"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
+                                            "exponent beta of the stored-length spectrum eps0(q) "
+                                            "~ q^-beta; 1 < beta < 3 has an alpha_beta"},
+                                           BKP_P_TOL,
+                                           BKP_P_FORMAT_JSON,
+                                           BKP_P_END};
 const bkp_endpoint bkp_ep_alpha = {
-    .path = "alpha", .params_size = sizeof(alpha_params), .parse = alpha_parse,
-    .compute = alpha_compute, .params = alpha_params_t,
-    .summary = "similarity amplitude alpha_beta of the type II bulk tension phi = sqrt(alpha_beta/tau)",
+    .path = "alpha",
+    .params_size = sizeof(alpha_params),
+    .parse = alpha_parse,
+    .compute = alpha_compute,
+    .params = alpha_params_t,
+    .summary =
+        "similarity amplitude alpha_beta of the type II bulk tension phi = sqrt(alpha_beta/tau)",
     .example = "beta=2"};
 
 /* ---- /alpha/curve ------------------------------------------------------ */
@@ -77,7 +83,7 @@ typedef struct {
 static int curve_parse(bkp_args *a, void *p)
 {
     curve_params *cp = p;
-    if (bkp_arg_double(a, "beta_min", 1.01, &cp->beta_min) || 
+    if (bkp_arg_double(a, "beta_min", 1.01, &cp->beta_min) ||
         bkp_arg_double(a, "beta_max", 2.99, &cp->beta_max) ||
         bkp_arg_long(a, "n", 100, 1, BKP_MAX_LIST, &cp->n) || bkp_arg_tol(a, &cp->tol))
         return -1;
@@ -99,8 +105,9 @@ static void curve_compute(const void *p, bkp_out *o)
     }
     double *b = buf, *al = buf + n, *sa = buf + 2 * n, emax = 0.0;
     for (size_t i = 0; i < n; i++) {
-        b[i] = n == 1 ? cp->beta_min
-                      : cp->beta_min + (cp->beta_max - cp->beta_min) * (double)i / (double)(n - 1);
+        b[i] = n == 1
+                   ? cp->beta_min
+                   : cp->beta_min + (cp->beta_max - cp->beta_min) * (double)i / (double)(n - 1);
         bk_error err;
         bk_value v;
         enum bk_status st = bk_interrupted()
@@ -128,15 +135,22 @@ static const bkp_column curve_cols[] = {
     {"sqrt_alpha", "sqrt(alpha_beta) [1]"},
     {NULL, NULL}};
 static const bkp_param curve_params_t[] = {
-    {"beta_min", BKP_NUMBER, 0, "1.01", BKP_LO | BKP_XLO, 1.0, 0, NULL, "first beta of the grid, > 1"},
+    {"beta_min", BKP_NUMBER, 0, "1.01", BKP_LO | BKP_XLO, 1.0, 0, NULL,
+     "first beta of the grid, > 1"},
     {"beta_max", BKP_NUMBER, 0, "2.99", BKP_HI | BKP_XHI, 0, 3.0, NULL,
      "last beta of the grid, < 3 and >= beta_min"},
     {"n", BKP_INTEGER, 0, "100", BKP_LO | BKP_HI, 1, BKP_MAX_LIST, NULL,
      "grid points (beta_min = beta_max needs n = 1)"},
-    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+    BKP_P_TOL,
+    BKP_P_FORMAT_ARRAY,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_alpha_curve = {
-    .path = "alpha/curve", .params_size = sizeof(curve_params), .parse = curve_parse,
-    .compute = curve_compute, .csv_columns = curve_cols, .params = curve_params_t,
+    .path = "alpha/curve",
+    .params_size = sizeof(curve_params),
+    .parse = curve_parse,
+    .compute = curve_compute,
+    .csv_columns = curve_cols,
+    .params = curve_params_t,
     .summary = "alpha_beta and sqrt(alpha_beta) on a uniform grid of beta",
     .example = "beta_min=1.1 beta_max=2.9 n=5"};
 
@@ -164,9 +178,13 @@ static void exp_compute(const void *p, bkp_out *o)
 static const bkp_param exp_params_t[] = {
     {"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
      "exponent beta of the stored-length spectrum eps0(q) ~ q^-beta"},
-    BKP_P_FORMAT_JSON, BKP_P_END};
+    BKP_P_FORMAT_JSON,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_exponents = {
-    .path = "exponents", .params_size = sizeof(double), .parse = exp_parse,
-    .compute = exp_compute, .params = exp_params_t,
+    .path = "exponents",
+    .params_size = sizeof(double),
+    .parse = exp_parse,
+    .compute = exp_compute,
+    .params = exp_params_t,
     .summary = "regime and scaling exponents for a spectrum exponent beta",
     .example = "beta=0.5"};

@@ -64,8 +64,8 @@ static void amp_compute(const void *p, bkp_out *o)
         return;
     }
     bk_error err;
-    enum bk_status st = bk_amplification_curve(ap->alpha, ap->u_max, n, buf, NULL, buf + 2 * n,
-                                               &err);
+    enum bk_status st =
+        bk_amplification_curve(ap->alpha, ap->u_max, n, buf, NULL, buf + 2 * n, &err);
     if (st != BK_OK) {
         bkp_out_fail(o, st, &err);
         free(buf);
@@ -84,18 +84,24 @@ static void amp_compute(const void *p, bkp_out *o)
     free(buf);
 }
 
-static const bkp_column amp_cols[] = {{"u", "u = q/Q, wave number over Q = sqrt(Phi/(2 tau)) [1]"},
-                                      {"A", "amplification factor A(u) [1]"},
-                                      {"log_A", "natural logarithm of A [1]"},
-                                      {NULL, NULL}};
+static const bkp_column amp_cols[] = {
+    {"u", "u = q/Q, wave number over Q = sqrt(Phi/(2 tau)) [1]"},
+    {"A", "amplification factor A(u) [1]"},
+    {"log_A", "natural logarithm of A [1]"},
+    {NULL, NULL}};
 static const bkp_param amp_params_t[] = {
     {"alpha", BKP_NUMBER, 1, NULL, BKP_LO, 0.0, 0, NULL, "alpha = tau Q^4 >= 0"},
     {"u_max", BKP_NUMBER, 0, "2", BKP_LO | BKP_XLO, 0.0, 0, NULL,
      "end of the uniform grid 0 ... u_max of u = q/Q, > 0"},
     {"n", BKP_INTEGER, 0, "201", BKP_LO | BKP_HI, 2, BKP_MAX_GRID, NULL, "grid points"},
-    BKP_P_FORMAT_ARRAY, BKP_P_END};
+    BKP_P_FORMAT_ARRAY,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_amplification = {
-    .path = "amplification", .params_size = sizeof(amp_params), .parse = amp_parse,
-    .compute = amp_compute, .csv_columns = amp_cols, .params = amp_params_t,
+    .path = "amplification",
+    .params_size = sizeof(amp_params),
+    .parse = amp_parse,
+    .compute = amp_compute,
+    .csv_columns = amp_cols,
+    .params = amp_params_t,
     .summary = "amplification factor A(u) = exp[2 alpha u^2 (2 - u^2)] on a grid of u = q/Q",
     .example = "alpha=0.5 u_max=1.5 n=4"};

@@ -25,22 +25,47 @@
 
 /* ---- spectrum parameters, shared -------------------------------------- */
 static const char *const spectrum_kinds[] = {"flat", "power", "peaked", NULL};
-#define SPECTRUM_ROWS                                                                        \
-    {"spectrum", BKP_ENUM, 1, NULL, 0, 0, 0, spectrum_kinds,                                 \
-     "shape of the initial stored-length spectrum eps0_n"},                                   \
-        {"n_max", BKP_NUMBER, 1, NULL, BKP_LO | BKP_HI, 1.0, 1e300, NULL,                    \
-         "the highest mode number N (the paper's N): modes n = 1 ... floor(N)"},             \
-        {"beta", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,                                         \
-         "exponent of spectrum=power, eps0_n ~ n^-beta (required there, refused otherwise)"}, \
-        {"n0", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,                                           \
-         "centre mode of spectrum=peaked (required there, refused otherwise)"},              \
-        {"w", BKP_NUMBER, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,                           \
-         "width of spectrum=peaked, > 0 (required there, refused otherwise)"}
+#define SPECTRUM_ROWS                                                                             \
+    {"spectrum",                                                                                  \
+     BKP_ENUM,                                                                                    \
+     1,                                                                                           \
+     NULL,                                                                                        \
+     0,                                                                                           \
+     0,                                                                                           \
+     0,                                                                                           \
+     spectrum_kinds,                                                                              \
+     "shape of the initial stored-length spectrum eps0_n"},                                       \
+        {"n_max",                                                                                 \
+         BKP_NUMBER,                                                                              \
+         1,                                                                                       \
+         NULL,                                                                                    \
+         BKP_LO | BKP_HI,                                                                         \
+         1.0,                                                                                     \
+         1e300,                                                                                   \
+         NULL,                                                                                    \
+         "the highest mode number N (the paper's N): modes n = 1 ... floor(N)"},                  \
+        {"beta",                                                                                  \
+         BKP_NUMBER,                                                                              \
+         0,                                                                                       \
+         NULL,                                                                                    \
+         0,                                                                                       \
+         0,                                                                                       \
+         0,                                                                                       \
+         NULL,                                                                                    \
+         "exponent of spectrum=power, eps0_n ~ n^-beta (required there, refused otherwise)"},     \
+        {"n0", BKP_NUMBER, 0,                                                                     \
+         NULL, 0,          0,                                                                     \
+         0,    NULL,       "centre mode of spectrum=peaked (required there, refused otherwise)"}, \
+    {                                                                                             \
+        "w", BKP_NUMBER, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,                                 \
+            "width of spectrum=peaked, > 0 (required there, refused otherwise)"                   \
+    }
 
 static int spectrum_parse(bkp_args *a, bk_spectrum *sp)
 {
     int kind;
-    if (bkp_arg_enum(a, "spectrum", spectrum_kinds, -1, &kind) || bkp_arg_double_req(a, "n_max", &sp->N))
+    if (bkp_arg_enum(a, "spectrum", spectrum_kinds, -1, &kind) ||
+        bkp_arg_double_req(a, "n_max", &sp->N))
         return -1;
     sp->kind = (enum bk_spectrum_kind)kind;
     if (kind == BK_SPECTRUM_POWER) {
@@ -90,7 +115,8 @@ static void put_spectrum(bkp_out *o, const bk_confined *c)
                 sp->kind == BK_SPECTRUM_FLAT    ? "1"
                 : sp->kind == BK_SPECTRUM_POWER ? "n^-beta"
                                                 : "exp(-(n-n0)^2/(2 w^2))");
-    bkp_set_str(o, s, "normalisation", "eps0_n / sum_m eps0_m (results do not depend on the scale)");
+    bkp_set_str(o, s, "normalisation",
+                "eps0_n / sum_m eps0_m (results do not depend on the scale)");
     bkp_set_real(o, s, "log_total", bk_confined_log_total(c));
     json_object_set_new(o->body, "spectrum", s);
 }
@@ -99,8 +125,7 @@ static const char *method_name(unsigned m)
 {
     switch (m & (BK_CONFINED_DIRECT | BK_CONFINED_CONTINUUM)) {
     case BK_CONFINED_DIRECT: return m & BK_CONFINED_LINEAR ? "direct,linear" : "direct";
-    case BK_CONFINED_CONTINUUM:
-        return m & BK_CONFINED_LINEAR ? "continuum,linear" : "continuum";
+    case BK_CONFINED_CONTINUUM: return m & BK_CONFINED_LINEAR ? "continuum,linear" : "continuum";
     default: return m & BK_CONFINED_LINEAR ? "direct+continuum,linear" : "direct+continuum";
     }
 }
@@ -125,12 +150,12 @@ static int bulk_parse(bkp_args *a, void *p)
     if (r == 0) {
         if (bkp_arg_present(a, "tau_min") || bkp_arg_present(a, "tau_max") ||
             bkp_arg_present(a, "n"))
-            return bkp_arg_fail(a, "tau", "give either tau=a,b,c or tau_min=, tau_max= and n=, "
-                                          "not both");
+            return bkp_arg_fail(a, "tau",
+                                "give either tau=a,b,c or tau_min=, tau_max= and n=, "
+                                "not both");
         for (size_t i = 0; i < bp->n; i++)
             if (!(list[i] > 0.0))
-                return bkp_arg_fail(a, "tau", "tau must be > 0 (item %zu is %g)", i + 1,
-                                    list[i]);
+                return bkp_arg_fail(a, "tau", "tau must be > 0 (item %zu is %g)", i + 1, list[i]);
         bp->tau = list;
         return 0;
     }
@@ -237,10 +262,16 @@ static const bkp_param bulk_params_t[] = {
      "last tau of the logarithmic grid (without tau), >= tau_min"},
     {"n", BKP_INTEGER, 0, "200", BKP_LO | BKP_HI, 1, BKP_MAX_GRID, NULL,
      "points of the logarithmic grid (without tau; tau_min = tau_max needs n = 1)"},
-    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+    BKP_P_TOL,
+    BKP_P_FORMAT_ARRAY,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_bulk = {
-    .path = "bulk", .params_size = sizeof(bulk_params), .parse = bulk_parse,
-    .compute = bulk_compute, .csv_columns = bulk_cols, .wire_names = spectrum_names,
+    .path = "bulk",
+    .params_size = sizeof(bulk_params),
+    .parse = bulk_parse,
+    .compute = bulk_compute,
+    .csv_columns = bulk_cols,
+    .wire_names = spectrum_names,
     .params = bulk_params_t,
     .summary = "tension history of the confined rod with discrete modes (reduced units, l = 1)",
     .example = "spectrum=flat n_max=1e20 tau_min=1e-12 tau_max=1e3 n=5"};
@@ -338,10 +369,16 @@ static const bkp_param modes_params_t[] = {
      "list the modes with eps_n >= rel_min * max eps"},
     {"max_rows", BKP_INTEGER, 0, "10000", BKP_LO | BKP_HI, 1, MODES_MAX_ROWS, NULL,
      "at most this many rows (sampled with a uniform stride in n)"},
-    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+    BKP_P_TOL,
+    BKP_P_FORMAT_ARRAY,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_modes = {
-    .path = "modes", .params_size = sizeof(modes_params), .parse = modes_parse,
-    .compute = modes_compute, .csv_columns = modes_cols, .wire_names = spectrum_names,
+    .path = "modes",
+    .params_size = sizeof(modes_params),
+    .parse = modes_parse,
+    .compute = modes_compute,
+    .csv_columns = modes_cols,
+    .wire_names = spectrum_names,
     .params = modes_params_t,
     .summary = "mode spectrum eps_n(tau) of the confined rod at one tau",
     .example = "spectrum=power n_max=1e20 beta=1.5 tau=1e-6 max_rows=20"};

@@ -12,8 +12,8 @@
 #include "api.h"
 #include "buckle/status.h"
 
-#define BKP_MAX_LIST 10000   /* values in a comma-separated list          */
-#define BKP_MAX_GRID 100000  /* points in a generated grid                */
+#define BKP_MAX_LIST 10000  /* values in a comma-separated list          */
+#define BKP_MAX_GRID 100000 /* points in a generated grid                */
 #define BKP_DEFAULT_TOL 1e-10
 
 typedef struct bkp_args bkp_args;
@@ -40,12 +40,12 @@ void *bkp_args_alloc(bkp_args *a, size_t size);
 
 /* The output of a compute: a JSON object, or a problem. */
 typedef struct bkp_out {
-    json_t *body;               /* object being filled                     */
-    int status;                 /* 200 unless a problem was set            */
-    const char *slug, *title;   /* problem                                  */
+    json_t *body;             /* object being filled                     */
+    int status;               /* 200 unless a problem was set            */
+    const char *slug, *title; /* problem                                  */
     char param[BK_ERROR_PARAM_LEN];
     char detail[BK_ERROR_MSG_LEN + 64];
-    double compute_seconds;     /* added to by bkp_timer_* around library calls */
+    double compute_seconds; /* added to by bkp_timer_* around library calls */
 } bkp_out;
 
 /* Map a libbuckle failure to a problem (400 for BK_EINVAL, 422 for the
@@ -54,8 +54,8 @@ int bkp_out_fail(bkp_out *o, enum bk_status st, const bk_error *err);
 /* BK_ECANCELED (the daemon's compute deadline) on the wire: 422
  * deadline-exceeded, this detail, and as param the one bkp_cost_param names
  * unless the solver named one. */
-#define BKP_DEADLINE_DETAIL                                                                  \
-    "the computation was stopped at the compute deadline; ask less work (fewer or "          \
+#define BKP_DEADLINE_DETAIL                                                                      \
+    "the computation was stopped at the compute deadline; ask less work (fewer or "              \
     "shorter lists, a smaller n, a looser tol) or run it with the CLI, which has no deadline"
 const char *bkp_cost_param(const char *endpoint);
 /* The problem type of a failed status ("outside-domain", ...). */
@@ -110,25 +110,34 @@ enum bkp_kind { BKP_NUMBER, BKP_INTEGER, BKP_ENUM, BKP_LIST };
 typedef struct bkp_param {
     const char *name;
     enum bkp_kind kind;
-    int required;                /* 1: always; 0: optional, or needed by another's value */
-    const char *def;             /* the default as written on the wire; NULL: none */
-    unsigned bounds;             /* BKP_LO ...; of each item for a list */
+    int required;    /* 1: always; 0: optional, or needed by another's value */
+    const char *def; /* the default as written on the wire; NULL: none */
+    unsigned bounds; /* BKP_LO ...; of each item for a list */
     double lo, hi;
-    const char *const *choices;  /* BKP_ENUM, NULL-terminated */
-    const char *desc;            /* meaning, unit, when it applies */
+    const char *const *choices; /* BKP_ENUM, NULL-terminated */
+    const char *desc;           /* meaning, unit, when it applies */
 } bkp_param;
 
 /* shared rows */
-#define BKP_P_TOL                                                                            \
-    {"tol", BKP_NUMBER, 0, "1e-10", BKP_LO | BKP_HI, 1e-15, 0.1, NULL,                        \
-     "requested accuracy (relative, or absolute for the profiles psi and chi)"}
+#define BKP_P_TOL                                                                                \
+    {                                                                                            \
+        "tol", BKP_NUMBER, 0, "1e-10", BKP_LO | BKP_HI, 1e-15, 0.1, NULL,                        \
+            "requested accuracy (relative, or absolute for the profiles psi and chi)"            \
+    }
 extern const char *const bkp_formats_json[], *const bkp_formats_array[];
-#define BKP_P_FORMAT_JSON                                                                    \
-    {"format", BKP_ENUM, 0, "json", 0, 0, 0, bkp_formats_json, "json only (no arrays here)"}
-#define BKP_P_FORMAT_ARRAY                                                                   \
-    {"format", BKP_ENUM, 0, "json", 0, 0, 0, bkp_formats_array,                              \
-     "json, or csv (docs/API.md \"CSV\")"}
-#define BKP_P_END {NULL, BKP_NUMBER, 0, NULL, 0, 0, 0, NULL, NULL}
+#define BKP_P_FORMAT_JSON                                                                        \
+    {                                                                                            \
+        "format", BKP_ENUM, 0, "json", 0, 0, 0, bkp_formats_json, "json only (no arrays here)"   \
+    }
+#define BKP_P_FORMAT_ARRAY                                                                       \
+    {                                                                                            \
+        "format", BKP_ENUM, 0, "json", 0, 0, 0, bkp_formats_array,                               \
+            "json, or csv (docs/API.md \"CSV\")"                                                 \
+    }
+#define BKP_P_END                                                                                \
+    {                                                                                            \
+        NULL, BKP_NUMBER, 0, NULL, 0, 0, 0, NULL, NULL                                           \
+    }
 
 typedef struct bkp_endpoint {
     const char *path;
@@ -141,9 +150,9 @@ typedef struct bkp_endpoint {
     /* pairs {library name, wire name, ..., NULL}: the param of a problem
      * from libbuckle, renamed to what the request calls it ("N" -> "n_max") */
     const char *const *wire_names;
-    const bkp_param *params;  /* every query parameter, BKP_P_END last */
-    const char *summary;      /* one line for the CLI's help */
-    const char *example;      /* CLI words of a typical request */
+    const bkp_param *params; /* every query parameter, BKP_P_END last */
+    const char *summary;     /* one line for the CLI's help */
+    const char *example;     /* CLI words of a typical request */
 } bkp_endpoint;
 
 /* POST /scene with options (api_scene.c; bk_api_handle_json_ex dispatches). */

@@ -18,7 +18,8 @@ typedef struct {
 static int profile_parse(bkp_args *a, void *p)
 {
     profile_params *pp = p;
-    if (bkp_arg_enum(a, "type", profile_types, -1, &pp->type) || bkp_arg_double_req(a, "beta", &pp->beta))
+    if (bkp_arg_enum(a, "type", profile_types, -1, &pp->type) ||
+        bkp_arg_double_req(a, "beta", &pp->beta))
         return -1;
     if (pp->type == 0 && bkp_arg_double_req(a, "alpha_inf", &pp->alpha_inf))
         return -1;
@@ -36,8 +37,7 @@ static int profile_parse(bkp_args *a, void *p)
             return bkp_arg_fail(a, "xi", "give either xi=a,b,c or xi_max= and n=, not both");
         for (size_t i = 0; i < pp->n; i++)
             if (list[i] < 0.0)
-                return bkp_arg_fail(a, "xi", "xi must be >= 0 (item %zu is %g)", i + 1,
-                                    list[i]);
+                return bkp_arg_fail(a, "xi", "xi must be >= 0 (item %zu is %g)", i + 1, list[i]);
         pp->xi = list;
         return 0;
     }
@@ -70,11 +70,10 @@ static void profile_compute(const void *p, bkp_out *o)
     double *psi = buf, *dpsi = buf + n, *chi = buf + 2 * n, *sachi = buf + 3 * n;
     bk_profile_info info;
     bk_error err;
-    enum bk_status st =
-        pp->type == 1
-            ? bk_boundary_type2(pp->beta, pp->xi, n, pp->tol, psi, dpsi, chi, &info, &err)
-            : bk_boundary_type1(pp->beta, pp->alpha_inf, pp->xi, n, pp->tol, psi, dpsi, chi,
-                                &info, &err);
+    enum bk_status st = pp->type == 1 ? bk_boundary_type2(pp->beta, pp->xi, n, pp->tol, psi, dpsi,
+                                                          chi, &info, &err)
+                                      : bk_boundary_type1(pp->beta, pp->alpha_inf, pp->xi, n,
+                                                          pp->tol, psi, dpsi, chi, &info, &err);
     if (st != BK_OK) {
         bkp_out_fail(o, st, &err);
         free(buf);
@@ -129,9 +128,14 @@ static const bkp_param profile_params_t[] = {
      "end of the uniform grid 0 ... xi_max (without xi)"},
     {"n", BKP_INTEGER, 0, "201", BKP_LO | BKP_HI, 2, BKP_MAX_GRID, NULL,
      "points of the uniform grid (without xi)"},
-    BKP_P_FORMAT_ARRAY, BKP_P_END};
+    BKP_P_FORMAT_ARRAY,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_profile = {
-    .path = "profile", .params_size = sizeof(profile_params), .parse = profile_parse,
-    .compute = profile_compute, .csv_columns = profile_cols, .params = profile_params_t,
+    .path = "profile",
+    .params_size = sizeof(profile_params),
+    .parse = profile_parse,
+    .compute = profile_compute,
+    .csv_columns = profile_cols,
+    .params = profile_params_t,
     .summary = "boundary-layer profile psi(xi), chi(xi) of type I or type II",
     .example = "type=II beta=2 xi=0.5,1,2"};

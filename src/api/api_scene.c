@@ -55,7 +55,7 @@ typedef struct {
     const char *slug, *title; /* NULL: invalid-parameter */
     char param[BK_ERROR_PARAM_LEN];
     char detail[BK_ERROR_MSG_LEN + 64];
-    json_t *verify;              /* "verify": null when absent (scene_verify.c) */
+    json_t *verify; /* "verify": null when absent (scene_verify.c) */
     bk_scene_verify_opts vopt;
 } scene_in;
 
@@ -106,7 +106,7 @@ static int num_array(scene_in *in, json_t *a, const char *param, double **out, s
  * the member's path as the user wrote it ("rod.L", "initial.Lambda"). */
 typedef struct {
     const char *name;
-    char type;    /* 'n' number (double *), 'i' integer (json_int_t *), 's' string,
+    char type; /* 'n' number (double *), 'i' integer (json_int_t *), 's' string,
                      'o' object, 'a' array, 'x' any value (json_t **) */
     int required;
     void *out;
@@ -155,9 +155,12 @@ static const char *nearest(const char *key, const member *m, size_t k)
 
 static const char *json_kind(const json_t *v)
 {
-    return json_is_object(v) ? "an object" : json_is_array(v) ? "an array"
-           : json_is_string(v) ? "a string" : json_is_number(v) ? "a number"
-           : json_is_boolean(v) ? "a boolean" : "null";
+    return json_is_object(v)    ? "an object"
+           : json_is_array(v)   ? "an array"
+           : json_is_string(v)  ? "a string"
+           : json_is_number(v)  ? "a number"
+           : json_is_boolean(v) ? "a boolean"
+                                : "null";
 }
 
 static int take_member(scene_in *in, const char *path, const member *m, json_t *v)
@@ -170,9 +173,12 @@ static int take_member(scene_in *in, const char *path, const member *m, json_t *
     }
     int t = m->type == 'n' ? 0 : m->type == 'i' ? 1 : m->type == 's' ? 2 : m->type == 'o' ? 3 : 4;
     int ok = t == 0 ? json_is_number(v)
-             : t == 1 ? json_is_number(v) && json_number_value(v) == floor(json_number_value(v)) &&
-                            fabs(json_number_value(v)) <= 1e9
-             : t == 2 ? json_is_string(v) : t == 3 ? json_is_object(v) : json_is_array(v);
+             : t == 1
+                 ? json_is_number(v) && json_number_value(v) == floor(json_number_value(v)) &&
+                       fabs(json_number_value(v)) <= 1e9
+             : t == 2 ? json_is_string(v)
+             : t == 3 ? json_is_object(v)
+                      : json_is_array(v);
     if (!ok)
         return problem(in, "invalid-parameter", "Invalid parameter", path, m->name,
                        "%s%s%s must be %s, got %s", path, *path ? "." : "", m->name, want[t],
@@ -195,7 +201,8 @@ static int members(scene_in *in, json_t *obj, const char *path, const member *m,
                    json_kind(obj));
     const char *key;
     json_t *v;
-    json_object_foreach(obj, key, v) {
+    json_object_foreach(obj, key, v)
+    {
         size_t i = 0;
         while (i < k && strcmp(key, m[i].name) != 0)
             i++;
@@ -208,9 +215,9 @@ static int members(scene_in *in, json_t *obj, const char *path, const member *m,
             strncat(known, m[j].name, sizeof known - strlen(known) - 1);
         }
         return problem(in, "unknown-parameter", "Unknown parameter", path, key,
-                       "%s has no member %.40s%s%s%s (its members: %s)", *path ? path : "the body",
-                       key, near ? " -- did you mean " : "", near ? near : "", near ? "?" : "",
-                       known);
+                       "%s has no member %.40s%s%s%s (its members: %s)",
+                       *path ? path : "the body", key, near ? " -- did you mean " : "",
+                       near ? near : "", near ? "?" : "", known);
     }
     for (size_t i = 0; i < k; i++) {
         json_t *x = json_object_get(obj, m[i].name);
@@ -232,13 +239,18 @@ static int parse_initial(scene_in *in, json_t *ini)
     double lp = 0.0, qmin = 0.0, qmax = 0.0, beta = 0.0, Lambda = 0.0;
     json_int_t dims = 3;
     bk_scene *sc = &in->sc;
-    const member thermal[] = {{"spectrum", 's', 1, &kind}, {"lp", 'n', 0, &lp},
-                              {"dims", 'i', 0, &dims},     {"qmin", 'n', 0, &qmin},
+    const member thermal[] = {{"spectrum", 's', 1, &kind},
+                              {"lp", 'n', 0, &lp},
+                              {"dims", 'i', 0, &dims},
+                              {"qmin", 'n', 0, &qmin},
                               {"qmax", 'n', 0, &qmax}};
-    const member power[] = {{"spectrum", 's', 1, &kind}, {"beta", 'n', 1, &beta},
-                            {"Lambda", 'n', 1, &Lambda}, {"qmin", 'n', 0, &qmin},
+    const member power[] = {{"spectrum", 's', 1, &kind},
+                            {"beta", 'n', 1, &beta},
+                            {"Lambda", 'n', 1, &Lambda},
+                            {"qmin", 'n', 0, &qmin},
                             {"qmax", 'n', 0, &qmax}};
-    const member table[] = {{"spectrum", 's', 1, &kind}, {"q", 'a', 1, &jq}, {"eps", 'a', 1, &jeps}};
+    const member table[] = {
+        {"spectrum", 's', 1, &kind}, {"q", 'a', 1, &jq}, {"eps", 'a', 1, &jeps}};
     json_t *js = json_object_get(ini, "spectrum");
     const char *k0 = json_string_value(js);
     if (json_is_object(ini) && js == NULL)
@@ -322,8 +334,9 @@ static int parse_verify(scene_in *in, json_t *v)
                    "verify must be \"simulate\" or {\"method\": \"simulate\", "
                    "\"realisations\", \"seed\", \"tol\"}");
     if (json_object_get(v, "realisations") && !(R >= 1 && R <= 10000))
-        return bad(in, "verify.realisations", "verify.realisations must be a whole number in "
-                                              "[1, 10000]");
+        return bad(in, "verify.realisations",
+                   "verify.realisations must be a whole number in "
+                   "[1, 10000]");
     if (json_object_get(v, "seed") && !(seed >= 0 && (double)seed <= 9e15))
         return bad(in, "verify.seed", "verify.seed must be a whole number in [0, 9e15]");
     in->vopt.realisations = (size_t)R;
@@ -372,7 +385,8 @@ static int parse(scene_in *in, json_t *root)
     sc->t = in->t;
     if (n < 2 || n > SCENE_MAX_N)
         return bad(in, "n", "n must be between 2 and %d", SCENE_MAX_N);
-    if ((sc->observables & BK_OBS_TENSION_PROFILE) && (double)n * (double)sc->nt > SCENE_MAX_POINTS)
+    if ((sc->observables & BK_OBS_TENSION_PROFILE) &&
+        (double)n * (double)sc->nt > SCENE_MAX_POINTS)
         return bad(in, "n",
                    "a tension_profile of n = %ld points at %zu times is more than %d points; "
                    "ask a smaller n or fewer times",
@@ -449,8 +463,8 @@ static void put_arrays(bkp_out *o, json_t *j, const bk_scene *sc, const bk_scene
  * its digits and every error estimate derived from it are lost, so such a
  * time is refused (issue 13: never silently altered), and a scene whose
  * every time is such gets a 422 naming "times". */
-#define TAU_UNDERFLOW_DETAIL                                                                 \
-    "tau = kappa t/zeta_perp underflows below the smallest normal double (2.2e-308 m^4) at "   \
+#define TAU_UNDERFLOW_DETAIL                                                                     \
+    "tau = kappa t/zeta_perp underflows below the smallest normal double (2.2e-308 m^4) at "     \
     "this t; ask a later time"
 static int tau_underflows(const bk_scene_time *T)
 {
@@ -464,7 +478,8 @@ static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene
     bkp_set_real(o, j, "tau", T->tau);
     if (T->status != BK_OK || tau_underflows(T)) {
         json_t *e = json_object();
-        bkp_set_str(o, e, "type", T->status != BK_OK ? bkp_status_slug(T->status) : "out-of-range");
+        bkp_set_str(o, e, "type",
+                    T->status != BK_OK ? bkp_status_slug(T->status) : "out-of-range");
         bkp_set_str(o, e, "detail", T->status != BK_OK ? T->message : TAU_UNDERFLOW_DETAIL);
         json_object_set_new(j, "error", e);
         json_array_append_new(arr, j);
@@ -668,14 +683,26 @@ static const char *scene_param(const bk_scene *sc, const char *p)
 {
     static const struct {
         const char *lib, *body;
-    } map[] = {{"L", "rod.L"},           {"lp", "rod.lp"},           {"kappa", "rod.kappa"},
-               {"rod", "rod"},           {"eta", "solvent.eta"},     {"T", "solvent.T"},
-               {"zeta_perp", "solvent.zeta_perp"}, {"zeta_hat", "solvent.zeta_hat"},
-               {"rho", "solvent.rho"},   {"d", "rod.d"},             {"dims", "initial.dims"},
+    } map[] = {{"L", "rod.L"},
+               {"lp", "rod.lp"},
+               {"kappa", "rod.kappa"},
+               {"rod", "rod"},
+               {"eta", "solvent.eta"},
+               {"T", "solvent.T"},
+               {"zeta_perp", "solvent.zeta_perp"},
+               {"zeta_hat", "solvent.zeta_hat"},
+               {"rho", "solvent.rho"},
+               {"d", "rod.d"},
+               {"dims", "initial.dims"},
                {"beta", "initial.beta"},
-               {"qmin", "initial.qmin"}, {"qmax", "initial.qmax"},   {"q", "initial.q"},
-               {"eps", "initial.eps"},   {"spectrum", "initial.spectrum"},
-               {"modes", "initial"},     {"tau", "times"},           {"s", "n"}};
+               {"qmin", "initial.qmin"},
+               {"qmax", "initial.qmax"},
+               {"q", "initial.q"},
+               {"eps", "initial.eps"},
+               {"spectrum", "initial.spectrum"},
+               {"modes", "initial"},
+               {"tau", "times"},
+               {"s", "n"}};
     if (p == NULL || p[0] == '\0')
         return p;
     if (strcmp(p, "Lambda") == 0)
@@ -697,8 +724,9 @@ void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_r
     }
     if (endpoint == NULL || strcmp(endpoint, "scene") != 0) {
         char d[200];
-        snprintf(d, sizeof d, "no JSON endpoint /%.80s; POST /scene and POST /simulate take "
-                              "a JSON body",
+        snprintf(d, sizeof d,
+                 "no JSON endpoint /%.80s; POST /scene and POST /simulate take "
+                 "a JSON body",
                  endpoint ? endpoint : "");
         bk_response_problem(out, 404, "not-found", "Not found", NULL, d);
         return;

@@ -50,7 +50,7 @@
 #define SIM_MAX_TIMES 1000
 #define SIM_MAX_TABLE 100000
 #define SIM_MAX_POINTS 200000 /* profile values in a response (M x times x profiles) */
-#define SIM_MAX_KEPT 1e7        /* M x times: the library keeps 6 such arrays (480 MB) */
+#define SIM_MAX_KEPT 1e7      /* M x times: the library keeps 6 such arrays (480 MB) */
 #define SIM_DEFAULT_TOL 1e-6
 #define SIM_DEFAULT_THEORY_TOL 1e-8
 #define SIM_MAX_SEED 9007199254740992.0 /* 2^53: every integer up to it is exact */
@@ -175,7 +175,8 @@ static int parse_modes(sim_in *in, json_t *ini, const char *kind)
     else if (strcmp(kind, "peaked") == 0)
         p->modes.kind = BK_SPECTRUM_PEAKED;
     else
-        return bad(in, "initial.modes", "initial.modes must be \"flat\", \"power\" or \"peaked\"");
+        return bad(in, "initial.modes",
+                   "initial.modes must be \"flat\", \"power\" or \"peaked\"");
     return 0;
 }
 
@@ -324,9 +325,9 @@ static int parse(sim_in *in, json_t *root)
     if (!json_is_object(root))
         return bad(in, "", "the body must be a JSON object");
     if (unpack(in, root, "simulate", "{s:o, s:o, s:o, s:o, s?o, s?o, s?o, s?F, s?o, s?b, s?F}",
-               "rod", &rod, "initial", &ini, "times", &times, "observables", &obs,
-               "realisations", &jR, "seed", &jseed, "effects", &eff, "tol", &in->p.tol,
-               "max_steps", &jsteps, "theory", &theory, "theory_tol", &in->theory_tol) ||
+               "rod", &rod, "initial", &ini, "times", &times, "observables", &obs, "realisations",
+               &jR, "seed", &jseed, "effects", &eff, "tol", &in->p.tol, "max_steps", &jsteps,
+               "theory", &theory, "theory_tol", &in->theory_tol) ||
         parse_rod(in, rod) || parse_names(in, obs, eff))
         return -1;
     in->theory = theory;
@@ -492,17 +493,28 @@ static const char *body_param(const char *p)
 {
     static const struct {
         const char *lib, *body;
-    } map[] = {{"L", "rod.L"},           {"M", "rod.M"},
-               {"zeta", "rod.zeta"},     {"ends", "rod.ends"},
-               {"components", "effects"}, {"effects", "effects"},
-               {"modes.N", "initial.N"}, {"modes.beta", "initial.beta"},
-               {"modes.w", "initial.w"}, {"modes.kind", "initial.modes"},
-               {"eps0", "initial.eps0"}, {"random", "initial.random"},
-               {"spectrum", "initial"},  {"contour", "initial.contour"},
-               {"beta", "initial.beta"}, {"Lambda", "initial.Lambda"},
-               {"qmin", "initial.qmin"}, {"qmax", "initial.qmax"},
-               {"q", "initial.q"},       {"eps", "initial.eps"},
-               {"tau", "times"},         {"h_fixed", "tol"}};
+    } map[] = {{"L", "rod.L"},
+               {"M", "rod.M"},
+               {"zeta", "rod.zeta"},
+               {"ends", "rod.ends"},
+               {"components", "effects"},
+               {"effects", "effects"},
+               {"modes.N", "initial.N"},
+               {"modes.beta", "initial.beta"},
+               {"modes.w", "initial.w"},
+               {"modes.kind", "initial.modes"},
+               {"eps0", "initial.eps0"},
+               {"random", "initial.random"},
+               {"spectrum", "initial"},
+               {"contour", "initial.contour"},
+               {"beta", "initial.beta"},
+               {"Lambda", "initial.Lambda"},
+               {"qmin", "initial.qmin"},
+               {"qmax", "initial.qmax"},
+               {"q", "initial.q"},
+               {"eps", "initial.eps"},
+               {"tau", "times"},
+               {"h_fixed", "tol"}};
     for (size_t i = 0; p && i < sizeof map / sizeof map[0]; i++)
         if (strcmp(p, map[i].lib) == 0)
             return map[i].body;
@@ -531,8 +543,9 @@ static int over_budget(bkp_out *o, const sim_in *in, const bk_sim_cost *c, doubl
     o->slug = "cost-exceeds-deadline";
     o->title = "Estimated cost exceeds the compute deadline";
     snprintf(o->param, sizeof o->param, "%s",
-             c->realisations_fit >= 1 ? "realisations" : c->M_fit >= BK_SIM_M_MIN ? "rod.M"
-                                                                                   : "times");
+             c->realisations_fit >= 1   ? "realisations"
+             : c->M_fit >= BK_SIM_M_MIN ? "rod.M"
+                                        : "times");
     snprintf(o->detail, sizeof o->detail,
              "the simulation is estimated at %.3g s (%.3g steps per realisation, %zu "
              "realisation(s), M = %zu) against a compute deadline of %g s: ask %.96s, or run it "

@@ -76,8 +76,8 @@ static int parse_kind(bkp_args *a, tension_params *tp, int *kind)
             return bkp_arg_fail(a, rq != 0 ? "q" : "eps",
                                 "spectrum=table needs q=a,b,c and eps=a,b,c");
         if (nq != ne)
-            return bkp_arg_fail(a, "eps", "q and eps must have the same length (%zu and %zu)",
-                                nq, ne);
+            return bkp_arg_fail(a, "eps", "q and eps must have the same length (%zu and %zu)", nq,
+                                ne);
         tp->sp = bk_eps0_table(q, e, nq);
     }
     return 0;
@@ -194,8 +194,9 @@ static void put_spectrum(bkp_out *o, const bk_eps0 *sp)
         bkp_set_real_or_null(o, j, "qmax", sp->qmax);
     }
     bkp_set_str(o, j, "modes",
-                sp->modes == BK_EPS0_DISCRETE ? "hinged"
-                                              : (sp->modes == BK_EPS0_FREE ? "free" : "continuum"));
+                sp->modes == BK_EPS0_DISCRETE
+                    ? "hinged"
+                    : (sp->modes == BK_EPS0_FREE ? "free" : "continuum"));
     json_object_set_new(o->body, "spectrum", j);
 }
 
@@ -206,7 +207,7 @@ static double rel(double err, double val)
 
 /* everything /tension computes, with the statuses of the optional parts */
 typedef struct {
-    double *buf;             /* Phi, phi, Phi_err, phi_err, release, release_err (n each),
+    double *buf; /* Phi, phi, Phi_err, phi_err, release, release_err (n each),
                                 k, eps, eps_err, eps0 (nk each) */
     bk_adiabatic_result r;
     bk_value rg, tf;
@@ -312,8 +313,8 @@ static double worst_error(const tension_params *tp, const tension_out *t)
     }
     for (size_t i = 0; i < n; i++)
         worst = fmax(worst, rel(b[5 * n + i], rel0));
-    const bk_value *v[] = {&r->Phi_bulk, &r->phi_bulk, &r->delta_R, &t->rg, &r->lambda,
-                           &t->en.w2, &t->en.energy, &t->en.dissipation};
+    const bk_value *v[] = {&r->Phi_bulk, &r->phi_bulk, &r->delta_R,   &t->rg,
+                           &r->lambda,   &t->en.w2,    &t->en.energy, &t->en.dissipation};
     size_t nv = sizeof v / sizeof v[0] - (t->enst == BK_OK ? 0 : 3);
     for (size_t i = 0; i < nv; i++)
         worst = fmax(worst, rel(v[i]->err, v[i]->val));
@@ -406,9 +407,16 @@ static const bkp_param tension_params_t[] = {
      "arc lengths in [0, L] (1 to 10000 values); instead of n"},
     {"n", BKP_INTEGER, 0, "201", BKP_LO | BKP_HI, 2, BKP_MAX_GRID, NULL,
      "points of the uniform grid on [0, L] (without s)"},
-    BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END};
+    BKP_P_TOL,
+    BKP_P_FORMAT_ARRAY,
+    BKP_P_END};
 const bkp_endpoint bkp_ep_tension = {
-    .path = "tension", .params_size = sizeof(tension_params), .parse = tension_parse,
-    .compute = tension_compute, .csv_columns = tension_cols, .params = tension_params_t,
-    .summary = "whole-rod tension profile of a free rod at time tau (adiabatic solver, reduced units)",
+    .path = "tension",
+    .params_size = sizeof(tension_params),
+    .parse = tension_parse,
+    .compute = tension_compute,
+    .csv_columns = tension_cols,
+    .params = tension_params_t,
+    .summary =
+        "whole-rod tension profile of a free rod at time tau (adiabatic solver, reduced units)",
     .example = "spectrum=thermal lp=1 L=10 tau=1 n=5"};

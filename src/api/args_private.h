@@ -10,8 +10,8 @@
 
 struct bkp_args {
     const bk_query *q;
-    const bkp_param *params;  /* the endpoint's table (api_private.h) */
-    unsigned char *used;      /* per pair of q                       */
+    const bkp_param *params; /* the endpoint's table (api_private.h) */
+    unsigned char *used;     /* per pair of q                       */
     struct {
         char *key, *val;
     } canon[BKP_ARGS_MAX_CANON];

@@ -22,8 +22,8 @@ static void domain_text(const bkp_param *p, char *buf, size_t len)
     bkp_format_double(lo, sizeof lo, p->lo);
     bkp_format_double(hi, sizeof hi, p->hi);
     if ((p->bounds & BKP_LO) && (p->bounds & BKP_HI))
-        snprintf(buf + pos, len - pos, " in %s%s, %s%s", (p->bounds & BKP_XLO) ? "(" : "[", lo, hi,
-                 (p->bounds & BKP_XHI) ? ")" : "]");
+        snprintf(buf + pos, len - pos, " in %s%s, %s%s", (p->bounds & BKP_XLO) ? "(" : "[", lo,
+                 hi, (p->bounds & BKP_XHI) ? ")" : "]");
     else if (p->bounds & BKP_LO)
         snprintf(buf + pos, len - pos, " %s %s", (p->bounds & BKP_XLO) ? ">" : ">=", lo);
     else if (p->bounds & BKP_HI)
@@ -51,7 +51,8 @@ static int endpoint_text(FILE *f, const bkp_endpoint *ep)
 }
 
 static const char scene_help[] =
-    "buckle scene FILE.json -- a rod in SI units: POST " BK_API_PREFIX "/scene with FILE as its body\n"
+    "buckle scene FILE.json -- a rod in SI units: POST " BK_API_PREFIX
+    "/scene with FILE as its body\n"
     "  (FILE - reads standard input; openapi.yaml, SceneRequest)\n\n"
     "Members of the JSON body:\n"
     "  rod          required  {L: m, lp: m | kappa: J m, d: m (optional)}\n"
@@ -109,9 +110,9 @@ char *bk_api_help_json(void)
         for (const bkp_param *p = bkp_endpoints[i]->params; p->name; p++) {
             json_t *j = json_object();
             json_object_set_new(j, "name", json_string(p->name));
-            json_object_set_new(j, "type", json_string(p->kind == BKP_INTEGER && p->choices
-                                                           ? "integer"
-                                                           : kind[p->kind]));
+            json_object_set_new(
+                j, "type",
+                json_string(p->kind == BKP_INTEGER && p->choices ? "integer" : kind[p->kind]));
             json_object_set_new(j, "required", json_boolean(p->required));
             json_object_set_new(j, "default", p->def ? json_string(p->def) : json_null());
             if (p->bounds & BKP_LO)

@@ -36,13 +36,13 @@
 
 static void usage(FILE *f)
 {
-    fprintf(f,
-            "usage: buckle ENDPOINT [key=value ...]   the body of GET /v1/ENDPOINT?key=value&...\n"
-            "       buckle scene FILE.json            POST /v1/scene (FILE - reads stdin)\n"
-            "       buckle simulate FILE.json         POST /v1/simulate\n"
-            "       buckle help ENDPOINT | buckle ENDPOINT --help   its parameters\n"
-            "       buckle --help | --version\n\n"
-            "Endpoints:\n");
+    fprintf(
+        f, "usage: buckle ENDPOINT [key=value ...]   the body of GET /v1/ENDPOINT?key=value&...\n"
+           "       buckle scene FILE.json            POST /v1/scene (FILE - reads stdin)\n"
+           "       buckle simulate FILE.json         POST /v1/simulate\n"
+           "       buckle help ENDPOINT | buckle ENDPOINT --help   its parameters\n"
+           "       buckle --help | --version\n\n"
+           "Endpoints:\n");
     bk_api_help_list(f);
     fprintf(f, "\nExamples:\n"
                "  buckle alpha beta=2\n"
@@ -143,8 +143,8 @@ static int finish(bk_response *resp, int csv)
         json_t *j = json_loads(resp->body, 0, NULL);
         const char *detail = json_string_value(json_object_get(j, "detail"));
         const char *param = json_string_value(json_object_get(j, "param"));
-        fprintf(stderr, "buckle: %d %s%s%s\n", resp->status, param ? param : "", param ? ": " : "",
-                detail ? detail : "error");
+        fprintf(stderr, "buckle: %d %s%s%s\n", resp->status, param ? param : "",
+                param ? ": " : "", detail ? detail : "error");
         json_decref(j);
     }
     bk_response_clear(resp);
@@ -178,8 +178,8 @@ static int run_scene(int argc, char **argv)
     memset(&resp, 0, sizeof resp);
     if (argc != 3) {
         char detail[120];
-        snprintf(detail, sizeof detail, "usage: buckle %s FILE.json (FILE - reads standard input)",
-                 argv[1]);
+        snprintf(detail, sizeof detail,
+                 "usage: buckle %s FILE.json (FILE - reads standard input)", argv[1]);
         bk_response_problem(&resp, 400, "invalid-parameter", "Invalid parameter", NULL, detail);
         return finish(&resp, 0);
     }
@@ -253,8 +253,7 @@ int main(int argc, char **argv)
             break;
         }
         if (r != 0) {
-            bk_response_problem(&resp, 503, "overloaded", "Out of memory", NULL,
-                                "out of memory");
+            bk_response_problem(&resp, 503, "overloaded", "Out of memory", NULL, "out of memory");
             break;
         }
     }

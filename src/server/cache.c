@@ -307,7 +307,8 @@ enum bks_lookup bks_cache_get(bks_cache *c, const char *key, bks_entry **out, bk
     }
     c->misses++;
     f = calloc(1, sizeof *f);
-    if (f == NULL || (f->key = strdup(key)) == NULL || pthread_cond_init(&f->done_cv, NULL) != 0) {
+    if (f == NULL || (f->key = strdup(key)) == NULL ||
+        pthread_cond_init(&f->done_cv, NULL) != 0) {
         if (f)
             free(f->key);
         free(f);

@@ -33,14 +33,14 @@ typedef struct bks_entry bks_entry;
 /* What an entry holds (read-only once the entry is published). */
 typedef struct bks_result {
     const char *key;
-    int status;                /* 200, or the problem's status             */
-    const char *content_type;  /* static string                            */
+    int status;               /* 200, or the problem's status             */
+    const char *content_type; /* static string                            */
     const char *body;
     size_t body_len;
     double compute_seconds;
-    char etag[BKS_ETAG_LEN];   /* strong ETag of the body                   */
-    void *aux;                 /* owned by the entry, see bks_entry_set_aux */
-    int load_dependent;        /* depends on the load (a deadline): no-store */
+    char etag[BKS_ETAG_LEN]; /* strong ETag of the body                   */
+    void *aux;               /* owned by the entry, see bks_entry_set_aux */
+    int load_dependent;      /* depends on the load (a deadline): no-store */
 } bks_result;
 
 /* A new entry (one reference) with key copied and the body taken from

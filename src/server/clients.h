@@ -22,8 +22,8 @@
 typedef struct bks_clients bks_clients;
 
 typedef struct bks_client {
-    unsigned char addr[16]; /* IPv4 (mapped into IPv6 form) or IPv6 */
-    long conns;             /* open connections (table mutex)         */
+    unsigned char addr[16];  /* IPv4 (mapped into IPv6 form) or IPv6 */
+    long conns;              /* open connections (table mutex)         */
     size_t waiting, running; /* jobs of this address (pool mutex)     */
     struct bks_client *next;
 } bks_client;

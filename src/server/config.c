@@ -4,8 +4,8 @@
 
 #include <arpa/inet.h>
 #include <errno.h>
-#include <netinet/in.h>
 #include <math.h>
+#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,7 +86,8 @@ static void usage(FILE *f)
                  options[i].meta ? options[i].meta : "");
         fprintf(f, "  %-22s %s [%s]\n", lhs, options[i].help, options[i].env);
     }
-    fprintf(f, "  %-22s %s\n  %-22s %s\n", "--help", "this text", "--version", "print the version");
+    fprintf(f, "  %-22s %s\n  %-22s %s\n", "--help", "this text", "--version",
+            "print the version");
 }
 
 static int set(bks_config *cfg, const option *o, const char *val, const char *from)
@@ -94,9 +95,7 @@ static int set(bks_config *cfg, const option *o, const char *val, const char *fr
     char *dst = (char *)cfg + o->off;
     char *end;
     switch (o->kind) {
-    case K_FLAG:
-        *(int *)dst = 0;
-        return 0;
+    case K_FLAG: *(int *)dst = 0; return 0;
     case K_STR:
         if (strlen(val) >= o->size) {
             fprintf(stderr, "buckled: %s: value too long\n", from);

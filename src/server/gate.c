@@ -20,7 +20,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#define BKS_LINGER 2.0      /* seconds a refused connection may still send */
+#define BKS_LINGER 2.0       /* seconds a refused connection may still send */
 #define BKS_REFUSAL_MAX 2048 /* bytes of a refusal (head and problem body)  */
 #define BKS_ACCEPT_PAUSE 0.1 /* seconds without accepting after EMFILE etc.  */
 
@@ -138,7 +138,8 @@ static void accept_one(bks_gate *g, int fd, const struct sockaddr_storage *sa, s
         close(fd);
         return;
     }
-    bks_client *c = bks_clients_acquire(g->clients, (const struct sockaddr *)sa, g->cfg.per_client);
+    bks_client *c =
+        bks_clients_acquire(g->clients, (const struct sockaddr *)sa, g->cfg.per_client);
     pend *p = c ? calloc(1, sizeof *p) : NULL;
     if (p == NULL) {
         if (c == NULL)

@@ -46,11 +46,11 @@ typedef struct bks_gate_ops {
 } bks_gate_ops;
 
 typedef struct bks_gate_stats {
-    unsigned long refused_heads;   /* answered here with a problem     */
-    unsigned long client_limit;    /* closed: the address had per_client */
-    unsigned long connection_limit;/* closed: max_connections open     */
-    unsigned long header_timeouts; /* closed: no complete head in time */
-    long waiting;                  /* connections in the gate now       */
+    unsigned long refused_heads;    /* answered here with a problem     */
+    unsigned long client_limit;     /* closed: the address had per_client */
+    unsigned long connection_limit; /* closed: max_connections open     */
+    unsigned long header_timeouts;  /* closed: no complete head in time */
+    long waiting;                   /* connections in the gate now       */
 } bks_gate_stats;
 
 /* A gate on listen_fd (bound and listening; the gate owns it from here,

@@ -12,8 +12,8 @@
 struct bks_guarded {
     int fd;
     atomic_int phase;
-    _Atomic double t0;        /* start of the current phase */
-    atomic_size_t bytes;      /* body bytes in BKS_BODY      */
+    _Atomic double t0;   /* start of the current phase */
+    atomic_size_t bytes; /* body bytes in BKS_BODY      */
     int cut;
     bks_guarded *prev, *next;
 };

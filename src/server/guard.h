@@ -23,14 +23,15 @@ typedef struct bks_guarded bks_guarded;
 
 enum bks_phase { BKS_WAIT_HEADER, BKS_BODY, BKS_BUSY };
 
-bks_guard *bks_guard_new(double header_timeout, long min_rate) __attribute__((warn_unused_result));
+bks_guard *bks_guard_new(double header_timeout, long min_rate)
+    __attribute__((warn_unused_result));
 void bks_guard_free(bks_guard *g); /* NULL-safe; joins the thread */
 /* Register a connection's socket (phase BKS_WAIT_HEADER); NULL if out of
  * memory (the connection is then not guarded). */
 bks_guarded *bks_guard_open(bks_guard *g, int fd);
-void bks_guard_close(bks_guard *g, bks_guarded *c); /* NULL-safe */
+void bks_guard_close(bks_guard *g, bks_guarded *c);     /* NULL-safe */
 void bks_guard_phase(bks_guarded *c, enum bks_phase p); /* NULL-safe */
-void bks_guard_body(bks_guarded *c, size_t bytes);        /* NULL-safe */
+void bks_guard_body(bks_guarded *c, size_t bytes);      /* NULL-safe */
 /* Connections cut so far. */
 unsigned long bks_guard_cuts(bks_guard *g);
 

@@ -68,8 +68,9 @@ static enum bks_head_verdict request_line(const char *p, size_t n, bks_head_refu
     while (i < n && (unsigned char)p[i] > 0x20 && (unsigned char)p[i] < 0x7f)
         i++;
     if (i == t || i >= n || p[i] != ' ')
-        return refuse(why, 400, "the request target must be visible ASCII without spaces, "
-                                "followed by one space and the HTTP version");
+        return refuse(why, 400,
+                      "the request target must be visible ASCII without spaces, "
+                      "followed by one space and the HTTP version");
     const char *v = p + i + 1;
     size_t vn = n - i - 1;
     if (vn == 8 && memcmp(v, "HTTP/1.", 7) == 0 && (v[7] == '0' || v[7] == '1'))
@@ -110,15 +111,17 @@ static enum bks_head_verdict framing_field(const char *name, size_t nn, const ch
 static enum bks_head_verdict field_line(const char *p, size_t n, bks_head_refusal *why)
 {
     if (p[0] == ' ' || p[0] == '\t')
-        return refuse(why, 400, "obsolete line folding (a header line that starts with "
-                                "whitespace) is not accepted");
+        return refuse(why, 400,
+                      "obsolete line folding (a header line that starts with "
+                      "whitespace) is not accepted");
     size_t i = 0;
     while (i < n && tchar((unsigned char)p[i]))
         i++;
     if (i == n || p[i] != ':' || i == 0)
-        return refuse(why, 400, i < n && (p[i] == ' ' || p[i] == '\t')
-                                    ? "whitespace between a header name and its colon"
-                                    : "a header line is not NAME: VALUE");
+        return refuse(why, 400,
+                      i < n && (p[i] == ' ' || p[i] == '\t')
+                          ? "whitespace between a header name and its colon"
+                          : "a header line is not NAME: VALUE");
     for (size_t k = i + 1; k < n; k++) {
         unsigned char c = (unsigned char)p[k];
         if ((c < 0x20 && c != '\t') || c == 0x7f)
@@ -138,8 +141,9 @@ enum bks_head_verdict bks_head_screen(const char *buf, size_t len, size_t max_he
         size_t n = 0;
         int got = line(p, end, &n);
         if (got < 0)
-            return refuse(why, 400, "a line of the request head does not end in CRLF (bare LF "
-                                    "or CR)");
+            return refuse(why, 400,
+                          "a line of the request head does not end in CRLF (bare LF "
+                          "or CR)");
         if (got == 0) {
             if (len < max_head)
                 return BKS_HEAD_MORE;

@@ -20,14 +20,14 @@
 #include <stddef.h>
 
 enum bks_head_verdict {
-    BKS_HEAD_OK,     /* a complete, well-formed head                     */
-    BKS_HEAD_MORE,   /* well-formed so far; wait for more bytes           */
-    BKS_HEAD_REFUSE  /* *why says what to answer (then close)            */
+    BKS_HEAD_OK,    /* a complete, well-formed head                     */
+    BKS_HEAD_MORE,  /* well-formed so far; wait for more bytes           */
+    BKS_HEAD_REFUSE /* *why says what to answer (then close)            */
 };
 
 typedef struct bks_head_refusal {
-    int status;          /* 400, 413, 414, 431, 501 or 505 */
-    const char *slug;    /* problem type                   */
+    int status;       /* 400, 413, 414, 431, 501 or 505 */
+    const char *slug; /* problem type                   */
     const char *title;
     char detail[160];
 } bks_head_refusal;

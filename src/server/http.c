@@ -21,6 +21,7 @@
 #include <arpa/inet.h>
 #include <errno.h>
 #include <limits.h>
+#include <malloc.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <stdatomic.h>
@@ -30,7 +31,6 @@
 #include <string.h>
 #include <strings.h>
 #include <sys/socket.h>
-#include <malloc.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -86,7 +86,14 @@ typedef struct {
 } static_res;
 
 enum route {
-    R_UNKNOWN, R_API, R_SCENE, R_DASHBOARD, R_FAVICON, R_HEALTHZ, R_METRICS, R_OPENAPI,
+    R_UNKNOWN,
+    R_API,
+    R_SCENE,
+    R_DASHBOARD,
+    R_FAVICON,
+    R_HEALTHZ,
+    R_METRICS,
+    R_OPENAPI,
     R_LEGACY, /* an API path without /v1: 308 to it */
     R_KEY     /* KEY_ROUTE + an API path: its cache key */
 };
@@ -123,11 +130,11 @@ typedef struct {
     char *body; /* POST /scene: the request body, at most max_body bytes */
     size_t body_len;
     int body_too_large;
-    int refuse;       /* found in the raw request line: 400 (NUL) or 414 (arguments) */
-    size_t nargs;     /* query arguments counted in the raw target */
-    struct job *job;  /* the computation this request waits for (suspended) */
+    int refuse;             /* found in the raw request line: 400 (NUL) or 414 (arguments) */
+    size_t nargs;           /* query arguments counted in the raw target */
+    struct job *job;        /* the computation this request waits for (suspended) */
     enum bks_coding coding; /* negotiated from Accept-Encoding */
-    int overflow;     /* the compute queue was full */
+    int overflow;           /* the compute queue was full */
 } req_state;
 
 static double now(void)
@@ -171,8 +178,8 @@ static bks_client *conn_client(struct MHD_Connection *c)
  * origin may read the answers, a cross-site POST needs a preflight). */
 static const char *const common_headers[][2] = {
     {"Access-Control-Allow-Origin", "*"},
-    {"Access-Control-Expose-Headers",
-     "ETag, Server-Timing, Cache-Status, Retry-After, Buckle-Version, Location, Content-Disposition"},
+    {"Access-Control-Expose-Headers", "ETag, Server-Timing, Cache-Status, Retry-After, "
+                                      "Buckle-Version, Location, Content-Disposition"},
     {"Buckle-Version", BK_VERSION " (API " BK_API_VERSION ")"},
     {"Timing-Allow-Origin", "*"},
     {"X-Content-Type-Options", "nosniff"},
@@ -404,8 +411,8 @@ static enum MHD_Result serve_static(struct MHD_Connection *c, req_state *rs, sta
     const gz_rep *gz = s->gz && want_gzip(rs, s->len) ? s->gz : NULL;
     const char *inm = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "If-None-Match");
     if (etag_matches(inm, gz ? gz->etag : s->etag))
-        return send_304(c, rs, gz ? gz->etag : s->etag, gz ? gz->len : s->len,
-                        s->cache_control, NULL);
+        return send_304(c, rs, gz ? gz->etag : s->etag, gz ? gz->len : s->len, s->cache_control,
+                        NULL);
     return queue(c, rs, 200, gz ? gz->hit : s->resp, gz ? gz->len : s->len, 0);
 }
 
@@ -417,10 +424,11 @@ static enum MHD_Result serve_metrics(bks_server *s, struct MHD_Connection *c, re
     bks_pool_stats_get(s->pool, &ps);
     bks_gate_stats gs;
     bks_gate_stats_get(s->gate, &gs);
-    bks_load_stats ls = {ps.waiting, ps.capacity, ps.share, ps.running, ps.threads,
-                         bks_clients_count(s->clients), gs.waiting, ps.queue_full,
-                         ps.share_full, gs.client_limit, gs.connection_limit,
-                         gs.header_timeouts, gs.refused_heads};
+    bks_load_stats ls = {ps.waiting,      ps.capacity,         ps.share,
+                         ps.running,      ps.threads,          bks_clients_count(s->clients),
+                         gs.waiting,      ps.queue_full,       ps.share_full,
+                         gs.client_limit, gs.connection_limit, gs.header_timeouts,
+                         gs.refused_heads};
     size_t len = 0;
     char *text = bks_metrics_render(s->metrics, &cs, &ls, &len);
     if (text == NULL)
@@ -534,8 +542,7 @@ static struct MHD_Response *entry_response(const bks_result *res, bks_entry *e, 
     } else {
         bks_entry_ref(e); /* the entry holds gz, gz the bytes */
         r = MHD_create_response_from_buffer_with_free_callback_cls(
-            gz ? gz->len : res->body_len, (void *)(gz ? gz->body : res->body), entry_unref_cb,
-            e);
+            gz ? gz->len : res->body_len, (void *)(gz ? gz->body : res->body), entry_unref_cb, e);
         if (r == NULL)
             bks_entry_unref(e);
     }
@@ -642,10 +649,10 @@ typedef void (*compute_fn)(struct job *j, bk_response *out);
 typedef struct job {
     bks_server *s;
     struct MHD_Connection *c;
-    char key[96 + 1];          /* POST keys; API keys use req's             */
+    char key[96 + 1]; /* POST keys; API keys use req's             */
     const char *keyp;
-    bk_request *req;           /* owned (API requests)                      */
-    const char *body;          /* borrowed from the suspended request       */
+    bk_request *req;  /* owned (API requests)                      */
+    const char *body; /* borrowed from the suspended request       */
     size_t len;
     compute_fn compute;
     enum bks_coding coding; /* the client's, to compress in the worker */
@@ -740,8 +747,9 @@ static void job_run(void *arg)
     bk_response_clear(&b);
     /* a large computation leaves freed arenas behind in this thread: give
      * them back, so that RSS returns near its baseline (issue 11, item 8) */
-    if (j->how == HOW_MISS && (j->e == NULL || bks_entry_result(j->e)->body_len > BKS_TRIM_BYTES ||
-                               bks_entry_result(j->e)->compute_seconds > 0.05))
+    if (j->how == HOW_MISS &&
+        (j->e == NULL || bks_entry_result(j->e)->body_len > BKS_TRIM_BYTES ||
+         bks_entry_result(j->e)->compute_seconds > 0.05))
         malloc_trim(0);
 }
 
@@ -800,8 +808,8 @@ static enum MHD_Result answer_job(struct MHD_Connection *c, req_state *rs)
         ret = reply_entry(j->s, c, rs, j->e, j->how, j->st, j->wait_s);
     } else {
         rs->cache = "miss";
-        ret = send_bk(c, rs, &j->fail, CC_NONE, j->fail.status == 503 ? "Retry-After" : NULL,
-                      "1");
+        ret =
+            send_bk(c, rs, &j->fail, CC_NONE, j->fail.status == 503 ? "Retry-After" : NULL, "1");
     }
     job_free(j);
     return ret;
@@ -973,9 +981,9 @@ static enum MHD_Result serve_key(bks_server *s, struct MHD_Connection *c, req_st
     int label, oom = a.q == NULL;
     if (!oom && classify(s, inner, &label) == R_API) {
         MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, add_arg, &a);
-        oom = a.oom || (!a.bad &&
-                        bk_api_prepare(inner + sizeof BK_API_PREFIX, a.q, &req, &b) != 0 &&
-                        b.status == 503);
+        oom = a.oom ||
+              (!a.bad && bk_api_prepare(inner + sizeof BK_API_PREFIX, a.q, &req, &b) != 0 &&
+               b.status == 503);
     }
     bk_response_clear(&b);
     bk_query_free(a.q);
@@ -1030,7 +1038,8 @@ static enum MHD_Result not_found(struct MHD_Connection *c, req_state *rs, const 
 
 static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs, const char *allow)
 {
-    struct MHD_Response *r = MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
+    struct MHD_Response *r =
+        MHD_create_response_from_buffer(0, (char *)"", MHD_RESPMEM_PERSISTENT);
     if (r == NULL)
         return MHD_NO;
     const char *want =
@@ -1046,7 +1055,6 @@ static enum MHD_Result preflight(struct MHD_Connection *c, req_state *rs, const 
     add_common(r);
     return queue(c, rs, 204, r, 0, 1);
 }
-
 
 /* ---- strict framing, limits, media type ---------------------------------- */
 
@@ -1117,8 +1125,8 @@ static int refuse_scene(struct MHD_Connection *c, req_state *rs, const char *pat
     if (ce && strcasecmp(ce, "identity") != 0) {
         /* RFC 9110 §15.5.16: 415 with the codings accepted in Accept-Encoding */
         snprintf(detail, sizeof detail,
-                 "POST %s takes an uncompressed JSON body, got Content-Encoding \"%.40s\"",
-                 path, printable_header(ce) ? ce : "?");
+                 "POST %s takes an uncompressed JSON body, got Content-Encoding \"%.40s\"", path,
+                 printable_header(ce) ? ce : "?");
         *r = send_problem(c, rs, 415, "unsupported-media-type", "Unsupported media type", detail,
                           "Accept-Encoding", "identity");
         return 1;
@@ -1127,7 +1135,10 @@ static int refuse_scene(struct MHD_Connection *c, req_state *rs, const char *pat
     if (!is_json_type(ct)) {
         snprintf(detail, sizeof detail,
                  "POST %s takes Content-Type: application/json, got %s%.60s%s", path,
-                 ct ? "\"" : "", ct && printable_header(ct) ? ct : ct ? "?" : "none",
+                 ct ? "\"" : "",
+                 ct && printable_header(ct) ? ct
+                 : ct                       ? "?"
+                                            : "none",
                  ct ? "\"" : "");
         *r = send_problem(c, rs, 415, "unsupported-media-type", "Unsupported media type", detail,
                           "Accept-Post", "application/json");
@@ -1143,7 +1154,8 @@ static int refuse_scene(struct MHD_Connection *c, req_state *rs, const char *pat
                  "JSON body",
                  path, printable(arg) ? arg : "?");
         bk_response_problem(&b, 400, "invalid-parameter", "Invalid parameter",
-                            printable(arg) && strlen(arg) < BK_ERROR_PARAM_LEN ? arg : NULL, detail);
+                            printable(arg) && strlen(arg) < BK_ERROR_PARAM_LEN ? arg : NULL,
+                            detail);
         *r = send_bk(c, rs, &b, CC_NONE, NULL, NULL);
         return 1;
     }
@@ -1301,8 +1313,8 @@ static int refuse_request(bks_server *s, struct MHD_Connection *c, req_state *rs
         snprintf(detail, sizeof detail, "%s answers %s only",
                  rt == R_API || printable(url) ? url : "this resource",
                  rt == R_SCENE ? "POST (a JSON body) and OPTIONS" : "GET, HEAD and OPTIONS");
-        *r = send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail,
-                          "Allow", rt == R_SCENE ? ALLOW_POST : ALLOW);
+        *r = send_problem(c, rs, 405, "method-not-allowed", "Method not allowed", detail, "Allow",
+                          rt == R_SCENE ? ALLOW_POST : ALLOW);
     } else if (rs->coding == BKS_UNACCEPTABLE) {
         *r = send_problem(c, rs, 406, "not-acceptable", "Not acceptable",
                           "Accept-Encoding refuses both identity and gzip, the codings this "
@@ -1312,8 +1324,7 @@ static int refuse_request(bks_server *s, struct MHD_Connection *c, req_state *rs
         *r = send_problem(c, rs, 413, "payload-too-large", "Content too large",
                           "GET and HEAD take no request body", NULL, NULL);
     } else if (rs->body_too_large) {
-        snprintf(detail, sizeof detail, "the request body is larger than %zu bytes",
-                 s->max_body);
+        snprintf(detail, sizeof detail, "the request body is larger than %zu bytes", s->max_body);
         *r = send_problem(c, rs, 413, "payload-too-large", "Content too large", detail, NULL,
                           NULL);
     } else {
@@ -1335,8 +1346,7 @@ static enum MHD_Result serve_route(bks_server *s, struct MHD_Connection *c, req_
     case R_OPENAPI:
         if (s->openapi.resp == NULL)
             return send_problem(c, rs, 404, "not-found", "Not found",
-                                "openapi.yaml was not found when the daemon started", NULL,
-                                NULL);
+                                "openapi.yaml was not found when the daemon started", NULL, NULL);
         return serve_static(c, rs, &s->openapi);
     case R_METRICS: return serve_metrics(s, c, rs);
     case R_KEY: return serve_key(s, c, rs, url + sizeof KEY_ROUTE - 1);
@@ -1361,8 +1371,8 @@ static enum step collect_body(bks_server *s, struct MHD_Connection *c, req_state
             snprintf(detail, sizeof detail,
                      "the request body has %.20s bytes; at most %zu are accepted", cl,
                      s->max_body);
-            *r = send_problem(c, rs, 413, "payload-too-large", "Content too large", detail,
-                              NULL, NULL);
+            *r = send_problem(c, rs, 413, "payload-too-large", "Content too large", detail, NULL,
+                              NULL);
             return STEP_FAIL;
         }
         return STEP_WAIT;
@@ -1515,8 +1525,8 @@ static void access_log(struct MHD_Connection *c, const req_state *rs, double dt,
             inet_ntop(AF_INET, &((const struct sockaddr_in *)(const void *)sa)->sin_addr, addr,
                       sizeof addr);
         else if (sa->sa_family == AF_INET6)
-            inet_ntop(AF_INET6, &((const struct sockaddr_in6 *)(const void *)sa)->sin6_addr,
-                      addr, sizeof addr);
+            inet_ntop(AF_INET6, &((const struct sockaddr_in6 *)(const void *)sa)->sin6_addr, addr,
+                      sizeof addr);
     }
     char target[4 * LOG_URI_MAX + 8];
     size_t t = 0;
@@ -1678,8 +1688,8 @@ static size_t gate_format(void *ctx, const bks_head_refusal *why, char *buf, siz
 /* The metric labels: the API endpoints, then the daemon's own resources. */
 static int make_metrics(bks_server *s)
 {
-    const char *const own[] = {"dashboard", "healthz", "metrics", "openapi.yaml", "scene",
-                               "simulate", "cache-key"};
+    const char *const own[] = {"dashboard", "healthz",  "metrics",  "openapi.yaml",
+                               "scene",     "simulate", "cache-key"};
     const char *const *eps = bk_api_endpoints();
     size_t n = 0, k = sizeof own / sizeof own[0];
     while (eps[n])
@@ -1747,16 +1757,13 @@ static int start_mhd(bks_server *s)
     unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO | MHD_USE_ITC |
                      MHD_USE_ERROR_LOG | MHD_ALLOW_SUSPEND_RESUME | MHD_USE_NO_LISTEN_SOCKET;
     s->d = MHD_start_daemon(
-        flags, 0, NULL, NULL, handler, s,
-        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads,
+        flags, 0, NULL, NULL, handler, s, MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads,
         MHD_OPTION_CONNECTION_LIMIT, (unsigned)cfg->max_connections,
-        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout,
-        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)cfg->conn_memory_kb * 1024,
-        MHD_OPTION_STRICT_FOR_CLIENT, (int)0, /* Host and framing: checked here, answered as problems */
-        MHD_OPTION_URI_LOG_CALLBACK, uri_log, s,
-        MHD_OPTION_NOTIFY_COMPLETED, completed, s,
-        MHD_OPTION_NOTIFY_CONNECTION, conn_notify, s,
-        MHD_OPTION_END);
+        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout, MHD_OPTION_CONNECTION_MEMORY_LIMIT,
+        (size_t)cfg->conn_memory_kb * 1024, MHD_OPTION_STRICT_FOR_CLIENT,
+        (int)0, /* Host and framing: checked here, answered as problems */
+        MHD_OPTION_URI_LOG_CALLBACK, uri_log, s, MHD_OPTION_NOTIFY_COMPLETED, completed, s,
+        MHD_OPTION_NOTIFY_CONNECTION, conn_notify, s, MHD_OPTION_END);
     return s->d ? 0 : -1;
 }
 

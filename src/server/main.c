@@ -62,7 +62,9 @@ int main(int argc, char **argv)
         if (sig == SIGTERM || sig == SIGINT)
             break;
         fprintf(stderr, "buckled: %s ignored (SIGTERM or SIGINT stops)\n",
-                sig == SIGHUP ? "SIGHUP" : sig == SIGUSR1 ? "SIGUSR1" : "SIGUSR2");
+                sig == SIGHUP    ? "SIGHUP"
+                : sig == SIGUSR1 ? "SIGUSR1"
+                                 : "SIGUSR2");
     }
     fprintf(stderr, "buckled: %s: stopping (in-flight requests finish first)\n",
             sig == SIGINT ? "SIGINT" : "SIGTERM");
@@ -73,8 +75,7 @@ int main(int argc, char **argv)
          * their 422 within about a solver step, then the rest is closed */
         bks_server_cancel(s);
         drained = bks_server_drain(s, 1.0);
-        fprintf(stderr, "buckled: requests still running after %ld s; %s\n",
-                cfg.shutdown_timeout,
+        fprintf(stderr, "buckled: requests still running after %ld s; %s\n", cfg.shutdown_timeout,
                 drained == 0 ? "interrupted and answered" : "closing them");
     }
     bks_server_stop(s);

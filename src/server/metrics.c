@@ -11,13 +11,13 @@
 #include "buckle/buckle.h"
 
 /* Status codes the daemon answers with; anything else counts as "other". */
-static const int codes[] = {200, 204, 304, 400, 404, 405, 406, 412, 413, 414, 415, 422, 431, 503, 0};
+static const int codes[] = {200, 204, 304, 400, 404, 405, 406, 412,
+                            413, 414, 415, 422, 431, 503, 0};
 #define NCODES (sizeof codes / sizeof codes[0])
 
 /* Latency buckets, seconds (upper bounds; +Inf implied). */
-static const double bounds[] = {0.0001, 0.00025, 0.0005, 0.001, 0.0025, 0.005, 0.01,
-                                0.025,  0.05,    0.1,    0.25,  0.5,    1,     2.5,
-                                5,      10,      30};
+static const double bounds[] = {0.0001, 0.00025, 0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05,
+                                0.1,    0.25,    0.5,    1,     2.5,    5,     10,   30};
 #define NBOUNDS (sizeof bounds / sizeof bounds[0])
 
 typedef struct {
@@ -172,8 +172,8 @@ static void render_requests(sbuf *b, const bks_metrics *m)
             if (v == 0 && codes[c] != 200)
                 continue;
             if (codes[c])
-                put(b, "buckled_requests_total{endpoint=\"%s\",code=\"%d\"} %llu\n",
-                    m->labels[i], codes[c], v);
+                put(b, "buckled_requests_total{endpoint=\"%s\",code=\"%d\"} %llu\n", m->labels[i],
+                    codes[c], v);
             else
                 put(b, "buckled_requests_total{endpoint=\"%s\",code=\"other\"} %llu\n",
                     m->labels[i], v);
@@ -185,23 +185,27 @@ static void render_requests(sbuf *b, const bks_metrics *m)
         for (size_t k = 0; k <= NBOUNDS; k++) {
             cum += LOAD(m->per[i].bucket[k]);
             if (k < NBOUNDS)
-                put(b, "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"%g\"} %llu\n",
+                put(b,
+                    "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"%g\"} %llu\n",
                     m->labels[i], bounds[k], cum);
             else
-                put(b, "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"+Inf\"} "
-                       "%llu\n",
+                put(b,
+                    "buckled_request_duration_seconds_bucket{endpoint=\"%s\",le=\"+Inf\"} "
+                    "%llu\n",
                     m->labels[i], cum);
         }
-        put(b, "buckled_request_duration_seconds_sum{endpoint=\"%s\"} %.9f\n",
-            m->labels[i], 1e-9 * (double)LOAD(m->per[i].sum_ns));
+        put(b, "buckled_request_duration_seconds_sum{endpoint=\"%s\"} %.9f\n", m->labels[i],
+            1e-9 * (double)LOAD(m->per[i].sum_ns));
         put(b, "buckled_request_duration_seconds_count{endpoint=\"%s\"} %llu\n", m->labels[i],
             cum);
     }
-    put(b, "# HELP buckled_requests_in_flight Requests being answered now.\n"
-           "# TYPE buckled_requests_in_flight gauge\nbuckled_requests_in_flight %ld\n",
+    put(b,
+        "# HELP buckled_requests_in_flight Requests being answered now.\n"
+        "# TYPE buckled_requests_in_flight gauge\nbuckled_requests_in_flight %ld\n",
         bks_metrics_in_flight(m));
-    put(b, "# HELP buckled_connections_open Open client connections.\n"
-           "# TYPE buckled_connections_open gauge\nbuckled_connections_open %ld\n",
+    put(b,
+        "# HELP buckled_connections_open Open client connections.\n"
+        "# TYPE buckled_connections_open gauge\nbuckled_connections_open %ld\n",
         bks_metrics_connections(m));
 }
 
@@ -216,18 +220,19 @@ static void render_cache(sbuf *b, const bks_metrics *m, const bks_cache_stats *c
 {
     series(b, "buckled_solver_calls_total", "counter",
            "Computations run by libbuckle (cache misses).", LOAD(m->solver_calls));
-    put(b, "# HELP buckled_solver_seconds_total Time spent computing.\n"
-           "# TYPE buckled_solver_seconds_total counter\nbuckled_solver_seconds_total %.9f\n",
+    put(b,
+        "# HELP buckled_solver_seconds_total Time spent computing.\n"
+        "# TYPE buckled_solver_seconds_total counter\nbuckled_solver_seconds_total %.9f\n",
         1e-9 * (double)LOAD(m->solver_ns));
-    series(b, "buckled_cache_hits_total", "counter",
-           "Requests answered from the result cache.", cs->hits);
+    series(b, "buckled_cache_hits_total", "counter", "Requests answered from the result cache.",
+           cs->hits);
     series(b, "buckled_cache_misses_total", "counter", "Requests that computed their result.",
            cs->misses);
     series(b, "buckled_cache_collapsed_total", "counter",
            "Requests that waited for an identical request's computation (single flight).",
            cs->collapsed);
-    series(b, "buckled_cache_evictions_total", "counter",
-           "Entries evicted to hold the byte cap.", cs->evictions);
+    series(b, "buckled_cache_evictions_total", "counter", "Entries evicted to hold the byte cap.",
+           cs->evictions);
     series(b, "buckled_cache_inserts_total", "counter", "Entries stored.", cs->inserts);
     series(b, "buckled_cache_too_large_total", "counter",
            "Results larger than the whole cache, not stored.", cs->too_large);
@@ -240,8 +245,8 @@ static void render_cache(sbuf *b, const bks_metrics *m, const bks_cache_stats *c
 
 static void render_load(sbuf *b, const bks_load_stats *ls)
 {
-    series(b, "buckled_queue_depth", "gauge",
-           "Computations waiting for a compute worker.", ls->queue_waiting);
+    series(b, "buckled_queue_depth", "gauge", "Computations waiting for a compute worker.",
+           ls->queue_waiting);
     series(b, "buckled_queue_capacity", "gauge", "Computations that may wait (--queue).",
            ls->queue_capacity);
     series(b, "buckled_queue_share", "gauge",
@@ -249,16 +254,17 @@ static void render_load(sbuf *b, const bks_load_stats *ls)
     series(b, "buckled_workers_busy", "gauge", "Compute workers running a computation.",
            ls->workers_busy);
     series(b, "buckled_workers", "gauge", "Compute workers (--workers).", ls->workers);
-    series(b, "buckled_clients_open", "gauge",
-           "Client addresses with an open connection.", ls->clients);
-    put(b, "# HELP buckled_rejections_total Requests and connections refused for load, by "
-           "reason: queue_full and client_share (503), client_connections and connections "
-           "(closed at accept, --per-client and --max-connections).\n"
-           "# TYPE buckled_rejections_total counter\n"
-           "buckled_rejections_total{reason=\"queue_full\"} %lu\n"
-           "buckled_rejections_total{reason=\"client_share\"} %lu\n"
-           "buckled_rejections_total{reason=\"client_connections\"} %lu\n"
-           "buckled_rejections_total{reason=\"connections\"} %lu\n",
+    series(b, "buckled_clients_open", "gauge", "Client addresses with an open connection.",
+           ls->clients);
+    put(b,
+        "# HELP buckled_rejections_total Requests and connections refused for load, by "
+        "reason: queue_full and client_share (503), client_connections and connections "
+        "(closed at accept, --per-client and --max-connections).\n"
+        "# TYPE buckled_rejections_total counter\n"
+        "buckled_rejections_total{reason=\"queue_full\"} %lu\n"
+        "buckled_rejections_total{reason=\"client_share\"} %lu\n"
+        "buckled_rejections_total{reason=\"client_connections\"} %lu\n"
+        "buckled_rejections_total{reason=\"connections\"} %lu\n",
         ls->queue_full, ls->share_full, ls->client_limit, ls->connection_limit);
     series(b, "buckled_gate_waiting", "gauge",
            "Connections whose first request head is not complete yet.",
@@ -277,8 +283,9 @@ char *bks_metrics_render(const bks_metrics *m, const bks_cache_stats *cs,
     sbuf b = {malloc(16384), 0, 16384, 0};
     if (b.s == NULL)
         return NULL;
-    put(&b, "# HELP buckled_build_info Version of buckled.\n# TYPE buckled_build_info gauge\n"
-            "buckled_build_info{version=\"%s\"} 1\n",
+    put(&b,
+        "# HELP buckled_build_info Version of buckled.\n# TYPE buckled_build_info gauge\n"
+        "buckled_build_info{version=\"%s\"} 1\n",
         BK_VERSION);
     render_requests(&b, m);
     render_cache(&b, m, cs);

@@ -38,9 +38,9 @@ void bks_metrics_solver(bks_metrics *m, double seconds);
 typedef struct bks_load_stats {
     size_t queue_waiting, queue_capacity, queue_share, workers_busy, workers, clients;
     long gate_waiting;
-    unsigned long queue_full, share_full;          /* 503: queue full, client's share full */
-    unsigned long client_limit, connection_limit;  /* closed at accept                     */
-    unsigned long header_timeouts, refused_heads;  /* the gate                             */
+    unsigned long queue_full, share_full;         /* 503: queue full, client's share full */
+    unsigned long client_limit, connection_limit; /* closed at accept                     */
+    unsigned long header_timeouts, refused_heads; /* the gate                             */
 } bks_load_stats;
 
 /* The exposition text (malloc'd, NUL-terminated), or NULL. */

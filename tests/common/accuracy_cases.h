@@ -231,8 +231,8 @@ static void time_confined(const bka_case *c, double tol)
 
 /* "direct 352 / continuum 48 / linear 0 / etol 0" over the timed history
  * (for the benchmark's table) */
-__attribute__((unused)) static void bka_history_methods(const bka_case *c, double tol,
-                                                         char *buf, size_t len)
+__attribute__((unused)) static void bka_history_methods(const bka_case *c, double tol, char *buf,
+                                                        size_t len)
 {
     static bk_confined_point out[400];
     memset(out, 0, sizeof out);

@@ -68,8 +68,8 @@ static void test_refs(void)
                 scale = q == 3 ? res.Phi_mid.val : res.phi_mid.val;
                 what = q == 3 ? "Phi(s)" : "phi(s)";
             } else {
-                bk_value b = q == 1 ? res.Phi_bulk
-                                    : (q == 2 ? res.phi_bulk : (q == 5 ? res.delta_R : rg));
+                bk_value b =
+                    q == 1 ? res.Phi_bulk : (q == 2 ? res.phi_bulk : (q == 5 ? res.delta_R : rg));
                 v = b.val;
                 e = b.err;
                 scale = fabs(ref);
@@ -77,8 +77,9 @@ static void test_refs(void)
             }
             double d = fabs(v - ref) / scale;
             worst = fmax(worst, d);
-            bkt_ok(d <= 1e-12, "case %d beta=%g qmin=%g qmax=%g %s L=%g tau=%g: %s(s=%g) %.17g "
-                               "ref %.17g rel %.2g",
+            bkt_ok(d <= 1e-12,
+                   "case %d beta=%g qmin=%g qmax=%g %s L=%g tau=%g: %s(s=%g) %.17g "
+                   "ref %.17g rel %.2g",
                    c, beta, qmin, qmax, modes ? "discrete" : "continuum", L, tau, what, s, v, ref,
                    d);
             bkt_ok(fabs(v - ref) <= fmax(e, 1e-12 * scale) * 1.0 + 2.0 * DBL_EPSILON * scale,
@@ -123,8 +124,9 @@ static void test_paths(void)
         w = fmax(w, fabs(Pt[i] - Pp[i]) / rp.Phi_mid.val);
         w = fmax(w, fabs(ft[i] - fp[i]) / rp.phi_mid.val);
     }
-    bkt_ok(w <= 1e-10, "table (Steffen in log-log, Gauss-Legendre) = incomplete-Gamma power law "
-                       "with cutoffs: worst %.2g",
+    bkt_ok(w <= 1e-10,
+           "table (Steffen in log-log, Gauss-Legendre) = incomplete-Gamma power law "
+           "with cutoffs: worst %.2g",
            w);
     bkt_ok(fabs(rt.delta_R.val - rp.delta_R.val) <= 1e-10 * rp.delta_R.val,
            "table vs power: delta_R %.17g %.17g", rt.delta_R.val, rp.delta_R.val);
@@ -143,8 +145,8 @@ static void test_paths(void)
         st = bk_adiabatic_bulk(&d, L, 1.0, 1e-12, &Pd, NULL, NULL, &err);
         double rel = fabs(Pd.val - Pc.val) / Pc.val;
         double Dt = 3.14159265358979323846 / L;
-        bkt_ok(st == BK_OK && rel < 2.0 * Dt, "discrete bulk at pi/L = %g: |dPhi|/Phi = %.3g",
-               Dt, rel);
+        bkt_ok(st == BK_OK && rel < 2.0 * Dt, "discrete bulk at pi/L = %g: |dPhi|/Phi = %.3g", Dt,
+               rel);
         if (!(rel < prev / 5.0))
             mono = 0;
         prev = rel;
@@ -202,14 +204,16 @@ static void test_type2_limits(void)
         for (int i = 0; i < 25; i++)
             w = fmax(w, fabs(phi[i] / pb - chi[i]));
         worst_chi = fmax(worst_chi, w);
-        bkt_ok(w <= 1e-6, "tau=%g: phi/sqrt(alpha_2/tau) collapses onto chi_2(s/lambda_2): max "
-                          "dev %.2g <= 1e-6",
+        bkt_ok(w <= 1e-6,
+               "tau=%g: phi/sqrt(alpha_2/tau) collapses onto chi_2(s/lambda_2): max "
+               "dev %.2g <= 1e-6",
                tau, w);
         bkt_ok(fabs(r.lambda.val - lam.val) <= 1e-14 * lam.val && r.lambda_def == BK_LAMBDA_BETA,
                "lambda = lambda_2 = zeta^-1/2 Lambda^1/2 tau^1/8 (Eq. lambda-2)");
     }
-    printf("type II limits: mid-rod tension within %.2g of sqrt(alpha_2/tau), chi_2 within %.2g\n",
-           worst_mid, worst_chi);
+    printf(
+        "type II limits: mid-rod tension within %.2g of sqrt(alpha_2/tau), chi_2 within %.2g\n",
+        worst_mid, worst_chi);
     /* lambda ~ tau^(1/8), measured as the displacement thickness on a long rod */
     double Lr = 1e4;
     double d1 = thickness(&sp, Lr, 1.0), d2 = thickness(&sp, Lr, 256.0);
@@ -308,8 +312,9 @@ static void test_observables(void)
            "delta R: the exponent passes 5/16 at lambda/L = %.3f (tau = %.3g tau_f), O(1) as "
            "lambda(tau_f) = L defines it",
            lam_x, tx / tf.val);
-    bkt_ok(fabs(lam_x - lx) < 0.1, "delta R: asymptotes meet at lambda/L = |c_0|/(2 psi'(0)) = "
-                                   "%.4f, the exponent midpoint at %.4f",
+    bkt_ok(fabs(lam_x - lx) < 0.1,
+           "delta R: asymptotes meet at lambda/L = |c_0|/(2 psi'(0)) = "
+           "%.4f, the exponent midpoint at %.4f",
            lx, lam_x);
     printf("delta R: exponents %.5f (tau = 1e-10 tau_f) and %.5f (1e10 tau_f); the exponent "
            "passes 5/16 at tau = %.3g tau_f (lambda/L = %.3f), the asymptotes meet at lambda/L "
@@ -323,7 +328,8 @@ static void test_observables(void)
         BKT_OK(bk_adiabatic_get(A, &rr, &err));
         double want = fabs(c0) * pow(tau, 0.25) * L; /* Lambda = 1: eps_s = tau^(1/4) */
         bkt_ok(fabs(rr.delta_R.val - want) <= 1e-3 * want,
-               "tau = 1e10 tau_f: delta R = |I(0,tau)| L = %.6g (got %.6g)", want, rr.delta_R.val);
+               "tau = 1e10 tau_f: delta R = |I(0,tau)| L = %.6g (got %.6g)", want,
+               rr.delta_R.val);
     }
     /* delta R_G ~ tau^(1/2) at short times, with the bulk formula 2 sqrt3 Phi_b/(zeta L) */
     st = bk_adiabatic_solve(A, &sp, L, tf.val * 1e-24, 1e-10, &err);
@@ -354,7 +360,8 @@ static void test_observables(void)
             double w = 0.0;
             for (int k = 0; k < 3; k++) {
                 double g = 0.5 * BK_ZETA_HAT * sq[k] * (L - sq[k]);
-                double P0 = g * fabs(c0) * pow(tau, 0.25), f0 = g * fabs(c0) * 0.25 * pow(tau, -0.75);
+                double P0 = g * fabs(c0) * pow(tau, 0.25),
+                       f0 = g * fabs(c0) * 0.25 * pow(tau, -0.75);
                 w = fmax(w, fmax(fabs(P[k] / P0 - 1.0), fabs(f[k] / f0 - 1.0)));
             }
             bkt_ok(st == BK_OK && w < (i == 0 ? 1e-3 : 1e-12),
@@ -417,8 +424,8 @@ static void test_status(void)
         {bk_eps0_table(NULL, NULL, 0), 1.0, 1.0, 1e-8, BK_EINVAL, "q"},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
-        enum bk_status st = bk_adiabatic_solve(A, &rows[i].sp, rows[i].L, rows[i].tau,
-                                               rows[i].tol, &err);
+        enum bk_status st =
+            bk_adiabatic_solve(A, &rows[i].sp, rows[i].L, rows[i].tau, rows[i].tol, &err);
         bkt_ok(st == rows[i].want && strcmp(err.param, rows[i].param) == 0,
                "status row %zu: want %d (%s), got %d (%s: %s)", i, rows[i].want, rows[i].param,
                st, err.param, err.msg);
@@ -465,8 +472,8 @@ static void test_extremes(void)
             BKT_OK(bk_adiabatic_get(A, &r, &err));
             int fin = isfinite(r.Phi_mid.val) && isfinite(r.phi_mid.val) &&
                       isfinite(r.delta_R.val) && r.phi_mid.val > 0.0;
-            bkt_ok(st == BK_OK && fin, "tau = %g, L = %g lambda: status %d, finite values", taus[i],
-                   Ls[j] / lam.val, st);
+            bkt_ok(st == BK_OK && fin, "tau = %g, L = %g lambda: status %d, finite values",
+                   taus[i], Ls[j] / lam.val, st);
         }
     }
     /* tolerances 1e-2 .. 1e-14: met or refused with BK_ETOL, never worse */

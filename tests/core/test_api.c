@@ -194,8 +194,7 @@ static void test_bodies(void)
     bk_response_clear(&r1);
     bk_response_clear(&r2);
 
-    call("profile", (const char *[]){"type=II", "beta=2", "xi=0,0.5,1", "format=csv", NULL},
-         &r1);
+    call("profile", (const char *[]){"type=II", "beta=2", "xi=0,0.5,1", "format=csv", NULL}, &r1);
     bkt_ok(r1.status == 200 && strncmp(r1.content_type, "text/csv", 8) == 0 &&
                strncmp(r1.body, "# buckle " BK_VERSION ", API v1: GET /v1/profile?", 30) == 0 &&
                strstr(r1.body, "\nxi,psi,psi_prime,chi,sqrt_alpha_chi\n") != NULL,
@@ -210,8 +209,7 @@ static void test_bodies(void)
            comments);
     bk_response_clear(&r1);
 
-    call("profile", (const char *[]){"type=I", "beta=0", "alpha_inf=1", "n=11", "xi_max=5",
-                                     NULL},
+    call("profile", (const char *[]){"type=I", "beta=0", "alpha_inf=1", "n=11", "xi_max=5", NULL},
          &r1);
     j = json_loads(r1.body, 0, NULL);
     bkt_ok(r1.status == 200 && json_array_size(json_object_get(j, "chi")) == 11 &&
@@ -235,13 +233,14 @@ static void test_bodies(void)
  * which every answer is a 200, 400, 404 or 422 with a well-formed body. */
 static void test_random_words(void)
 {
-    static const char *eps[] = {"alpha", "alpha/curve", "exponents", "profile", "amplification",
-                                "zzz"};
-    static const char *keys[] = {"beta", "tol", "type", "alpha_inf", "xi", "xi_max", "n",
-                                 "alpha", "u_max", "beta_min", "beta_max", "format", "x"};
-    static const char *vals[] = {"2",    "0.8",  "-5",    "1e-12", "1e300", "-1e300", "0",
-                                 "I",    "II",   "csv",   "json",  "1,2,3", "nan",    "",
-                                 "3",    "1.0000001", "2.9999999", "1e-7", "7", "0.5,1e6"};
+    static const char *eps[] = {"alpha",   "alpha/curve",   "exponents",
+                                "profile", "amplification", "zzz"};
+    static const char *keys[] = {"beta",     "tol",    "type",  "alpha_inf", "xi",
+                                 "xi_max",   "n",      "alpha", "u_max",     "beta_min",
+                                 "beta_max", "format", "x"};
+    static const char *vals[] = {"2", "0.8",       "-5",        "1e-12", "1e300", "-1e300", "0",
+                                 "I", "II",        "csv",       "json",  "1,2,3", "nan",    "",
+                                 "3", "1.0000001", "2.9999999", "1e-7",  "7",     "0.5,1e6"};
     unsigned seed = 2385;
     int bad = 0;
     for (int it = 0; it < 3000; it++) {
@@ -305,9 +304,20 @@ static int digits_of(const char *s)
 
 static void test_numbers(void)
 {
-    static const double edge[] = {0.0, 1.0, 0.1, 1e-12, 1e20, 1e300, 5e-324, 2.2250738585072014e-308,
-                                  1.7976931348623157e308, 9007199254740993.0, 0.3, 2.0 / 3.0,
-                                  -1.5e-7, 123456789012345680.0};
+    static const double edge[] = {0.0,
+                                  1.0,
+                                  0.1,
+                                  1e-12,
+                                  1e20,
+                                  1e300,
+                                  5e-324,
+                                  2.2250738585072014e-308,
+                                  1.7976931348623157e308,
+                                  9007199254740993.0,
+                                  0.3,
+                                  2.0 / 3.0,
+                                  -1.5e-7,
+                                  123456789012345680.0};
     uint64_t x = 0x9e3779b97f4a7c15u;
     int bad = 0, longer = 0, n = 0;
     char buf[48];
@@ -330,8 +340,10 @@ static void test_numbers(void)
         if (digits_of(buf) > shortest_len(v))
             longer++;
     }
-    bkt_ok(bad == 0, "numbers: %d doubles all read back as themselves, exponent without + "
-                     "or leading zeros (%d bad)", n, bad);
+    bkt_ok(bad == 0,
+           "numbers: %d doubles all read back as themselves, exponent without + "
+           "or leading zeros (%d bad)",
+           n, bad);
     bkt_ok(longer * 1000 < n, "numbers: shortest digits for all but %d of %d doubles", longer, n);
     printf("note: %d of %d doubles one digit longer than the shortest\n", longer, n);
     bkp_format_double(buf, sizeof buf, 1e-12);

@@ -29,8 +29,8 @@ static void test_type2_table(void)
             xi[i] = BKT_AT(t, r0 + i, 1);
         bk_profile_info info;
         bk_error err;
-        enum bk_status st = bk_boundary_type2(beta, xi, (size_t)n, TOL, psi, dpsi, chi, &info,
-                                              &err);
+        enum bk_status st =
+            bk_boundary_type2(beta, xi, (size_t)n, TOL, psi, dpsi, chi, &info, &err);
         bkt_ok(st == BK_OK, "type II beta=%g: status %d %s", beta, st, err.msg);
         for (int i = 0; i < n && st == BK_OK; i++) {
             double ep = fabs(psi[i] - BKT_AT(t, r0 + i, 2));
@@ -78,8 +78,7 @@ static void test_type1_table(void)
         bk_error err;
         enum bk_status st =
             bk_boundary_type1(beta, ainf, xi, (size_t)n, TOL, psi, dpsi, chi, &info, &err);
-        bkt_ok(st == BK_OK, "type I beta=%g alpha_inf=%g: status %d %s", beta, ainf, st,
-               err.msg);
+        bkt_ok(st == BK_OK, "type I beta=%g alpha_inf=%g: status %d %s", beta, ainf, st, err.msg);
         cases++;
         for (int i = 0; i < n && st == BK_OK; i++) {
             double ec = fabs(chi[i] - BKT_AT(t, r0 + i, 5));
@@ -114,7 +113,8 @@ static void test_bound_table(void)
         bk_value ac;
         bk_error err;
         enum bk_status st = bk_boundary_type1_bound(beta, 1e-12, &ac, &err);
-        bkt_ok(st == BK_OK && fabs(ac.val - ref) <= 1e-12 * ref && fabs(ac.val - ref) <= ac.err + 1e-15 * ref,
+        bkt_ok(st == BK_OK && fabs(ac.val - ref) <= 1e-12 * ref &&
+                   fabs(ac.val - ref) <= ac.err + 1e-15 * ref,
                "alpha_c(%g) = %.17g ref %.17g (est %.3g)", beta, ac.val, ref, ac.err);
     }
     bk_value ac;
@@ -197,8 +197,9 @@ static void test_type1_limit(void)
                 dev = fmax(dev, fabs(chi[i] - lim));
                 below &= chi[i] <= lim + 1e-12;
             }
-            bkt_ok(dev < prev && below, "beta=%g alpha_inf=%g: max |chi - min(xi,1)| = %.3g "
-                                        "decreases, from below",
+            bkt_ok(dev < prev && below,
+                   "beta=%g alpha_inf=%g: max |chi - min(xi,1)| = %.3g "
+                   "decreases, from below",
                    beta, a, dev);
             prev = dev;
         }
@@ -211,15 +212,19 @@ static void test_type1_limit(void)
  * the status the row pins (as GSL's TEST_SF rows do), never NaN. */
 #define T2_NTOL 13 /* tol = 1e-2, 1e-3, ..., 1e-14 */
 #define T1_NTOL 7  /* tol = 1e-2, 1e-4, ..., 1e-14 */
-#define OK12_ETOL {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_ETOL}
+#define OK12_ETOL                                                                                \
+    {                                                                                            \
+        BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK,      \
+            BK_ETOL                                                                              \
+    }
 static const struct {
     double beta;
     enum bk_status status[T2_NTOL];
 } t2_rows[] = {
     {.beta = 1.0 + 1e-6, .status = OK12_ETOL},
     {.beta = 1.0 + 1e-4,
-     .status = {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK,
-                BK_OK}},
+     .status = {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK,
+                BK_OK, BK_OK}},
     {.beta = 3.0 - 1e-4, .status = OK12_ETOL},
     {.beta = 3.0 - 1e-6, .status = OK12_ETOL},
 };
@@ -231,8 +236,14 @@ static const struct {
     int side;
     enum bk_status status[T1_NTOL];
 } t1_rows[] = {
-#define NOSOL7 {BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL}
-#define OK6_ETOL {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_ETOL}
+#define NOSOL7                                                                                   \
+    {                                                                                            \
+        BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL, BK_ENOSOL              \
+    }
+#define OK6_ETOL                                                                                 \
+    {                                                                                            \
+        BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_ETOL                                        \
+    }
     {.beta = 0.0, .side = -1, .status = NOSOL7},  {.beta = 0.0, .side = 1, .status = OK6_ETOL},
     {.beta = 0.5, .side = -1, .status = NOSOL7},  {.beta = 0.5, .side = 1, .status = OK6_ETOL},
     {.beta = -0.5, .side = -1, .status = NOSOL7}, {.beta = -0.5, .side = 1, .status = OK6_ETOL},
@@ -255,8 +266,8 @@ static void test_hard_cases(void)
             enum bk_status st = bk_boundary_type2(beta, xi, n, tol, psi, dpsi, chi, &info, &err);
             enum bk_status want = t2_rows[b].status[j];
             cases++;
-            bkt_ok(st == want, "type II beta=%.17g tol=%g: status %s, expected %s (%s)", beta, tol,
-                   bk_strerror(st), bk_strerror(want), err.msg);
+            bkt_ok(st == want, "type II beta=%.17g tol=%g: status %s, expected %s (%s)", beta,
+                   tol, bk_strerror(st), bk_strerror(want), err.msg);
             int finite = 1;
             for (size_t i = 0; i < n; i++)
                 finite &= isfinite(psi[i]) && isfinite(chi[i]) && isfinite(dpsi[i]);
@@ -266,15 +277,16 @@ static void test_hard_cases(void)
                            fabs(chi[n - 1] - 1.0) <= tol,
                        "type II beta=%.17g tol=%g: ok, est %.3g", beta, tol, info.err_chi);
             } else {
-                bkt_ok(err.msg[0] && err.status == st, "type II beta=%.17g tol=%g: %s", beta,
-                       tol, err.msg);
+                bkt_ok(err.msg[0] && err.status == st, "type II beta=%.17g tol=%g: %s", beta, tol,
+                       err.msg);
             }
         }
     }
     for (size_t b = 0; b < sizeof t1_rows / sizeof t1_rows[0]; b++) {
         double beta = t1_rows[b].beta, tol = 1e-2;
         bk_value ac;
-        bkt_ok(bk_boundary_type1_bound(beta, 1e-13, &ac, NULL) == BK_OK, "bound at beta=%g", beta);
+        bkt_ok(bk_boundary_type1_bound(beta, 1e-13, &ac, NULL) == BK_OK, "bound at beta=%g",
+               beta);
         double ainf = ac.val * (1.0 + t1_rows[b].side * 1e-6);
         for (int j = 0; j < T1_NTOL; j++, tol /= 100.0) {
             bk_profile_info info;
@@ -284,12 +296,12 @@ static void test_hard_cases(void)
                 bk_boundary_type1(beta, ainf, xi, n, tol, psi, dpsi, chi, &info, &err);
             enum bk_status want = t1_rows[b].status[j];
             cases++;
-            bkt_ok(st == want, "type I beta=%g alpha_inf=bound(1%+de-6) tol=%g: status %s, "
-                   "expected %s (%s)", beta, t1_rows[b].side, tol, bk_strerror(st),
-                   bk_strerror(want), err.msg);
+            bkt_ok(st == want,
+                   "type I beta=%g alpha_inf=bound(1%+de-6) tol=%g: status %s, "
+                   "expected %s (%s)",
+                   beta, t1_rows[b].side, tol, bk_strerror(st), bk_strerror(want), err.msg);
             if (st == BK_ENOSOL) {
-                bkt_ok(strstr(err.msg, "alpha_c") != NULL, "type I no solution: \"%s\"",
-                       err.msg);
+                bkt_ok(strstr(err.msg, "alpha_c") != NULL, "type I no solution: \"%s\"", err.msg);
             } else if (st == BK_OK) {
                 solved++;
                 int finite = 1;

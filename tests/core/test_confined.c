@@ -40,9 +40,10 @@ static double relerr(double a, double b)
 
 static int finite_point(const bk_confined_point *p)
 {
-    const double v[] = {p->Phi.val, p->Phi.err, p->phi.val, p->phi.err, p->phi_over_phi1.val,
-                        p->phi_over_phi1.err, p->Q.val, p->Q.err, p->alpha.val, p->alpha.err,
-                        p->w2.val, p->w2.err, p->rel_err, p->dominant_mode, p->dominant_err};
+    const double v[] = {p->Phi.val,           p->Phi.err,           p->phi.val,     p->phi.err,
+                        p->phi_over_phi1.val, p->phi_over_phi1.err, p->Q.val,       p->Q.err,
+                        p->alpha.val,         p->alpha.err,         p->w2.val,      p->w2.err,
+                        p->rel_err,           p->dominant_mode,     p->dominant_err};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i]))
             return 0;
@@ -102,8 +103,10 @@ static void check_row(const bk_spectrum *s, double tau, double Phi, double D, do
         if (st == BK_ETOL) {
             /* the value is filled in; it must lie within its own estimate */
             double e = relerr(p.phi_over_phi1.val, ratio);
-            bkt_ok(e <= fmax(p.rel_err, 4.0 * DBL_EPSILON), "%s tau=%g: ETOL value %.3g within "
-                   "its estimate %.3g", label, tau, e, p.rel_err);
+            bkt_ok(e <= fmax(p.rel_err, 4.0 * DBL_EPSILON),
+                   "%s tau=%g: ETOL value %.3g within "
+                   "its estimate %.3g",
+                   label, tau, e, p.rel_err);
         }
         bk_confined_free(c);
         return;
@@ -124,14 +127,17 @@ static void check_row(const bk_spectrum *s, double tau, double Phi, double D, do
     bkt_ok(e <= fmax(TOL, p.phi_over_phi1.err / p.phi_over_phi1.val),
            "%s tau=%g: phi error %.2g within max(tol, est %.2g)", label, tau, e,
            p.phi_over_phi1.err / p.phi_over_phi1.val);
-    bkt_ok(eP <= fmax(TOL, p.Phi.err / p.Phi.val), "%s tau=%g: Phi %.17g vs %.17g (%.2g, est %.2g)",
-           label, tau, p.Phi.val, Phi, eP, p.Phi.err / p.Phi.val);
+    bkt_ok(eP <= fmax(TOL, p.Phi.err / p.Phi.val),
+           "%s tau=%g: Phi %.17g vs %.17g (%.2g, est %.2g)", label, tau, p.Phi.val, Phi, eP,
+           p.Phi.err / p.Phi.val);
     bkt_ok(ew <= fmax(TOL, p.w2.err / p.w2.val), "%s tau=%g: w2 %.17g vs %.17g (%.2g, est %.2g)",
            label, tau, p.w2.val, w2, ew, p.w2.err / p.w2.val);
     /* Phi - pi^2 tau itself where it is well defined (not lost to pi^2 tau) */
     if (D > 1e-10 * PI2 * tau)
-        bkt_ok(eD <= fmax(1e-10, 4.0 * DBL_EPSILON * PI2 * tau / D), "%s tau=%g: Phi - pi^2 tau "
-               "rel %.2g", label, tau, eD);
+        bkt_ok(eD <= fmax(1e-10, 4.0 * DBL_EPSILON * PI2 * tau / D),
+               "%s tau=%g: Phi - pi^2 tau "
+               "rel %.2g",
+               label, tau, eD);
     /* dominant mode: exact, or within the reported tie / resolution */
     double dd = fabs(p.dominant_mode - dom);
     bkt_ok(dd <= p.dominant_err + fmax(1e-15 * dom, 0.0) || dd == 0.0,
@@ -155,8 +161,8 @@ static void test_tables(void)
     t = bkt_read_table(BK_REF_DIR, "confined_power.tsv");
     bkt_ok(t.nrow >= 60, "confined_power.tsv has %d rows", t.nrow);
     for (int r = 0; r < t.nrow; r++) {
-        bk_spectrum s = {.kind = BK_SPECTRUM_POWER, .N = BKT_AT(t, r, 1),
-                         .beta = BKT_AT(t, r, 0)};
+        bk_spectrum s = {
+            .kind = BK_SPECTRUM_POWER, .N = BKT_AT(t, r, 1), .beta = BKT_AT(t, r, 0)};
         char label[64];
         snprintf(label, sizeof label, "power beta=%g N=%g", s.beta, s.N);
         check_row(&s, BKT_AT(t, r, 2), BKT_AT(t, r, 3), BKT_AT(t, r, 4), BKT_AT(t, r, 5),
@@ -166,8 +172,10 @@ static void test_tables(void)
     t = bkt_read_table(BK_REF_DIR, "confined_peaked.tsv");
     bkt_ok(t.nrow >= 10, "confined_peaked.tsv has %d rows", t.nrow);
     for (int r = 0; r < t.nrow; r++) {
-        bk_spectrum s = {.kind = BK_SPECTRUM_PEAKED, .N = BKT_AT(t, r, 2),
-                         .n0 = BKT_AT(t, r, 0), .w = BKT_AT(t, r, 1)};
+        bk_spectrum s = {.kind = BK_SPECTRUM_PEAKED,
+                         .N = BKT_AT(t, r, 2),
+                         .n0 = BKT_AT(t, r, 0),
+                         .w = BKT_AT(t, r, 1)};
         char label[64];
         snprintf(label, sizeof label, "peaked n0=%g w=%g N=%g", s.n0, s.w, s.N);
         check_row(&s, BKT_AT(t, r, 3), BKT_AT(t, r, 4), BKT_AT(t, r, 5), BKT_AT(t, r, 6),
@@ -198,8 +206,9 @@ static void test_tables(void)
         bk_confined_free(c);
     }
     free(t.v);
-    printf("\nreference tables (tol = %g): max relative error of phi/phi1, Phi, w2; true/estimate\n",
-           TOL);
+    printf(
+        "\nreference tables (tol = %g): max relative error of phi/phi1, Phi, w2; true/estimate\n",
+        TOL);
     for (int i = 0; i < nstats; i++)
         printf("  %-28s rows %3d (ok %3d, status %2d)  phi/phi1 %.2g  Phi %.2g  w2 %.2g  "
                "max true/est %.2g\n",
@@ -254,20 +263,20 @@ static void ode_case(const bk_spectrum *s, const char *label)
         lw[n - 1] = s->kind == BK_SPECTRUM_POWER    ? -s->beta * log((double)n)
                     : s->kind == BK_SPECTRUM_PEAKED ? -0.5 * pow((n - s->n0) / s->w, 2.0)
                                                     : 0.0;
-        ls = ls > lw[n - 1] ? ls + log1p(exp(lw[n - 1] - ls)) : lw[n - 1] + log1p(exp(ls - lw[n - 1]));
+        ls = ls > lw[n - 1] ? ls + log1p(exp(lw[n - 1] - ls))
+                            : lw[n - 1] + log1p(exp(ls - lw[n - 1]));
     }
     for (int n = 0; n < N; n++)
         y[n] = lw[n] - ls;
     y[N] = 0.0;
     gsl_odeiv2_system sys = {ode_rhs, NULL, (size_t)N + 1, &o};
-    gsl_odeiv2_driver *d =
-        gsl_odeiv2_driver_alloc_standard_new(&sys, gsl_odeiv2_step_rk8pd, 1e-16, 1e-12, 1e-13,
-                                             1.0, 0.0);
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_standard_new(&sys, gsl_odeiv2_step_rk8pd,
+                                                                1e-16, 1e-12, 1e-13, 1.0, 0.0);
     gsl_odeiv2_driver_set_nmax(d, 2000000);
     bk_error err;
     bk_confined *c = bk_confined_alloc(s, &err);
-    static const double taus[] = {1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4,
-                                  1e-3,  3e-3,  1e-2, 3e-2, 0.1,  0.3,  1.0,  10.0, 100.0};
+    static const double taus[] = {1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3,
+                                  3e-3,  1e-2,  3e-2, 0.1,  0.3,  1.0,  10.0, 100.0};
     double t = 0.0, emax = 0.0, ePhi = 0.0, econs = 0.0;
     for (size_t i = 0; i < sizeof taus / sizeof taus[0]; i++) {
         int rc = gsl_odeiv2_driver_apply(d, &t, taus[i], y);
@@ -337,8 +346,10 @@ static void test_physics(void)
             at = tau[i];
         }
     }
-    bkt_ok(fabs(best + 0.5) <= 0.1, "N=100: local slope d ln phi / d ln tau = %.4f at tau = %.3g "
-           "(-1/2 +- 0.1 in 1e-6 .. 1e-2)", best, at);
+    bkt_ok(fabs(best + 0.5) <= 0.1,
+           "N=100: local slope d ln phi / d ln tau = %.4f at tau = %.3g "
+           "(-1/2 +- 0.1 in 1e-6 .. 1e-2)",
+           best, at);
     printf("\nphysics: N = 100 slope %.4f at tau = %.3g\n", best, at);
     /* staircase: plateaus at n^2 phi_1 (a finer grid over the late times) */
     enum { NS = 1801 };
@@ -434,11 +445,14 @@ static void test_hard(void)
      * row pins the status of bk_confined_alloc and, per tau, of the solve */
     static const double th[] = {1e-300, 1e-200, 1e-100, 1e-40, 1e-12, 1e-3, 1.0, 1e10, 1e300};
 #define NTH (sizeof th / sizeof th[0])
-#define ALL_OK {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK}
+#define ALL_OK                                                                                   \
+    {                                                                                            \
+        BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK                            \
+    }
     static const struct {
         bk_spectrum s;
-        enum bk_status alloc;       /* of bk_confined_alloc */
-        enum bk_status status[9];   /* of bk_confined_solve at th[j], tol = TOL */
+        enum bk_status alloc;     /* of bk_confined_alloc */
+        enum bk_status status[9]; /* of bk_confined_solve at th[j], tol = TOL */
     } hard[] = {
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 1e300}, .status = ALL_OK},
         {.s = {.kind = BK_SPECTRUM_POWER, .N = 1e300, .beta = -10}, .status = ALL_OK},
@@ -483,8 +497,10 @@ static void test_hard(void)
             if (st == BK_OK) {
                 okc++;
                 bkt_ok(p.phi.val > 0.0 && p.Phi.val >= PI2 * th[j] * (1.0 - 1e-15) &&
-                           p.phi.val <= prevphi * (1.0 + 1e-9) && p.phi_over_phi1.val >= 1.0 - 1e-13,
-                       "hard %zu (kind %d N=%g beta=%g n0=%g) tau=%g: phi/phi1 = %.6g, Phi >= pi^2 tau, "
+                           p.phi.val <= prevphi * (1.0 + 1e-9) &&
+                           p.phi_over_phi1.val >= 1.0 - 1e-13,
+                       "hard %zu (kind %d N=%g beta=%g n0=%g) tau=%g: phi/phi1 = %.6g, Phi >= "
+                       "pi^2 tau, "
                        "phi not increasing",
                        i, hs->kind, hs->N, hs->beta, hs->n0, th[j], p.phi_over_phi1.val);
                 prevphi = p.phi.val;
@@ -496,8 +512,8 @@ static void test_hard(void)
         bk_confined_free(c);
     }
 #undef NTH
-    bkt_ok(okc == 114 && nc == 117, "hard cases: %d of %d solved at tol = %g (114 of 117 expected)",
-           okc, nc, TOL);
+    bkt_ok(okc == 114 && nc == 117,
+           "hard cases: %d of %d solved at tol = %g (114 of 117 expected)", okc, nc, TOL);
     /* tau = 1e300: phi = phi_1 to the last digit */
     bk_spectrum sf = {.kind = BK_SPECTRUM_FLAT, .N = 1e300};
     bk_confined *c = bk_confined_alloc(&sf, &err);
@@ -514,42 +530,91 @@ static void test_hard(void)
         const char *param;
     } bad[] = {
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 0.5},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EINVAL, .param = "N"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "N"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = NAN},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EINVAL, .param = "N"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "N"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 1e301},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EDOM, .param = "N"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EDOM,
+         .param = "N"},
         {.s = {.kind = BK_SPECTRUM_POWER, .N = 100, .beta = NAN},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EINVAL, .param = "beta"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "beta"},
         {.s = {.kind = BK_SPECTRUM_POWER, .N = 100, .beta = 2e4},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EDOM, .param = "beta"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EDOM,
+         .param = "beta"},
         {.s = {.kind = BK_SPECTRUM_PEAKED, .N = 100, .n0 = 10},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EINVAL, .param = "w"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "w"},
         {.s = {.kind = BK_SPECTRUM_PEAKED, .N = 100, .n0 = INFINITY, .w = 1},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EINVAL, .param = "n0"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "n0"},
         {.s = {.kind = (enum bk_spectrum_kind)7, .N = 100},
-         .tau = 1e-3, .tol = 1e-10, .want = BK_EINVAL, .param = "spectrum"},
+         .tau = 1e-3,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "spectrum"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = 0.0, .tol = 1e-10, .want = BK_EINVAL, .param = "tau"},
+         .tau = 0.0,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "tau"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = -1.0, .tol = 1e-10, .want = BK_EINVAL, .param = "tau"},
+         .tau = -1.0,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "tau"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = NAN, .tol = 1e-10, .want = BK_EINVAL, .param = "tau"},
+         .tau = NAN,
+         .tol = 1e-10,
+         .want = BK_EINVAL,
+         .param = "tau"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = 1e-301, .tol = 1e-10, .want = BK_EDOM, .param = "tau"},
+         .tau = 1e-301,
+         .tol = 1e-10,
+         .want = BK_EDOM,
+         .param = "tau"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = 1e301, .tol = 1e-10, .want = BK_EDOM, .param = "tau"},
+         .tau = 1e301,
+         .tol = 1e-10,
+         .want = BK_EDOM,
+         .param = "tau"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = 1.0, .tol = 0.0, .want = BK_EINVAL, .param = "tol"},
+         .tau = 1.0,
+         .tol = 0.0,
+         .want = BK_EINVAL,
+         .param = "tol"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = 1.0, .tol = 1.0, .want = BK_EINVAL, .param = "tol"},
+         .tau = 1.0,
+         .tol = 1.0,
+         .want = BK_EINVAL,
+         .param = "tol"},
         {.s = {.kind = BK_SPECTRUM_FLAT, .N = 100},
-         .tau = 1.0, .tol = NAN, .want = BK_EINVAL, .param = "tol"},
+         .tau = 1.0,
+         .tol = NAN,
+         .want = BK_EINVAL,
+         .param = "tol"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         bk_error_clear(&err);
         c = bk_confined_alloc(&bad[i].s, &err);
-        enum bk_status st = c ? bk_confined_solve(c, bad[i].tau, bad[i].tol, &p, &err) : err.status;
+        enum bk_status st =
+            c ? bk_confined_solve(c, bad[i].tau, bad[i].tol, &p, &err) : err.status;
         bkt_ok(st == bad[i].want && strcmp(err.param, bad[i].param) == 0 && err.msg[0],
                "status case %zu: %d (want %d), param \"%s\": %s", i, (int)st, (int)bad[i].want,
                err.param, err.msg);
@@ -572,7 +637,8 @@ static void test_hard(void)
         bk_confined_set_methods(c, 0);
         bkt_ok(sa == BK_OK && sd == BK_OK && sc == BK_OK &&
                    relerr(pc.phi.val, pd.phi.val) <= 1e-12 &&
-                   relerr(pc.Phi.val, pd.Phi.val) <= 1e-12 && relerr(pc.w2.val, pd.w2.val) <= 1e-12,
+                   relerr(pc.Phi.val, pd.Phi.val) <= 1e-12 &&
+                   relerr(pc.w2.val, pd.w2.val) <= 1e-12,
                "N=1e6 tau=%g: direct (%.17g) and continuum (%.17g) agree; automatic method %u "
                "over %.0f modes",
                tw[i], pd.phi_over_phi1.val, pc.phi_over_phi1.val, pa.method, pa.live_modes);
@@ -608,12 +674,14 @@ static json_t *api(const char *ep, const char *const *words, int *status, char *
 static void test_api(void)
 {
     int st;
-    json_t *j = api("bulk", (const char *[]){"spectrum=flat", "n_max=1e20", "tau_min=1e-12",
-                                             "tau_max=1e3", "n=400", NULL},
+    json_t *j = api("bulk",
+                    (const char *[]){"spectrum=flat", "n_max=1e20", "tau_min=1e-12",
+                                     "tau_max=1e3", "n=400", NULL},
                     &st, NULL);
     bkt_ok(st == 200 && j, "bulk N=1e20 n=400: status %d", st);
-    static const char *const arrays[] = {"tau", "Phi", "tension", "tension_over_phi1", "Q",
-                                         "alpha", "w2", "dominant_mode", "method"};
+    static const char *const arrays[] = {"tau",   "Phi",   "tension", "tension_over_phi1",
+                                         "Q",     "alpha", "w2",      "dominant_mode",
+                                         "method"};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
         bkt_ok(json_array_size(json_object_get(j, arrays[i])) == 400, "bulk: %s[] has 400 items",
                arrays[i]);
@@ -622,7 +690,8 @@ static void test_api(void)
                json_real_value(json_object_get(acc, "error_estimate")) <= 1e-10,
            "bulk: accuracy{tol, error_estimate}");
     json_t *sp = json_object_get(j, "spectrum");
-    bkt_ok(json_is_object(sp) && strcmp(json_string_value(json_object_get(sp, "kind")), "flat") == 0,
+    bkt_ok(json_is_object(sp) &&
+               strcmp(json_string_value(json_object_get(sp, "kind")), "flat") == 0,
            "bulk: spectrum{} echoed");
     json_t *dm = json_object_get(j, "dominant_mode");
     bkt_ok(json_is_integer(json_array_get(dm, 0)) &&
@@ -630,13 +699,15 @@ static void test_api(void)
            "bulk: dominant_mode[] integers, 1 at the end");
     json_decref(j);
     /* dominant modes beyond 2^53 are reals */
-    j = api("bulk", (const char *[]){"spectrum=flat", "n_max=1e300", "tau=1e-300", NULL}, &st, NULL);
+    j = api("bulk", (const char *[]){"spectrum=flat", "n_max=1e300", "tau=1e-300", NULL}, &st,
+            NULL);
     bkt_ok(st == 200 && json_is_real(json_array_get(json_object_get(j, "dominant_mode"), 0)),
            "bulk N=1e300 tau=1e-300: dominant_mode is a real (%d)", st);
     json_decref(j);
     char *body = NULL;
-    j = api("bulk", (const char *[]){"spectrum=power", "n_max=100", "beta=2", "tau=1e-3,1",
-                                     "format=csv", NULL},
+    j = api("bulk",
+            (const char *[]){"spectrum=power", "n_max=100", "beta=2", "tau=1e-3,1", "format=csv",
+                             NULL},
             &st, &body);
     static const char hdr[] = "\ntau,Phi,tension,tension_over_phi1,Q,alpha,w2,dominant_mode\n";
     bkt_ok(st == 200 && body && strncmp(body, "# buckle ", 9) == 0 && strstr(body, hdr),
@@ -648,12 +719,14 @@ static void test_api(void)
     double se = 0.0;
     for (size_t i = 0; i < json_array_size(eps); i++)
         se += json_real_value(json_array_get(eps, i));
-    bkt_ok(st == 200 && json_array_size(json_object_get(j, "mode_number")) == json_array_size(eps) &&
+    bkt_ok(st == 200 &&
+               json_array_size(json_object_get(j, "mode_number")) == json_array_size(eps) &&
                fabs(se - 1.0) < 1e-12,
            "modes N=100 tau=1e-3: %zu rows, sum eps = %.17g", json_array_size(eps), se);
     json_decref(j);
-    j = api("modes", (const char *[]){"spectrum=peaked", "n_max=1000", "n0=300", "w=20", "tau=1e-12",
-                                      "max_rows=50", NULL},
+    j = api("modes",
+            (const char *[]){"spectrum=peaked", "n_max=1000", "n0=300", "w=20", "tau=1e-12",
+                             "max_rows=50", NULL},
             &st, NULL);
     bkt_ok(st == 200 && json_array_size(json_object_get(j, "mode_number")) <= 50 &&
                json_real_value(json_object_get(j, "stride")) > 1.0,
@@ -675,17 +748,23 @@ static void test_api(void)
         {"bulk", {"spectrum=flat", "n_max=0.5", NULL}, 400, "n_max"},
         {"bulk", {"spectrum=flat", "n_max=1e301", NULL}, 400, "n_max"}, /* the schema's bound */
         {"bulk", {"spectrum=flat", "n_max=100", "tau=1e-301", NULL}, 422, "tau"},
-        {"bulk", {"spectrum=flat", "n_max=100", "tau_min=1", "tau_max=0.1", NULL}, 400, "tau_max"},
+        {"bulk",
+         {"spectrum=flat", "n_max=100", "tau_min=1", "tau_max=0.1", NULL},
+         400,
+         "tau_max"},
         {"bulk", {"spectrum=flat", "n_max=100", "n=100001", NULL}, 400, "n"},
         {"modes", {"spectrum=flat", "n_max=100", NULL}, 400, "tau"},
-        {"modes", {"spectrum=flat", "n_max=100", "tau=1", "max_rows=10001", NULL}, 400, "max_rows"},
+        {"modes",
+         {"spectrum=flat", "n_max=100", "tau=1", "max_rows=10001", NULL},
+         400,
+         "max_rows"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         j = api(bad[i].ep, bad[i].w, &st, NULL);
         const char *param = json_string_value(json_object_get(j, "param"));
         bkt_ok(st == bad[i].want && param && strcmp(param, bad[i].param) == 0,
-               "%s %s %s: status %d param %s", bad[i].ep, bad[i].w[0], bad[i].w[1] ? bad[i].w[1] : "",
-               st, param ? param : "-");
+               "%s %s %s: status %d param %s", bad[i].ep, bad[i].w[0],
+               bad[i].w[1] ? bad[i].w[1] : "", st, param ? param : "-");
         json_decref(j);
     }
 }
@@ -701,8 +780,12 @@ static void test_wide_peaks(void)
     static const struct {
         double N, n0, w;
     } wp[] = {
-        {1e20, 1e16, 1e16},   {1e300, 1e15, 1e15},   {1e300, 9007199254740993.0, 1e6},
-        {1e20, 1e19, 9007199254740992.0}, {1e300, 1e290, 1e289}, {1e300, 1e200, 1e200},
+        {1e20, 1e16, 1e16},
+        {1e300, 1e15, 1e15},
+        {1e300, 9007199254740993.0, 1e6},
+        {1e20, 1e19, 9007199254740992.0},
+        {1e300, 1e290, 1e289},
+        {1e300, 1e200, 1e200},
         {1e20, 9007199254740992.0, 9007199254740992.0},
     };
     static const double taus[] = {1e-65, 1e-12, 1.0};

@@ -25,8 +25,10 @@
 /* ---- 1. threads ------------------------------------------------------------ */
 
 static const bk_spectrum specs[] = {
-    {BK_SPECTRUM_POWER, 1e6, 0.5, 0, 0},  {BK_SPECTRUM_FLAT, 1e20, 0, 0, 0},
-    {BK_SPECTRUM_PEAKED, 1e20, 0, 1e16, 1e16}, {BK_SPECTRUM_POWER, 1e300, 2.0, 0, 0},
+    {BK_SPECTRUM_POWER, 1e6, 0.5, 0, 0},
+    {BK_SPECTRUM_FLAT, 1e20, 0, 0, 0},
+    {BK_SPECTRUM_PEAKED, 1e20, 0, 1e16, 1e16},
+    {BK_SPECTRUM_POWER, 1e300, 2.0, 0, 0},
 };
 static const double taus[] = {1e-30, 1e-20, 1e-14, 1e-9, 1e-3}; /* continuum, direct */
 #define NS (sizeof specs / sizeof specs[0])
@@ -154,8 +156,10 @@ static void test_interrupt(void)
     int hs;
     k = (counter){0, 3};
     bk_interrupt_set(count_hook, &k);
-    json_t *j = handle("bulk", (const char *[]){"spectrum=flat", "n_max=1e20", "tau_min=1e-9",
-                                                "tau_max=1", "n=100", NULL}, &hs);
+    json_t *j = handle("bulk",
+                       (const char *[]){"spectrum=flat", "n_max=1e20", "tau_min=1e-9",
+                                        "tau_max=1", "n=100", NULL},
+                       &hs);
     bk_interrupt_set(NULL, NULL);
     check_cut("bulk, 100 taus, cut after 3", j, hs, "tau");
     json_decref(j);
@@ -218,10 +222,11 @@ static void test_scene_grid(void)
     /* n x times above the cap: 400 naming n, before any work */
     size_t cap = 4096;
     char *big = malloc(cap + 256);
-    int w = snprintf(big, cap + 256,
-                     "{\"rod\": {\"L\": 1e-5, \"lp\": 17e-6}, \"solvent\": {\"eta\": 1e-3, \"T\": "
-                     "293.15}, \"initial\": {\"spectrum\": \"thermal\"}, \"observables\": "
-                     "[\"tension_profile\"], \"n\": 100000, \"times\": [1");
+    int w =
+        snprintf(big, cap + 256,
+                 "{\"rod\": {\"L\": 1e-5, \"lp\": 17e-6}, \"solvent\": {\"eta\": 1e-3, \"T\": "
+                 "293.15}, \"initial\": {\"spectrum\": \"thermal\"}, \"observables\": "
+                 "[\"tension_profile\"], \"n\": 100000, \"times\": [1");
     for (int t = 1; t < 40; t++)
         w += snprintf(big + w, cap + 256 - (size_t)w, ", %d", t + 1);
     snprintf(big + w, cap + 256 - (size_t)w, "]}");

@@ -82,8 +82,8 @@ static void test_friction(void)
         double ep = relerr(zp, BKT_AT(t, r, 4)), el = relerr(zl, BKT_AT(t, r, 5));
         double eh = relerr(zl / zp, BKT_AT(t, r, 6));
         bkt_ok(st == BK_OK && ep <= 1e-14 && el <= 1e-14 && eh <= 1e-14,
-               "L/d = %g: zeta_perp %.10g, zeta_par %.10g, zeta_hat %.10g (rel %.1e %.1e %.1e)", p,
-               zp, zl, zl / zp, ep, el, eh);
+               "L/d = %g: zeta_perp %.10g, zeta_par %.10g, zeta_hat %.10g (rel %.1e %.1e %.1e)",
+               p, zp, zl, zl / zp, ep, el, eh);
         n++;
     }
     bkt_ok(n == 5, "friction: %d aspect ratios (5 expected)", n);
@@ -117,8 +117,7 @@ static void test_friction(void)
                u.zeta_par == zl / zp * zp && fabs(u.zeta_hat - 0.57405968221364182) < 1e-15,
            "actin: slender-body zeta_perp = %.6g Pa s, zeta_hat = %.6f", u.zeta_perp, u.zeta_hat);
     sol.zeta_hat = 0.5;
-    bkt_ok(bk_units_init(&u, &rod, &sol, NULL) == BK_OK && u.zeta_hat == 0.5 &&
-               u.zeta_perp == zp,
+    bkt_ok(bk_units_init(&u, &rod, &sol, NULL) == BK_OK && u.zeta_hat == 0.5 && u.zeta_perp == zp,
            "a given zeta_hat wins");
     rod.d = 0.0;
     sol.zeta_hat = 0.0;
@@ -244,11 +243,12 @@ static void test_zeta_scaling(void)
     int ok = bk_adiabatic_solve(a, &s1, L1, tau, 1e-12, &err) == BK_OK &&
              bk_adiabatic_solve(b, &s2, L2, tau, 1e-12, &err) == BK_OK &&
              bk_adiabatic_get(a, &r1, &err) == BK_OK && bk_adiabatic_get(b, &r2, &err) == BK_OK;
-    bkt_ok(ok && relerr(r2.phi_mid.val, r1.phi_mid.val) < 1e-10 &&
-               relerr(r2.lambda.val, r1.lambda.val * sqrt(0.5 / 0.3)) < 1e-12 &&
-               relerr(r2.delta_R.val * 0.3 / sqrt(0.3), r1.delta_R.val * 0.5 / sqrt(0.5)) < 1e-10,
-           "zeta_hat 0.3 vs 0.5: phi_mid %.12g = %.12g, lambda ~ zeta^-1/2, delta R zeta^1/2 fixed",
-           r2.phi_mid.val, r1.phi_mid.val);
+    bkt_ok(
+        ok && relerr(r2.phi_mid.val, r1.phi_mid.val) < 1e-10 &&
+            relerr(r2.lambda.val, r1.lambda.val * sqrt(0.5 / 0.3)) < 1e-12 &&
+            relerr(r2.delta_R.val * 0.3 / sqrt(0.3), r1.delta_R.val * 0.5 / sqrt(0.5)) < 1e-10,
+        "zeta_hat 0.3 vs 0.5: phi_mid %.12g = %.12g, lambda ~ zeta^-1/2, delta R zeta^1/2 fixed",
+        r2.phi_mid.val, r1.phi_mid.val);
     bk_value t1, t2;
     ok = bk_adiabatic_tau_f(&s1, 1.0, 1e-12, &t1, &err) == BK_OK &&
          bk_adiabatic_tau_f(&s2, 1.0, 1e-12, &t2, &err) == BK_OK;
@@ -369,8 +369,8 @@ static void test_dissipation(void)
                en.dissipation.val, fd, ok ? "" : err.msg);
         bkt_ok(ok && en.energy.err <= 1e-10 * en.energy.val &&
                    en.dissipation.err <= 1e-10 * en.dissipation.val,
-               "row %zu: error estimates %.1e, %.1e within tol", i,
-               en.energy.err / en.energy.val, en.dissipation.err / en.dissipation.val);
+               "row %zu: error estimates %.1e, %.1e within tol", i, en.energy.err / en.energy.val,
+               en.dissipation.err / en.dissipation.val);
         n += ok;
     }
     bkt_ok(n == 5, "dissipation: %d of 5 rows solved", n);

@@ -163,10 +163,10 @@ static void test_lambda_boundaries(void)
             const bk_scene_time *lo = at(r, 0), *hi = at(r, 1);
             bkt_ok(lo && hi && lo->regime == b[i].below && hi->regime == b[i].above &&
                        fabs(lo->lambda_over_L / (0.9 * b[i].x) - 1.0) < 1e-9,
-                   "lambda/L = %.3g: %s below, %s above (tol %g; lambda/L %.4g, %.4g)",
-                   b[i].x, lo ? bk_scene_regime_name(lo->regime) : "-",
-                   hi ? bk_scene_regime_name(hi->regime) : "-", tol,
-                   lo ? lo->lambda_over_L : 0.0, hi ? hi->lambda_over_L : 0.0);
+                   "lambda/L = %.3g: %s below, %s above (tol %g; lambda/L %.4g, %.4g)", b[i].x,
+                   lo ? bk_scene_regime_name(lo->regime) : "-",
+                   hi ? bk_scene_regime_name(hi->regime) : "-", tol, lo ? lo->lambda_over_L : 0.0,
+                   hi ? hi->lambda_over_L : 0.0);
             bk_scene_result_free(r);
         }
     }
@@ -192,7 +192,8 @@ static void test_cutoff_boundary(void)
                    "%s, q_max tau^(1/4) = %.1f: type %s (%s)", k ? "thermal" : "beta = 0.5", c,
                    T ? T->type : "-", T ? T->type_criterion : "-");
             if (T && !want_cut)
-                bkt_ok(strcmp(T->type, k ? "II" : (T->alpha_bulk >= T->alpha_c ? "I" : "transient")) == 0,
+                bkt_ok(strcmp(T->type,
+                              k ? "II" : (T->alpha_bulk >= T->alpha_c ? "I" : "transient")) == 0,
                        "beyond the cutoff condition: %s", T->type);
             bk_scene_result_free(r);
         }
@@ -329,7 +330,8 @@ static void test_issue_cases(void)
     T = at(r, 0);
     bkt_ok(T && check(T, "overdamped")->holds == 0 && check(T, "continuum")->holds == 0,
            "microtubule, 0.1 ns: outside the overdamped continuum model (%s | %s)",
-           T ? check(T, "overdamped")->criterion : "-", T ? check(T, "continuum")->criterion : "-");
+           T ? check(T, "overdamped")->criterion : "-",
+           T ? check(T, "continuum")->criterion : "-");
     bk_scene_result_free(r);
     /* no tau_f when lambda > L at every tau: null with a detail, labels by lambda/L */
     sp = bk_eps0_power(3.5, 1.0);

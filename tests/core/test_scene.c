@@ -97,14 +97,13 @@ static int full_answer(const bk_scene *sc, const bk_units *u, double tau, int di
 }
 
 /* compare the scene's values with a full answer, relative to tol */
-static void prove(const char *what, const bk_scene *sc, const bk_scene_time *T,
-                  const full_t *F)
+static void prove(const char *what, const bk_scene *sc, const bk_scene_time *T, const full_t *F)
 {
     double tol = sc->tol;
     if (T->computed & BK_OBS_TENSION_MID) {
         double d = fabs(T->tension_mid.val - F->f_mid) / fabs(F->f_mid);
-        bkt_ok(d < tol, "%s: skipping changed f_mid by %.2g < tol %.0e (%.6g vs %.6g N)", what,
-               d, tol, T->tension_mid.val, F->f_mid);
+        bkt_ok(d < tol, "%s: skipping changed f_mid by %.2g < tol %.0e (%.6g vs %.6g N)", what, d,
+               tol, T->tension_mid.val, F->f_mid);
     }
     if (T->computed & BK_OBS_DELTA_R) {
         double d = fabs(T->delta_R.val - F->dR) / fabs(F->dR);
@@ -166,9 +165,9 @@ static void test_bulk(void)
 /* ---- branch 2: independent boundary layers --------------------------------- */
 static void test_layers(void)
 {
-    bk_scene sc = make(1.0, 1e-4, 1e4, BK_OBS_TENSION_PROFILE | BK_OBS_DELTA_R |
-                                           BK_OBS_DELTA_RG | BK_OBS_TENSION_MID,
-                       1e-3);
+    bk_scene sc = make(
+        1.0, 1e-4, 1e4,
+        BK_OBS_TENSION_PROFILE | BK_OBS_DELTA_R | BK_OBS_DELTA_RG | BK_OBS_TENSION_MID, 1e-3);
     bk_scene_result *r = run(&sc);
     if (!r)
         return;
@@ -194,9 +193,9 @@ static void test_layers(void)
 static void test_overlap(void)
 {
     /* microtubule-like: L = 20 um, lp = 5 mm, very early */
-    bk_scene sc = make(20e-6, 5e-3, 1e-12, BK_OBS_TENSION_MID | BK_OBS_TENSION_PROFILE |
-                                                BK_OBS_DELTA_R | BK_OBS_DELTA_RG,
-                       1e-2);
+    bk_scene sc = make(
+        20e-6, 5e-3, 1e-12,
+        BK_OBS_TENSION_MID | BK_OBS_TENSION_PROFILE | BK_OBS_DELTA_R | BK_OBS_DELTA_RG, 1e-2);
     bk_scene_result *r = run(&sc);
     if (!r)
         return;
@@ -227,8 +226,8 @@ static void test_terminal(void)
            "terminal: regime %s at tau/tau_f = %.3g", bk_scene_regime_name(T->regime),
            T->tau_over_tau_f);
     bkt_ok(included(T, "discreteness") == 1 &&
-               strcmp(T->modes, T->live_modes < BK_SCENE_DISCRETE_LIVE ? "discrete"
-                                                                        : "continuum") == 0,
+               strcmp(T->modes,
+                      T->live_modes < BK_SCENE_DISCRETE_LIVE ? "discrete" : "continuum") == 0,
            "terminal: discreteness included, modes %s (%.3g live)", T->modes, T->live_modes);
     /* the scene's value is the discrete finite-rod solution ... */
     full_t Fd, Fc;
@@ -241,8 +240,8 @@ static void test_terminal(void)
         double eff = fabs(Fc.f_mid - Fd.f_mid) / Fd.f_mid;
         const bk_scene_effect *d = effect(T, "discreteness");
         bkt_ok(d && eff <= 10.0 * d->size,
-               "terminal: discreteness changes f_mid by %.2g, within 10 x its estimate %.2g",
-               eff, d ? d->size : 0.0);
+               "terminal: discreteness changes f_mid by %.2g, within 10 x its estimate %.2g", eff,
+               d ? d->size : 0.0);
     }
     bk_scene_result_free(r);
 }
@@ -399,8 +398,8 @@ static void test_estimates(void)
         bk_adiabatic_free(a);
         bk_scene_result_free(r);
     }
-    bkt_ok(n >= 5, "end-interaction estimate checked at %d lengths (worst truth/estimate %.2g)", n,
-           worst);
+    bkt_ok(n >= 5, "end-interaction estimate checked at %d lengths (worst truth/estimate %.2g)",
+           n, worst);
     printf("end-interaction estimate: worst truth/estimate %.3g over %d lengths (must be < 10)\n",
            worst, n);
 }
@@ -497,13 +496,15 @@ static void test_json(void)
            s);
     json_t *j = json_loads(a.body, 0, NULL);
     json_t *t0 = json_array_get(json_object_get(j, "times"), 0);
-    bkt_ok(json_is_object(json_object_get(t0, "tension_mid")) &&
-               json_is_object(json_object_get(t0, "effects")) &&
-               json_is_array(json_object_get(json_object_get(t0, "effects"), "included")) &&
-               json_is_array(json_object_get(json_object_get(json_object_get(t0, "tension_profile"), "tension"), "value")) &&
-               json_is_object(json_object_get(j, "units")) &&
-               json_is_object(json_object_get(j, "tau_f")),
-           "scene body: units, tau_f, times[].tension_mid, profile, effects");
+    bkt_ok(
+        json_is_object(json_object_get(t0, "tension_mid")) &&
+            json_is_object(json_object_get(t0, "effects")) &&
+            json_is_array(json_object_get(json_object_get(t0, "effects"), "included")) &&
+            json_is_array(json_object_get(
+                json_object_get(json_object_get(t0, "tension_profile"), "tension"), "value")) &&
+            json_is_object(json_object_get(j, "units")) &&
+            json_is_object(json_object_get(j, "tau_f")),
+        "scene body: units, tau_f, times[].tension_mid, profile, effects");
     bkt_ok(json_object_get(t0, "delta_RG") == NULL && json_object_get(t0, "lambda") == NULL,
            "only the requested observables are in the body");
     json_decref(j);
@@ -564,8 +565,7 @@ static void test_json(void)
         int st = post(rows[i].body, &r);
         json_t *p = json_loads(r.body, 0, NULL);
         const char *param = json_string_value(json_object_get(p, "param"));
-        bkt_ok(st == rows[i].status &&
-                   strcmp(r.content_type, "application/problem+json") == 0 &&
+        bkt_ok(st == rows[i].status && strcmp(r.content_type, "application/problem+json") == 0 &&
                    (rows[i].param == NULL || (param && strcmp(param, rows[i].param) == 0)),
                "scene row %zu: %d (want %d), param %s (want %s): %s", i, st, rows[i].status,
                param ? param : "null", rows[i].param ? rows[i].param : "any",
@@ -576,9 +576,10 @@ static void test_json(void)
     bk_response r;
     /* n = 21.0 is the integer 21: JSON does not tell them apart */
     {
-        const char *body21 = "{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, "
-                        "\"T\": 300}, \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], "
-                        "\"observables\": [\"tension_profile\"], \"n\": 21.0}";
+        const char *body21 =
+            "{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, "
+            "\"T\": 300}, \"initial\": {\"spectrum\": \"thermal\"}, \"times\": [1], "
+            "\"observables\": [\"tension_profile\"], \"n\": 21.0}";
         int st = post(body21, &r);
         json_t *p = st == 200 ? json_loads(r.body, 0, NULL) : NULL;
         json_t *sv = json_object_get(
@@ -610,8 +611,8 @@ static void test_tension_endpoint(void)
     get((const char *[]){"spectrum=power", "beta=2", "L=10", "tau=1", "n=5", NULL}, &r);
     bkt_ok(r.status == 200, "/tension power: 200");
     json_t *j = json_loads(r.body, 0, NULL);
-    const char *keys[] = {"s",   "Phi",     "tension",   "tension_bulk", "lambda", "tau_f",
-                          "delta_R", "delta_RG", "accuracy", NULL};
+    const char *keys[] = {"s",     "Phi",     "tension",  "tension_bulk", "lambda",
+                          "tau_f", "delta_R", "delta_RG", "accuracy",     NULL};
     int all = 1;
     for (int i = 0; keys[i]; i++)
         all &= json_object_get(j, keys[i]) != NULL;
@@ -628,8 +629,8 @@ static void test_tension_endpoint(void)
                strstr(r.body, "\ns,Phi,Phi_err,tension,tension_err,release,release_err\n"),
            "/tension CSV: %.20s", r.body);
     bk_response_clear(&r);
-    get((const char *[]){"spectrum=table", "q=0.5,1,2", "eps=1,0.5,0.1", "L=3", "tau=0.5",
-                         "n=3", NULL},
+    get((const char *[]){"spectrum=table", "q=0.5,1,2", "eps=1,0.5,0.1", "L=3", "tau=0.5", "n=3",
+                         NULL},
         &r);
     bkt_ok(r.status == 200, "/tension table: %d", r.status);
     bk_response_clear(&r);

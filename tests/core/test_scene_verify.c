@@ -116,7 +116,8 @@ static void case_b(void)
     const bk_scene_effect *u1 = effect(&v->times[1], "upper cutoff");
     const bk_scene_effect *an = effect(&v->times[0], "anisotropy");
     bkt_ok(u0 && u0->included && u1 && !u1->included, "B: upper cutoff simulated at 0.1 ms only");
-    bkt_ok(an && !an->included, "B: anisotropy left out (10 eps = %.3g < 0.1)", an ? 10 * an->size : 0);
+    bkt_ok(an && !an->included, "B: anisotropy left out (10 eps = %.3g < 0.1)",
+           an ? 10 * an->size : 0);
     bkt_ok(v->nruns == 2 && v->times[0].run == 0 && v->times[1].run == 1 &&
                v->runs[0].qmax > 0.0 && v->runs[1].qmax == 0.0 && v->runs[0].effects == 0u &&
                v->runs[1].effects == 0u,

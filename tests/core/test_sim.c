@@ -19,7 +19,6 @@
 #include "buckle/confined.h"
 #include "buckle/sim.h"
 
-
 #define NTAU 13 /* tau = 1e-6 .. 1, half decades */
 
 static double taus[NTAU];
@@ -82,7 +81,11 @@ static double worst_rel(const double *a, const double *b, size_t n)
     return w;
 }
 
-#define MUT(name, body) static void name(bk_sim_params *p) { body; }
+#define MUT(name, body)                                                                          \
+    static void name(bk_sim_params *p)                                                           \
+    {                                                                                            \
+        body;                                                                                    \
+    }
 MUT(m_L0, p->L = 0.0)
 MUT(m_Lnan, p->L = NAN)
 MUT(m_M, p->M = 4)
@@ -94,7 +97,10 @@ MUT(m_tol, p->tol = 1e-14)
 MUT(m_N, p->modes.N = 300)
 MUT(m_eps0, p->eps0 = 0.2)
 MUT(m_eps0n, p->eps0 = -1.0)
-MUT(m_contour, { p->init = BK_SIM_INIT_CONTOUR; p->contour = NULL; })
+MUT(m_contour, {
+    p->init = BK_SIM_INIT_CONTOUR;
+    p->contour = NULL;
+})
 MUT(m_init, p->init = (enum bk_sim_init)9)
 MUT(m_h, p->h_fixed = -1.0)
 MUT(m_meth, p->method = (enum bk_sim_method)5)
@@ -103,17 +109,20 @@ MUT(m_ok, (void)p)
 
 static void test_statuses(void)
 {
-    struct row { const char *what; void (*mut)(bk_sim_params *); enum bk_status want; };
+    struct row {
+        const char *what;
+        void (*mut)(bk_sim_params *);
+        enum bk_status want;
+    };
     const struct row rows[] = {
-        {"L = 0", m_L0, BK_EINVAL},          {"L = nan", m_Lnan, BK_EINVAL},
-        {"M = 4", m_M, BK_EINVAL},           {"3 components", m_comp, BK_EINVAL},
-        {"bad ends", m_ends, BK_EINVAL},     {"zeta = 0", m_zeta, BK_EINVAL},
-        {"bad effect", m_eff, BK_EINVAL},    {"tol = 1e-14", m_tol, BK_EINVAL},
-        {"N >= M", m_N, BK_EDOM},            {"eps0 = 0.2", m_eps0, BK_EDOM},
-        {"eps0 < 0", m_eps0n, BK_EINVAL},    {"no contour", m_contour, BK_EINVAL},
-        {"bad init", m_init, BK_EINVAL},     {"h_fixed < 0", m_h, BK_EINVAL},
-        {"bad method", m_meth, BK_EINVAL},
-        {"defaults", m_ok, BK_OK},
+        {"L = 0", m_L0, BK_EINVAL},        {"L = nan", m_Lnan, BK_EINVAL},
+        {"M = 4", m_M, BK_EINVAL},         {"3 components", m_comp, BK_EINVAL},
+        {"bad ends", m_ends, BK_EINVAL},   {"zeta = 0", m_zeta, BK_EINVAL},
+        {"bad effect", m_eff, BK_EINVAL},  {"tol = 1e-14", m_tol, BK_EINVAL},
+        {"N >= M", m_N, BK_EDOM},          {"eps0 = 0.2", m_eps0, BK_EDOM},
+        {"eps0 < 0", m_eps0n, BK_EINVAL},  {"no contour", m_contour, BK_EINVAL},
+        {"bad init", m_init, BK_EINVAL},   {"h_fixed < 0", m_h, BK_EINVAL},
+        {"bad method", m_meth, BK_EINVAL}, {"defaults", m_ok, BK_OK},
     };
     size_t n = sizeof rows / sizeof rows[0];
     for (size_t i = 0; i < n; i++) {
@@ -182,8 +191,8 @@ static void test_conservation(void)
         (void)bk_sim_scalar(s, i, BK_SIM_STORED, &st, NULL);
         (void)bk_sim_scalar(s, i, BK_SIM_DELTA_R, &dr, NULL);
         bkt_ok(fabs(dr.val) <= 100.0 * p.tol * st.val,
-               "tau=%g: stored length %.6g conserved to 100 tol (released %.2e)",
-               tau[i], st.val, dr.val);
+               "tau=%g: stored length %.6g conserved to 100 tol (released %.2e)", tau[i], st.val,
+               dr.val);
     }
     bk_sim_free(s);
 }
@@ -226,8 +235,10 @@ static void test_exactness(double N, size_t M0)
                order, M0 << k, M0 << (k + 1));
     }
     if (!BKT_SANITIZED) {
-        bkt_ok(rmax <= 1e-6, "N=%g: the ds -> 0 limit (M = %zu, %zu) within 1e-6 of /bulk over "
-               "tau in [1e-6, 1] (%.3e)", N, M0 << 1, M0 << 2, rmax);
+        bkt_ok(rmax <= 1e-6,
+               "N=%g: the ds -> 0 limit (M = %zu, %zu) within 1e-6 of /bulk over "
+               "tau in [1e-6, 1] (%.3e)",
+               N, M0 << 1, M0 << 2, rmax);
         bkt_ok(dmax <= 1e-6, "N=%g: so is the limit from M = %zu, %zu (%.3e)", N, M0, M0 << 1,
                dmax);
     }
@@ -246,8 +257,7 @@ static void test_eps0(void)
         p.eps0 = eps[k];
         bkt_ok(run_phi(&p, taus, NTAU, v[k], NULL) == BK_OK, "eps0 = %g runs", eps[k]);
         d[k] = worst_rel(v[k], ref, NTAU);
-        printf("    eps0 = %-6g  max |phi/phi(1e-8) - 1| = %9.3e%s\n", eps[k], d[k],
-               k ? "" : "");
+        printf("    eps0 = %-6g  max |phi/phi(1e-8) - 1| = %9.3e%s\n", eps[k], d[k], k ? "" : "");
     }
     for (int k = 1; k < 3; k++) {
         double order = log10(d[k - 1] / d[k]);
@@ -327,8 +337,13 @@ static void test_cancel(void)
 {
     bk_sim_params p = hinged(8, 64, 1e-6, 1e-6);
     double tau[2] = {1e-4, 1e-2};
-    struct { int after; size_t R; const char *what; } rows[] = {
-        {0, 1, "before the first step"}, {5, 1, "after 5 polls (mid-run)"},
+    struct {
+        int after;
+        size_t R;
+        const char *what;
+    } rows[] = {
+        {0, 1, "before the first step"},
+        {5, 1, "after 5 polls (mid-run)"},
         {40, 3, "in a later realisation"},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
@@ -371,10 +386,17 @@ static void test_cancel(void)
 /* bk_sim_cost_estimate: within a factor 2 of the steps taken, fits that fit */
 static void test_cost(void)
 {
-    struct { double N; size_t M; double tol; double h; int free_rod; int ark; } rows[] = {
-        {8, 128, 1e-5, 0, 0, 0}, {8, 128, 1e-9, 0, 0, 0}, {32, 512, 1e-7, 0, 0, 0},
-        {4, 64, 1e-6, 1e-6, 0, 0}, {8, 256, 1e-6, 0, 1, 0}, {8, 128, 1e-5, 0, 0, 1},
-        {8, 128, 1e-9, 0, 0, 1}, {32, 512, 1e-7, 0, 0, 1},
+    struct {
+        double N;
+        size_t M;
+        double tol;
+        double h;
+        int free_rod;
+        int ark;
+    } rows[] = {
+        {8, 128, 1e-5, 0, 0, 0},   {8, 128, 1e-9, 0, 0, 0},  {32, 512, 1e-7, 0, 0, 0},
+        {4, 64, 1e-6, 1e-6, 0, 0}, {8, 256, 1e-6, 0, 1, 0},  {8, 128, 1e-5, 0, 0, 1},
+        {8, 128, 1e-9, 0, 0, 1},   {32, 512, 1e-7, 0, 0, 1},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         bk_sim_params p = hinged(rows[i].N, rows[i].M, 1e-6, rows[i].tol);
@@ -408,7 +430,8 @@ static void test_cost(void)
     const double B = 30.0; /* seconds */
     bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, B, &c, NULL) == BK_OK, "with a budget");
     bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, c.realisations_fit, 0, &c1, NULL) == BK_OK &&
-               bk_sim_cost_estimate(&p, taus, NTAU, c.realisations_fit + 1, 0, &c2, NULL) == BK_OK,
+               bk_sim_cost_estimate(&p, taus, NTAU, c.realisations_fit + 1, 0, &c2, NULL) ==
+                   BK_OK,
            "estimates at the fit");
     bkt_ok(c.seconds > B && c1.seconds <= B && c2.seconds > B,
            "realisations_fit = %zu is the most within %g s (%.3g, %.3g s)", c.realisations_fit, B,
@@ -423,8 +446,8 @@ static void test_cost(void)
            "M_fit + 1 does not (%.3g s)", c1.seconds);
     bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, 1e9, &c, NULL) == BK_OK && c.M_fit == p.M,
            "a large budget fits the M asked");
-    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, 1e-9, &c, NULL) == BK_OK &&
-               c.M_fit == 0 && c.realisations_fit == 0,
+    bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, 1e-9, &c, NULL) == BK_OK && c.M_fit == 0 &&
+               c.realisations_fit == 0,
            "a tiny budget fits nothing");
     q = p;
     q.M = 2;
@@ -435,7 +458,8 @@ static void test_cost(void)
            "0 realisations: BK_EINVAL");
     bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 1, -1, &c, NULL) == BK_EINVAL,
            "negative budget: BK_EINVAL");
-    bkt_ok(bk_sim_cost_estimate(NULL, taus, NTAU, 1, 0, &c, NULL) == BK_EINVAL, "NULL: BK_EINVAL");
+    bkt_ok(bk_sim_cost_estimate(NULL, taus, NTAU, 1, 0, &c, NULL) == BK_EINVAL,
+           "NULL: BK_EINVAL");
 }
 
 /* the two integrators on a free rod with random modes: the same phi, Phi

@@ -34,7 +34,6 @@
 #include "buckle/boundary.h"
 #include "buckle/sim.h"
 
-
 #define NT 5
 #define BK_PI 3.14159265358979323846
 #define NGRID 4000 /* points for the adiabatic profile's width integral */
@@ -43,8 +42,8 @@ static const double SQRT_ALPHA2 = 0.38247543447604196; /* sqrt(0.146287457380086
 
 typedef struct {
     double phi_mid, width, dR, dRG; /* theory, same definitions as the simulation */
-    double err;                      /* relative error estimate of the theory */
-    double phi_bulk;                 /* L -> infinity, same cutoffs */
+    double err;                     /* relative error estimate of the theory */
+    double phi_bulk;                /* L -> infinity, same cutoffs */
 } theory;
 
 /* the adiabatic solution's boundary-layer width, defined as BK_SIM_WIDTH */
@@ -265,7 +264,8 @@ static int collapse(const bk_sim *s, const bk_eps0 *sp, double L, double Lambda,
                     n++;
                 }
             m /= (double)n, sb /= (double)n, c /= (double)n, ad /= (double)n;
-            double shift = fabs(ad - c), tol = sqrt(9.0 * sb * sb + shift * shift + eps * eps * c * c);
+            double shift = fabs(ad - c),
+                   tol = sqrt(9.0 * sb * sb + shift * shift + eps * eps * c * c);
             if (verbose)
                 printf(" | %.3f±%.3f chi %.3f (%+.1f)", m, sb, c, (m - c) / sb);
             outside += fabs(m - c) > tol;
@@ -305,18 +305,22 @@ static void type2(void)
                           st.val * st.val * SQRT_ALPHA2 * SQRT_ALPHA2);
         printf("  tau=%-6.3g sqrt(tau) phi_mid %.4f ± %.4f, sqrt(alpha_2) %.4f (%+.1f se; the "
                "cutoffs shift the theory by %.4f)\n",
-               taus[i], q * v.val, q * v.err, SQRT_ALPHA2, (q * v.val - SQRT_ALPHA2) / (q * v.err),
-               q * th[i].phi_mid - SQRT_ALPHA2);
-        bkt_ok(fabs(q * v.val - SQRT_ALPHA2) <= tol, "tau=%g: sqrt(tau) phi_mid within %.3g of "
-               "sqrt(alpha_2)", taus[i], tol);
+               taus[i], q * v.val, q * v.err, SQRT_ALPHA2,
+               (q * v.val - SQRT_ALPHA2) / (q * v.err), q * th[i].phi_mid - SQRT_ALPHA2);
+        bkt_ok(fabs(q * v.val - SQRT_ALPHA2) <= tol,
+               "tau=%g: sqrt(tau) phi_mid within %.3g of "
+               "sqrt(alpha_2)",
+               taus[i], tol);
     }
-    check_exponent("lambda (type II)", s, R, BK_SIM_WIDTH, theory_slope(th, offsetof(theory, width)),
-                   0.125, 0.25);
+    check_exponent("lambda (type II)", s, R, BK_SIM_WIDTH,
+                   theory_slope(th, offsetof(theory, width)), 0.125, 0.25);
     printf("end profile sqrt(tau) phi/sqrt(alpha_2) against chi_2(s/lambda_2), bins xi = 0 .. 2 "
            "(difference in bin standard errors):\n");
     int out = collapse(s, &spg, L, 2000.0, st.val, 0.125, 1);
-    bkt_ok(out == 0, "the end profile collapses onto chi_2(s/lambda_2) at every time and bin "
-           "(%d of %d outside)", out, NT * NBIN);
+    bkt_ok(out == 0,
+           "the end profile collapses onto chi_2(s/lambda_2) at every time and bin "
+           "(%d of %d outside)",
+           out, NT * NBIN);
     int wrong = collapse(s, &spg, L, 2000.0, st.val, 0.25, 0);
     if (!BKT_SANITIZED)
         bkt_ok(wrong > 0, "with lambda ~ tau^(1/4) instead it does not (%d of %d bins outside)",
@@ -365,8 +369,8 @@ static void type1(void)
     bk_value st;
     (void)bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL);
     side_by_side("type I, beta = 0, qmax = 2", s, th, st.val, 0);
-    check_exponent("lambda (type I)", s, R, BK_SIM_WIDTH, theory_slope(th, offsetof(theory, width)),
-                   0.25, 0.125);
+    check_exponent("lambda (type I)", s, R, BK_SIM_WIDTH,
+                   theory_slope(th, offsetof(theory, width)), 0.25, 0.125);
     bk_sim_free(s);
 }
 

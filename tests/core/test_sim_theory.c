@@ -61,8 +61,8 @@ static void hinged_modes(void)
                "confined solves at tau'=%g", tau[i] / 16.0);
         const bk_sim_versus *v = &th.scalar[BK_SIM_PHI_MEAN];
         bkt_ok(v->available && fabs(v->theory.val - pt.phi.val / 4.0) <= 1e-12 * pt.phi.val,
-               "hinged tau=%g: theory phi %.15g = confined phi'/L^2 %.15g", tau[i],
-               v->theory.val, pt.phi.val / 4.0);
+               "hinged tau=%g: theory phi %.15g = confined phi'/L^2 %.15g", tau[i], v->theory.val,
+               pt.phi.val / 4.0);
         bkt_ok(fabs(v->rel) <= 4 * 1.56e-4, "hinged tau=%g: phi_mean rel %.3g <= 6.2e-4", tau[i],
                v->rel);
         v = &th.scalar[BK_SIM_PHI_INT_MID];
@@ -92,7 +92,7 @@ static void free_ensemble(void)
 {
     static const double tau[2] = {1.0, 10.0};
     static const enum bk_sim_scalar ks[] = {BK_SIM_PHI_MID, BK_SIM_PHI_INT_MID, BK_SIM_WIDTH,
-                                            BK_SIM_DELTA_R, BK_SIM_STORED, BK_SIM_PHI_MEAN};
+                                            BK_SIM_DELTA_R, BK_SIM_STORED,      BK_SIM_PHI_MEAN};
     bk_sim_params p = bk_sim_params_default();
     p.L = 200.0;
     p.M = 400;

@@ -99,8 +99,7 @@ static void test_fbeta_quadrature(void)
     }
     gsl_integration_workspace_free(w);
     bk_value H0;
-    bkt_ok(bk_similarity_fbeta(2.0, 0.0, 1e-12, NULL, NULL, &H0, NULL) == BK_OK &&
-               H0.val == 0.0,
+    bkt_ok(bk_similarity_fbeta(2.0, 0.0, 1e-12, NULL, NULL, &H0, NULL) == BK_OK && H0.val == 0.0,
            "H(0) = 0");
 }
 
@@ -125,21 +124,26 @@ static const struct {
     double beta;
     enum bk_status status[HARD_NTOL];
 } hard_rows[] = {
-#define OK13 {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK}
-#define OK12_ETOL {BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_ETOL}
-#define ERANGE13                                                                                   \
-    {BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE,       \
-     BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE}
-    {.beta = 1.0 + 1e-6, .status = OK13},
-    {.beta = 1.0 + 1e-9, .status = OK13},
-    {.beta = 1.0 + 1e-12, .status = OK13},
-    {.beta = 1.0 + 1e-15, .status = ERANGE13},
-    {.beta = 3.0 - 1e-6, .status = OK12_ETOL},
-    {.beta = 3.0 - 1e-9, .status = OK12_ETOL},
-    {.beta = 3.0 - 1e-12, .status = OK12_ETOL},
-    {.beta = 3.0 - 4e-16, .status = OK12_ETOL},
-    {.beta = 1.0 + 3e-16, .status = ERANGE13},
-    {.beta = 2.9999999, .status = OK12_ETOL},
+#define OK13                                                                                     \
+    {                                                                                            \
+        BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK,      \
+            BK_OK                                                                                \
+    }
+#define OK12_ETOL                                                                                \
+    {                                                                                            \
+        BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK, BK_OK,      \
+            BK_ETOL                                                                              \
+    }
+#define ERANGE13                                                                                 \
+    {                                                                                            \
+        BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE,  \
+            BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE, BK_ERANGE                                \
+    }
+    {.beta = 1.0 + 1e-6, .status = OK13},       {.beta = 1.0 + 1e-9, .status = OK13},
+    {.beta = 1.0 + 1e-12, .status = OK13},      {.beta = 1.0 + 1e-15, .status = ERANGE13},
+    {.beta = 3.0 - 1e-6, .status = OK12_ETOL},  {.beta = 3.0 - 1e-9, .status = OK12_ETOL},
+    {.beta = 3.0 - 1e-12, .status = OK12_ETOL}, {.beta = 3.0 - 4e-16, .status = OK12_ETOL},
+    {.beta = 1.0 + 3e-16, .status = ERANGE13},  {.beta = 2.9999999, .status = OK12_ETOL},
 #undef OK13
 #undef OK12_ETOL
 #undef ERANGE13
@@ -157,8 +161,8 @@ static void test_hard_cases(void)
             enum bk_status st = bk_similarity_alpha(beta, tol, &a, &err);
             enum bk_status want = hard_rows[i].status[j];
             cases++;
-            bkt_ok(st == want, "alpha(%.17g, tol %g): status %s, expected %s (\"%s\")", beta,
-                   tol, bk_strerror(st), bk_strerror(want), err.msg);
+            bkt_ok(st == want, "alpha(%.17g, tol %g): status %s, expected %s (\"%s\")", beta, tol,
+                   bk_strerror(st), bk_strerror(want), err.msg);
             if (st == BK_OK) {
                 solved++;
                 bkt_ok(isfinite(a.val) && a.val > 0.0 && isfinite(a.err) && a.err >= 0.0 &&
@@ -246,8 +250,7 @@ static void test_exponents(void)
                e.end_to_end_long == 0.25,
            "beta = 2: II, -1/2, 1/8, 3/8, 1/4");
     bkt_ok(bk_similarity_exponents(0.5, &e, NULL) == BK_OK && e.regime == BK_REGIME_I &&
-               e.boundary_layer == 0.25 && e.end_to_end_short == 0.25 &&
-               e.end_to_end_long == 0.0,
+               e.boundary_layer == 0.25 && e.end_to_end_short == 0.25 && e.end_to_end_long == 0.0,
            "beta = 0.5: I, delta = rho< = 1/4, rho> = 0 (delta R saturates)");
     bkt_ok(bk_similarity_exponents(1.0, &e, NULL) == BK_OK && e.regime == BK_REGIME_I,
            "beta = 1: I");

@@ -90,7 +90,8 @@ int main(void)
         total += mismatches[i];
     }
     printf("test_threads: %d threads x %d rounds x %d requests: %d bodies differ from the "
-           "single-threaded answer\n", NTHREADS, ROUNDS, NREQ, total);
+           "single-threaded answer\n",
+           NTHREADS, ROUNDS, NREQ, total);
     bkt_ok(total == 0, "%d of %d concurrent answers differ", total, NTHREADS * ROUNDS * NREQ);
     for (int k = 0; k < NREQ; k++)
         free(ref[k]);

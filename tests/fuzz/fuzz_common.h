@@ -34,12 +34,12 @@ static inline int bkf_hook(void *ctx)
 }
 
 /* Run r = bk_api_* under the deadline. */
-#define BKF_UNDER_DEADLINE(stmt)                                                         \
-    do {                                                                                   \
-        double bkf_end = bkf_now() + BKF_DEADLINE;                                         \
-        bk_interrupt_set(bkf_hook, &bkf_end);                                              \
-        stmt;                                                                              \
-        bk_interrupt_set(NULL, NULL);                                                      \
+#define BKF_UNDER_DEADLINE(stmt)                                                                 \
+    do {                                                                                         \
+        double bkf_end = bkf_now() + BKF_DEADLINE;                                               \
+        bk_interrupt_set(bkf_hook, &bkf_end);                                                    \
+        stmt;                                                                                    \
+        bk_interrupt_set(NULL, NULL);                                                            \
     } while (0)
 
 static inline void bkf_init(void)
@@ -58,7 +58,11 @@ static inline void bkf_check(const bk_response *r)
     if (r->body == NULL || strlen(r->body) != r->body_len)
         __builtin_trap();
     switch (r->status) {
-    case 200: case 400: case 404: case 422: case 503: break;
+    case 200:
+    case 400:
+    case 404:
+    case 422:
+    case 503: break;
     default: __builtin_trap();
     }
     if (r->status != 200 || strcmp(r->content_type, "application/json") == 0) {

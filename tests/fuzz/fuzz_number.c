@@ -39,8 +39,8 @@ static void one(const char *ep, const char *key, const char *val, const char *ex
             erange |= errno == ERANGE && (*end == '\0' || *end == ',');
             p = *end == ',' ? end + 1 : (end > p ? end : p + 1);
         }
-        if (!(r.status == 400 || (r.status == 422 && erange &&
-                                  strcmp(r.problem_type, "out-of-range") == 0)))
+        if (!(r.status == 400 ||
+              (r.status == 422 && erange && strcmp(r.problem_type, "out-of-range") == 0)))
             __builtin_trap();
     }
     bk_request_free(req);

@@ -48,8 +48,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(k2);
     } else {
         bkf_check(&r);
-        int range = r.status == 422 && r.problem_type &&
-                    strcmp(r.problem_type, "out-of-range") == 0;
+        int range =
+            r.status == 422 && r.problem_type && strcmp(r.problem_type, "out-of-range") == 0;
         if (r.status != 400 && r.status != 404 && r.status != 503 && !range)
             __builtin_trap();
     }

@@ -19,8 +19,8 @@
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
-#include <strings.h>
 #include <stdint.h>
+#include <strings.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -388,8 +388,10 @@ static void check_result(const char *target, const resp *r, const char *ctype)
            "%s: CORS exposes ETag, Server-Timing, Cache-Status", target);
     bkt_ok(has(r, "Buckle-Version", BK_VERSION " (API " BK_API_VERSION ")"),
            "%s: Buckle-Version header", target);
-    bkt_ok(r->body.data && (strstr(r->body.data, "\"meta\":{\"software\":\"buckle\",\"version\":\"" BK_VERSION "\"") ||
-                            strncmp(r->body.data, "# buckle " BK_VERSION ", API v1: ", 22) == 0),
+    bkt_ok(r->body.data &&
+               (strstr(r->body.data,
+                       "\"meta\":{\"software\":\"buckle\",\"version\":\"" BK_VERSION "\"") ||
+                strncmp(r->body.data, "# buckle " BK_VERSION ", API v1: ", 22) == 0),
            "%s: the body names the version", target);
 }
 
@@ -397,16 +399,16 @@ static void check_problem(const char *target, const resp *r, long status, const 
 {
     bkt_ok(r->status == status, "%s: status %ld (got %ld: %.200s)", target, status, r->status,
            r->body.data ? r->body.data : "");
-    bkt_ok(strcmp(r->ctype, "application/problem+json") == 0,
-           "%s: problem+json (got %s)", target, r->ctype);
+    bkt_ok(strcmp(r->ctype, "application/problem+json") == 0, "%s: problem+json (got %s)", target,
+           r->ctype);
     char want[128];
     snprintf(want, sizeof want, "\"status\":%ld", status);
     bkt_ok(r->body.data && strstr(r->body.data, want) != NULL, "%s: body status %ld", target,
            status);
     if (slug) {
         snprintf(want, sizeof want, "\"type\":\"/problems/%s\"", slug);
-        bkt_ok(r->body.data && strstr(r->body.data, want) != NULL, "%s: type %s (%.200s)",
-               target, slug, r->body.data ? r->body.data : "");
+        bkt_ok(r->body.data && strstr(r->body.data, want) != NULL, "%s: type %s (%.200s)", target,
+               slug, r->body.data ? r->body.data : "");
     }
     bkt_ok(has(r, "Access-Control-Allow-Origin", "*"), "%s: CORS on errors", target);
     bkt_ok(has(r, "Cache-Control", status == 422 ? "public, max-age=60" : "no-store"),
@@ -425,7 +427,8 @@ static void check_v1(void)
     } moved[] = {
         {"GET", "!/alpha?beta=2&tol=1e-9", "/v1/alpha?beta=2&tol=1e-9"},
         {"GET", "!/alpha/curve?n=3", "/v1/alpha/curve?n=3"},
-        {"HEAD", "!/tension?spectrum=thermal&lp=1&L=10&tau=1", "/v1/tension?spectrum=thermal&lp=1&L=10&tau=1"},
+        {"HEAD", "!/tension?spectrum=thermal&lp=1&L=10&tau=1",
+         "/v1/tension?spectrum=thermal&lp=1&L=10&tau=1"},
         {"GET", "!/profile?type=II&beta=2&xi=0.5&xi=1", "/v1/profile?type=II&beta=2&xi=0.5&xi=1"},
         {"GET", "!/alpha?beta=1%2C5%20x", "/v1/alpha?beta=1,5%20x"},
         {"POST", "!/scene", "/v1/scene"},
@@ -616,7 +619,8 @@ static void group_basic(void)
     static const char *const more[] = {
         "{\"rod\": {\"L\": 1e-5, \"lp\": 1e-5}, \"solvent\": {\"eta\": 1e-3, \"T\": 300},"
         " \"initial\": {\"spectrum\": \"power\", \"beta\": 0.5, \"Lambda\": 1e-6, \"qmax\": 1e8},"
-        " \"times\": [1e-9, 1e3], \"observables\": [\"tension_mid\", \"delta_R\"], \"tol\": 1e-4}",
+        " \"times\": [1e-9, 1e3], \"observables\": [\"tension_mid\", \"delta_R\"], \"tol\": "
+        "1e-4}",
         "{\"rod\": {\"L\": 1e-5, \"kappa\": 4e-26}, \"solvent\": {\"eta\": 1e-3, \"T\": 300},"
         " \"initial\": {\"spectrum\": \"table\", \"q\": [1e5, 1e6, 1e7, 1e8],"
         " \"eps\": [1e-6, 1e-8, 1e-10, 1e-12]}, \"times\": [1e-6, 1e9],"
@@ -634,11 +638,12 @@ static void group_basic(void)
     }
 
     /* POST /scene with "verify": "simulate" (scene_verify.c) */
-    r = req("POST", "/scene", jh,
-            "{\"rod\": {\"L\": 1e-05, \"lp\": 1e-03}, \"solvent\": {\"eta\": 0.001, \"T\": 293.15},"
-            " \"initial\": {\"spectrum\": \"power\", \"beta\": 2, \"Lambda\": 2e-4, \"qmin\": 1e5},"
-            " \"times\": [1e-2, 0.3], \"observables\": [\"tension_mid\", \"delta_R\", \"lambda\"],"
-            " \"tol\": 1e-2, \"verify\": {\"method\": \"simulate\", \"realisations\": 4}}");
+    r = req(
+        "POST", "/scene", jh,
+        "{\"rod\": {\"L\": 1e-05, \"lp\": 1e-03}, \"solvent\": {\"eta\": 0.001, \"T\": 293.15},"
+        " \"initial\": {\"spectrum\": \"power\", \"beta\": 2, \"Lambda\": 2e-4, \"qmin\": 1e5},"
+        " \"times\": [1e-2, 0.3], \"observables\": [\"tension_mid\", \"delta_R\", \"lambda\"],"
+        " \"tol\": 1e-2, \"verify\": {\"method\": \"simulate\", \"realisations\": 4}}");
     bkt_ok(r.status == 200 && r.body.data && strstr(r.body.data, "\"verification\":{") &&
                strstr(r.body.data, "\"verify\":{\"run\":0"),
            "POST /scene with verify: 200 with the verification (%ld)", r.status);
@@ -704,9 +709,10 @@ static void group_basic(void)
     r = get("/");
     /* built where npm was not reachable (BK_NO_UPLOT): a page that says what
      * is missing; else the dashboard with uPlot inlined */
-    int page_ok = BK_NO_UPLOT ? strstr(r.body.data, "built without its dashboard") != NULL
-                              : strstr(r.body.data, "uPlot") && strstr(r.body.data, "\"/v1/tension\"") &&
-                                    strstr(r.body.data, "\"/v1/scene\"");
+    int page_ok = BK_NO_UPLOT
+                      ? strstr(r.body.data, "built without its dashboard") != NULL
+                      : strstr(r.body.data, "uPlot") && strstr(r.body.data, "\"/v1/tension\"") &&
+                            strstr(r.body.data, "\"/v1/scene\"");
     bkt_ok(r.status == 200 && strncmp(r.ctype, "text/html", 9) == 0 && page_ok &&
                !strstr(r.body.data, "src=\"http") && !strstr(r.body.data, "href=\"http") &&
                !strstr(r.body.data, "url(http"),
@@ -731,25 +737,26 @@ static void group_basic(void)
 
     r = get("/metrics");
     bkt_ok(r.status == 200 && strncmp(r.ctype, "text/plain", 10) == 0, "/metrics text/plain");
-    const char *series[] = {"buckled_requests_total{endpoint=\"alpha\",code=\"200\"}",
-                            "buckled_requests_total{endpoint=\"alpha\",code=\"304\"}",
-                            "buckled_request_duration_seconds_bucket{endpoint=\"alpha\",le=\"+Inf\"}",
-                            "buckled_request_duration_seconds_sum{endpoint=\"profile\"}",
-                            "buckled_connections_open",
-                            "buckled_solver_calls_total",
-                            "buckled_cache_hits_total",
-                            "buckled_cache_misses_total",
-                            "buckled_cache_evictions_total",
-                            "buckled_cache_bytes",
-                            "# TYPE buckled_request_duration_seconds histogram",
-                            "# TYPE buckled_queue_depth gauge",
-                            "# TYPE buckled_workers_busy gauge",
-                            "# TYPE buckled_rejections_total counter",
-                            "buckled_rejections_total{reason=\"client_share\"} ",
-                            "buckled_rejections_total{reason=\"queue_full\"} ",
-                            "buckled_rejections_total{reason=\"client_connections\"} ",
-                            "buckled_rejections_total{reason=\"connections\"} ",
-                            "buckled_gate_refused_total"};
+    const char *series[] = {
+        "buckled_requests_total{endpoint=\"alpha\",code=\"200\"}",
+        "buckled_requests_total{endpoint=\"alpha\",code=\"304\"}",
+        "buckled_request_duration_seconds_bucket{endpoint=\"alpha\",le=\"+Inf\"}",
+        "buckled_request_duration_seconds_sum{endpoint=\"profile\"}",
+        "buckled_connections_open",
+        "buckled_solver_calls_total",
+        "buckled_cache_hits_total",
+        "buckled_cache_misses_total",
+        "buckled_cache_evictions_total",
+        "buckled_cache_bytes",
+        "# TYPE buckled_request_duration_seconds histogram",
+        "# TYPE buckled_queue_depth gauge",
+        "# TYPE buckled_workers_busy gauge",
+        "# TYPE buckled_rejections_total counter",
+        "buckled_rejections_total{reason=\"client_share\"} ",
+        "buckled_rejections_total{reason=\"queue_full\"} ",
+        "buckled_rejections_total{reason=\"client_connections\"} ",
+        "buckled_rejections_total{reason=\"connections\"} ",
+        "buckled_gate_refused_total"};
     for (size_t i = 0; i < sizeof series / sizeof series[0]; i++)
         bkt_ok(r.body.data && strstr(r.body.data, series[i]) != NULL, "/metrics has %s",
                series[i]);
@@ -768,8 +775,9 @@ static void group_basic(void)
            "/metrics: queue depth and busy workers 0 at rest");
     bkt_ok(metric("buckled_workers") >= 1 && metric("buckled_queue_capacity") == 64 &&
                metric("buckled_queue_share") == 32,
-           "/metrics: workers %g, queue capacity %g (64), share %g (32)", metric("buckled_workers"),
-           metric("buckled_queue_capacity"), metric("buckled_queue_share"));
+           "/metrics: workers %g, queue capacity %g (64), share %g (32)",
+           metric("buckled_workers"), metric("buckled_queue_capacity"),
+           metric("buckled_queue_share"));
     bkt_ok(metric("buckled_clients_open") == 1, "/metrics: one client address open (%g)",
            metric("buckled_clients_open"));
 }
@@ -846,7 +854,8 @@ static void group_errors(void)
     check_problem("POST /scene, invalid member", &r, 400, NULL);
     resp_free(&r);
     r = req("POST", "/scene", NULL, "{\"rod\": {}}");
-    check_problem("POST /scene, form-encoded (curl's default)", &r, 415, "unsupported-media-type");
+    check_problem("POST /scene, form-encoded (curl's default)", &r, 415,
+                  "unsupported-media-type");
     resp_free(&r);
     r = req("POST", "/scene", NULL, NULL);
     check_problem("POST /scene, no body and no Content-Type", &r, 415, "unsupported-media-type");
@@ -866,9 +875,10 @@ static void group_errors(void)
                strstr(r.body.data, "realisations <= "),
            "POST /simulate, cost: says how many realisations fit");
     resp_free(&r);
-    r = req("POST", "/simulate", jt,
-            "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"N\": 4, \"eps0\": 1e-6},"
-            " \"times\": [1e-3], \"observables\": [\"phi_mid\"], \"effects\": [\"thermal_noise\"]}");
+    r = req(
+        "POST", "/simulate", jt,
+        "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"N\": 4, \"eps0\": 1e-6},"
+        " \"times\": [1e-3], \"observables\": [\"phi_mid\"], \"effects\": [\"thermal_noise\"]}");
     check_problem("POST /simulate, thermal noise", &r, 422, "outside-domain");
     resp_free(&r);
     r = get("/simulate");
@@ -876,7 +886,8 @@ static void group_errors(void)
     resp_free(&r);
     r = req("POST", "/simulate", NULL, "{}");
     check_problem("POST /simulate, form-encoded", &r, 415, "unsupported-media-type");
-    bkt_ok(r.body.data && strstr(r.body.data, "POST /v1/simulate takes"), "415 names /v1/simulate");
+    bkt_ok(r.body.data && strstr(r.body.data, "POST /v1/simulate takes"),
+           "415 names /v1/simulate");
     resp_free(&r);
     r = get("/scene");
     check_problem("GET /scene", &r, 405, "method-not-allowed");
@@ -993,8 +1004,7 @@ static void group_cache(void)
     bkt_ok(has(&r, "Server-Timing", "cache;desc=\"hit\", compute;dur=0"), "hit: Server-Timing");
     resp_free(&r);
     r = get("/profile?n=401&xi_max=8.0&type=II&beta=2.40");
-    bkt_ok(has(&r, "Cache-Status", "buckled; hit") &&
-               metric("buckled_solver_calls_total") == s2,
+    bkt_ok(has(&r, "Cache-Status", "buckled; hit") && metric("buckled_solver_calls_total") == s2,
            "normalised variant: hit, no solver call");
     resp_free(&r);
     /* csv is another key */
@@ -1238,7 +1248,8 @@ static int run_cli_err(const char *endpoint, char **words, int nwords, buf *out,
     pid_t pid = fork();
     if (pid == 0) {
         dup2(pfd[1], STDOUT_FILENO);
-        int dn = err ? open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644) : open("/dev/null", O_WRONLY);
+        int dn =
+            err ? open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644) : open("/dev/null", O_WRONLY);
         dup2(dn, STDERR_FILENO);
         close(pfd[0]);
         const char *argv[40] = {buckle_cli, endpoint};

@@ -50,8 +50,8 @@ void bkp_adia_lambda(const bkp_adia_model *m, double *lam, double *rel, enum bk_
                m->eps_total_finite) {
         *def = BK_LAMBDA_B_OF_T;
         /* 2 (zeta eps0)^-1/2 (tau alpha_b)^1/4, alpha_b = psi_b^2/4 */
-        *lam = 2.0 * exp(-0.5 * log(m->zeta * m->eps_total) + 0.25 * lt +
-                         0.5 * log(0.5 * m->psi_b));
+        *lam =
+            2.0 * exp(-0.5 * log(m->zeta * m->eps_total) + 0.25 * lt + 0.5 * log(0.5 * m->psi_b));
         *rel = 0.5 * rb + 8.0 * DBL_EPSILON * (1.0 + fabs(lt)) + m->c_relerr;
     } else {
         *def = BK_LAMBDA_GENERAL;
@@ -74,8 +74,7 @@ static void model_delete(bkp_adia_model *m)
 }
 
 enum bk_status bk_adiabatic_bulk(const bk_eps0 *sp, double L, double tau, double tol,
-                                 bk_value *Phi_b, bk_value *phi_b, double *alpha_b,
-                                 bk_error *err)
+                                 bk_value *Phi_b, bk_value *phi_b, double *alpha_b, bk_error *err)
 {
     bkp_adia_model *m = model_new();
     if (m == NULL)
@@ -349,7 +348,8 @@ enum bk_status bk_adiabatic_solve(bk_adiabatic *a, const bk_eps0 *sp, double L, 
     r->Phi_bulk.err = st_ * m->psi_b_err;
     r->phi_bulk.val = m->v_b / st_;
     r->phi_bulk.err = fabs(m->v_b) *
-                      (2.0 * m->c_relerr + 2.0 * m->psi_b_err / m->psi_b + 4.0 * DBL_EPSILON) / st_;
+                      (2.0 * m->c_relerr + 2.0 * m->psi_b_err / m->psi_b + 4.0 * DBL_EPSILON) /
+                      st_;
     double pm, px, vm, pe, ve;
     bkp_adia_half_eval(h, Xh, &pm, &px, &vm, &pe, &ve);
     r->Phi_mid.val = st_ * pm;
@@ -406,8 +406,7 @@ static enum bk_status check_s(const bk_adiabatic *a, const double *s, size_t n, 
 }
 
 enum bk_status bk_adiabatic_profile(bk_adiabatic *a, const double *s, size_t n, double *Phi,
-                                    double *phi, double *Phi_err, double *phi_err,
-                                    bk_error *err)
+                                    double *phi, double *Phi_err, double *phi_err, bk_error *err)
 {
     enum bk_status st = check_s(a, s, n, err);
     if (st != BK_OK)
@@ -485,7 +484,6 @@ enum bk_status bk_adiabatic_delta_RG(bk_adiabatic *a, bk_value *delta_RG, bk_err
 
 /* ---- further observables (adiabatic_observe.c) ------------------------------ */
 
-
 /* scaled psi and its error at arc length s */
 static void psi_at(const bk_adiabatic *a, double s, double *psi, double *pe)
 {
@@ -536,14 +534,15 @@ enum bk_status bk_adiabatic_spectrum(bk_adiabatic *a, double s, const double *q,
     bk_eps0 sp = a->m.sp;
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(q[i]) || !(q[i] > 0.0))
-            return bk_error_set(err, BK_EINVAL, "q", "wave numbers must be finite and > 0 "
-                                "(q[%zu] = %g)", i, q[i]);
+            return bk_error_set(err, BK_EINVAL, "q",
+                                "wave numbers must be finite and > 0 "
+                                "(q[%zu] = %g)",
+                                i, q[i]);
         double q2 = q[i] * q[i];
-        double e0 = sp.kind == BK_EPS0_TABLE
-                        ? (q[i] >= a->m.sp_q0 && q[i] <= a->m.sp_q1
-                               ? bkp_adia_table_eval(a->m.tab, q[i])
-                               : 0.0)
-                        : bk_eps0_eval(&sp, q[i]);
+        double e0 = sp.kind == BK_EPS0_TABLE ? (q[i] >= a->m.sp_q0 && q[i] <= a->m.sp_q1
+                                                    ? bkp_adia_table_eval(a->m.tab, q[i])
+                                                    : 0.0)
+                                             : bk_eps0_eval(&sp, q[i]);
         double ex = 2.0 * q2 * (Phi - q2 * tau);
         double v = ex < -745.0 ? 0.0 : e0 * exp(fmin(ex, 700.0));
         if (!(ex <= 700.0) || !isfinite(v))

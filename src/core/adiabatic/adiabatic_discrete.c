@@ -120,8 +120,9 @@ void bkp_mode_range(const bk_eps0 *sp, double L, double *nlo, double *nhi)
         double n = fmax(1.0, ceil(sp->qmin * L / BKP_PI - shift - 1e-9));
         /* a few corrections at most (the guess is within one mode); the
          * counter bounds them where n += 1 cannot move n (beyond 2^53) */
-        for (int k = 0; k < 8 && n > 1.0 &&
-                        bkp_mode_x(sp->modes, n - 1.0) >= sp->qmin * L * (1.0 - 1e-12); k++)
+        for (int k = 0;
+             k < 8 && n > 1.0 && bkp_mode_x(sp->modes, n - 1.0) >= sp->qmin * L * (1.0 - 1e-12);
+             k++)
             n -= 1.0;
         for (int k = 0; k < 8 && bkp_mode_x(sp->modes, n) < sp->qmin * L * (1.0 - 1e-12); k++)
             n += 1.0;
@@ -129,8 +130,8 @@ void bkp_mode_range(const bk_eps0 *sp, double L, double *nlo, double *nhi)
     }
     if (sp->qmax > 0.0) {
         double n = floor(sp->qmax * L / BKP_PI - shift + 1e-9);
-        for (int k = 0; k < 8 && n >= 1.0 &&
-                        bkp_mode_x(sp->modes, n) > sp->qmax * L * (1.0 + 1e-12); k++)
+        for (int k = 0;
+             k < 8 && n >= 1.0 && bkp_mode_x(sp->modes, n) > sp->qmax * L * (1.0 + 1e-12); k++)
             n -= 1.0;
         for (int k = 0; k < 8 && bkp_mode_x(sp->modes, n + 1.0) <= sp->qmax * L * (1.0 + 1e-12);
              k++)
@@ -153,7 +154,8 @@ enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err)
     double nlo, nhi;
     bkp_mode_range(sp, m->L, &nlo, &nhi);
     if (!(nhi >= nlo))
-        return bk_error_set(err, BK_EINVAL, "qmax", "no mode of the rod lies within [qmin, qmax]");
+        return bk_error_set(err, BK_EINVAL, "qmax",
+                            "no mode of the rod lies within [qmin, qmax]");
     /* modes with 2 q~^4 <= 745: x_n/pi <= BKP_QT_MAX / D */
     double ncut = floor(exp(log(BKP_QT_MAX) - lD));
     double nmom = fmin(nhi, ncut);
@@ -184,8 +186,7 @@ enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err)
         }
     }
     if (nhi > nmom) {
-        double tail =
-            exp(lw0) * bkp_mode_power_sum(sp->modes, beta, fmax(nmom + 1.0, nlo), nhi);
+        double tail = exp(lw0) * bkp_mode_power_sum(sp->modes, beta, fmax(nmom + 1.0, nlo), nhi);
         c0 -= tail;
         a0 += tail;
     }

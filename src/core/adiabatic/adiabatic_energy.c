@@ -410,8 +410,8 @@ enum bk_status bkp_adia_half_tension(bkp_adia_half *h, bk_error *err)
     h->Ctot = -2.0 * h->Gm * M0 + h->PC.cum[h->PC.n];
     double Xm0 = 1.0 / (h->ST * h->T) + h->Btot;
     h->pp = h->Ctot / Xm0;
-    h->pp_err = fabs(h->pp) * (h->PC.err / fabs(h->Ctot) + h->PB.err / Xm0 +
-                               8.0 * DBL_EPSILON + 2.0 * m->c_relerr);
+    h->pp_err = fabs(h->pp) * (h->PC.err / fabs(h->Ctot) + h->PB.err / Xm0 + 8.0 * DBL_EPSILON +
+                               2.0 * m->c_relerr);
     if (!isfinite(h->pp))
         return bk_error_set(err, BK_ERANGE, "tau", "dPhi_m/dtau is not finite");
     return BK_OK;
@@ -439,8 +439,7 @@ enum bk_status bkp_adia_half_area(bkp_adia_half *h, bk_error *err)
      * 3 cancels (the parabola), not psi_b Xh - D when psi_m << psi_b */
     h->area = h->psi_m * h->A0 - It2 + (h->plateau ? h->m->psi_b * (h->Xh - h->A0) : 0.0);
     h->area_err = h->PD.err + h->y_err * h->A0 + 4.0 * DBL_EPSILON * h->psi_m * h->A0 +
-                  (h->plateau ? h->m->psi_b_err * (h->Xh - h->A0) : 0.0) +
-                  h->psi_m * h->A0_err;
+                  (h->plateau ? h->m->psi_b_err * (h->Xh - h->A0) : 0.0) + h->psi_m * h->A0_err;
     return BK_OK;
 }
 
@@ -553,6 +552,5 @@ void bkp_adia_half_eval(const bkp_adia_half *h, double x, double *psi, double *p
                 (q.th / q.b) * (fabs(h->pp) * 2.0 * h->W0 + 2.0 * fabs(h->Gm)) / 2.0;
     *v_err = vx * dx + px * (h->PC.err + fabs(h->pp) * h->PB.err) +
              h->pp_err * fabs(1.0 - px * Xm) +
-             eps4 * (fabs(h->pp) * (1.0 + fabs(px * Xm)) + fabs(px * C)) +
-             m->c_relerr * fabs(vv);
+             eps4 * (fabs(h->pp) * (1.0 + fabs(px * Xm)) + fabs(px * C)) + m->c_relerr * fabs(vv);
 }

@@ -88,8 +88,8 @@ enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err)
                                     sp->q[i]);
             if (i > 0 && !(sp->q[i] > sp->q[i - 1]))
                 return bk_error_set(err, BK_EINVAL, "q",
-                                    "table wave numbers must increase (q[%zu] = %g after %g)",
-                                    i, sp->q[i], sp->q[i - 1]);
+                                    "table wave numbers must increase (q[%zu] = %g after %g)", i,
+                                    sp->q[i], sp->q[i - 1]);
             if (!isfinite(sp->eps[i]) || !(sp->eps[i] > 0.0))
                 return bk_error_set(err, BK_EINVAL, "eps",
                                     "table values must be finite and > 0 (log-log "
@@ -160,8 +160,8 @@ double bk_eps0_eval(const bk_eps0 *sp, double q)
     return exp((1.0 - sp->beta) * log(sp->Lambda) - sp->beta * log(q));
 }
 
-enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_total,
-                                         int *finite, bk_error *err)
+enum bk_status bk_eps0_stored_length(const bk_eps0 *sp, double L, double *eps_total, int *finite,
+                                     bk_error *err)
 {
     enum bk_status st = bk_eps0_check(sp, L, err);
     *eps_total = 0.0;
@@ -323,8 +323,8 @@ double bkp_adia_Wd1(const bkp_adia_model *m, double pm, double r)
 {
     double rho = m->rho, zm = pm / rho;
     double S = 1.0, T = 1.0, U = 0.0; /* S_1, T_1, U_1 */
-    double rk = r;                     /* r^(k-1) for k = 2 */
-    double pk = 1.0;                   /* zm^(k-2) */
+    double rk = r;                    /* r^(k-1) for k = 2 */
+    double pk = 1.0;                  /* zm^(k-2) */
     double w = 0.0, prev = INFINITY;
     for (int k = 2; k <= m->K; k++) {
         U += T;
@@ -455,8 +455,8 @@ static enum bk_status bulk_root(bkp_adia_model *m, bk_error *err)
     m->c_relerr = ae / af + 2.0 * DBL_EPSILON;
     m->psi_b = x;
     m->dF_b = dFx;
-    m->psi_b_err = (fabs(Fx) + 4.0 * DBL_EPSILON * af + m->c_relerr * af) / dFx +
-                   fabs(x - x0) + 2.0 * DBL_EPSILON * x;
+    m->psi_b_err = (fabs(Fx) + 4.0 * DBL_EPSILON * af + m->c_relerr * af) / dFx + fabs(x - x0) +
+                   2.0 * DBL_EPSILON * x;
     return BK_OK;
 }
 
@@ -466,8 +466,8 @@ void bkp_adia_model_free(bkp_adia_model *m)
         bkp_adia_table_free(m);
 }
 
-enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double L,
-                                    double tau, double tol, bk_error *err)
+enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double L, double tau,
+                                    double tol, bk_error *err)
 {
     enum bk_status st;
     if ((st = bkp_check_tol(tol, err)) != BK_OK)
@@ -530,7 +530,7 @@ enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double
         }
     }
     if (!isfinite(m->ell) || !(m->ell > 0.0) || !isfinite(m->v_b))
-        return bk_error_set(err, BK_ERANGE, "tau",
-                            "the similarity length overflows at tau = %g", tau);
+        return bk_error_set(err, BK_ERANGE, "tau", "the similarity length overflows at tau = %g",
+                            tau);
     return BK_OK;
 }

@@ -18,9 +18,9 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <stdio.h>
 
 #include <gsl/gsl_integration.h>
 
@@ -75,8 +75,8 @@ enum bk_status bkp_adia_release_at(const bkp_adia_model *m, double psi, double p
 
 /* what is integrated at one node */
 typedef struct {
-    double energy, diss;       /* F'(psi), v F''/2 - F'''/4                  */
-    double energy_e, diss_e;   /* their errors from psi and v                 */
+    double energy, diss;     /* F'(psi), v F''/2 - F'''/4                  */
+    double energy_e, diss_e; /* their errors from psi and v                 */
 } local_t;
 
 static void local_at(const bkp_adia_model *m, const bkp_adia_half *h, double x, local_t *l,
@@ -104,7 +104,7 @@ typedef struct {
     int np;
     double a[MAX_PANELS], b[MAX_PANELS];
     double hi[MAX_PANELS][2], lo[MAX_PANELS][2], pe[MAX_PANELS][2];
-    double U, tail;          /* x of the plateau's start; Xh - U          */
+    double U, tail; /* x of the plateau's start; Xh - U          */
     gsl_integration_glfixed_table *thi, *tlo;
 } nodes_t;
 
@@ -232,8 +232,8 @@ static void rod_energy(const bkp_adia_model *m, const bkp_adia_half *h, const no
 /* psi at the nodes of both rules on every panel, for w^2 */
 typedef struct {
     size_t n, nlo;
-    double *x, *w, *psi, *pe;       /* high rule                            */
-    double *xl, *wl, *psil;         /* low rule                             */
+    double *x, *w, *psi, *pe; /* high rule                            */
+    double *xl, *wl, *psil;   /* low rule                             */
 } wnodes_t;
 
 static void wnodes_free(wnodes_t *g)

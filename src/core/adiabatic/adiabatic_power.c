@@ -138,8 +138,8 @@ static double ln_upper_cf(double s, double x)
 static double ln_lower(double s, double x, double *rel)
 {
     gsl_sf_result lg, P;
-    if (gsl_sf_lngamma_e(s, &lg) == GSL_SUCCESS && gsl_sf_gamma_inc_P_e(s, x, &P) == GSL_SUCCESS &&
-        P.val > 1e-280) {
+    if (gsl_sf_lngamma_e(s, &lg) == GSL_SUCCESS &&
+        gsl_sf_gamma_inc_P_e(s, x, &P) == GSL_SUCCESS && P.val > 1e-280) {
         *rel = lg.err + P.err / P.val + 4.0 * DBL_EPSILON;
         return lg.val + log(P.val);
     }
@@ -171,8 +171,7 @@ static double ln_upper(double s, double x, double *rel)
             *rel = lg.err + Q.err / Q.val + 4.0 * DBL_EPSILON;
             return lg.val + log(Q.val);
         }
-    } else if (gsl_sf_gamma_inc_e(s, x, &r) == GSL_SUCCESS && r.val > 1e-280 &&
-               isfinite(r.val)) {
+    } else if (gsl_sf_gamma_inc_e(s, x, &r) == GSL_SUCCESS && r.val > 1e-280 && isfinite(r.val)) {
         *rel = r.err / r.val + 4.0 * DBL_EPSILON;
         return log(r.val);
     }
@@ -391,8 +390,8 @@ static enum bk_status cutoff_C0(bkp_adia_model *m, const cutoffs *c, bk_error *e
     }
     if (!(f0 < 0.0) || !isfinite(f0))
         return bk_error_set(err, BK_ERANGE, "beta",
-                            "the released stored length C_0 = %g is not negative (beta = %g)",
-                            f0, beta);
+                            "the released stored length C_0 = %g is not negative (beta = %g)", f0,
+                            beta);
     m->C[0] = f0;
     m->Crel[0] = e0 / fabs(f0) + 2.0 * DBL_EPSILON;
     return BK_OK;

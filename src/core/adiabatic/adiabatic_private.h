@@ -32,21 +32,21 @@ typedef struct bkp_adia_model {
     bk_eps0 sp;
     double L, tau, tol;
     /* series */
-    int K;                           /* C[0..K] and Cd[0..K] used             */
-    double rho;                      /* scale: C[k] = C_k rho^k, Cd[k] = Cd_k rho^(k+2) */
+    int K;      /* C[0..K] and Cd[0..K] used             */
+    double rho; /* scale: C[k] = C_k rho^k, Cd[k] = Cd_k rho^(k+2) */
     double C[BKP_ADIA_KMAX + 3];
-    double Cd[BKP_ADIA_KMAX + 1];    /* G = (tau/eps_s) dI/dtau|_Phi          */
-    int theta_free;                  /* power law without cutoffs: F = F_beta */
-    double Crel[BKP_ADIA_KMAX + 3];  /* relative error of each C_k (builders)  */
-    double c_relerr;                 /* of the terms that matter at psi_b      */
+    double Cd[BKP_ADIA_KMAX + 1];   /* G = (tau/eps_s) dI/dtau|_Phi          */
+    int theta_free;                 /* power law without cutoffs: F = F_beta */
+    double Crel[BKP_ADIA_KMAX + 3]; /* relative error of each C_k (builders)  */
+    double c_relerr;                /* of the terms that matter at psi_b      */
     /* scales */
     double sqrt_tau, ln_eps_s, e_s, ell, delta;
-    double zeta;                     /* zeta_par/zeta_perp (bk_eps0_zeta)      */
+    double zeta; /* zeta_par/zeta_perp (bk_eps0_zeta)      */
     /* bulk */
-    double psi_b, psi_b_err;         /* root of F                             */
-    double v_b;                      /* sqrt(tau) phi_b = -G(psi_b)/F'(psi_b)  */
-    double dF_b;                     /* F'(psi_b)                             */
-    double eps_total;                /* int eps0 dq (0 if infinite)           */
+    double psi_b, psi_b_err; /* root of F                             */
+    double v_b;              /* sqrt(tau) phi_b = -G(psi_b)/F'(psi_b)  */
+    double dF_b;             /* F'(psi_b)                             */
+    double eps_total;        /* int eps0 dq (0 if infinite)           */
     int eps_total_finite;
     /* table interpolant (owned) and its range [sp_q0, sp_q1] */
     void *tab;
@@ -55,8 +55,8 @@ typedef struct bkp_adia_model {
 
 /* Build the scaled model (coefficients and bulk root) at time tau.  L is
  * used for discrete modes.  Statuses as bk_adiabatic_bulk. */
-enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double L,
-                                    double tau, double tol, bk_error *err);
+enum bk_status bkp_adia_model_build(bkp_adia_model *m, const bk_eps0 *sp, double L, double tau,
+                                    double tol, bk_error *err);
 void bkp_adia_model_free(bkp_adia_model *m);
 
 /* lambda of a built model (adiabatic.h's definitions), relative error */
@@ -107,32 +107,32 @@ double bkp_adia_Wd1(const bkp_adia_model *m, double psi_m, double r);
 
 typedef struct bkp_adia_half {
     const bkp_adia_model *m;
-    double Xh;            /* requested half length L/(2 ell)              */
+    double Xh; /* requested half length L/(2 ell)              */
     double tol;
     /* midpoint */
-    double w;             /* root variable: y/psi_m = e^w                  */
-    double y, psi_m, T;   /* y = psi_b - psi_m, T = sqrt(psi_m)            */
-    double g, W0, tc;     /* g = -F(psi_m), W0 = F'(psi_m), tc^2 = 2g/Wsub  */
-    double Wsub, dW;      /* max(W0, 2g/(1e12 T^2)) and Wsub - W0 >= 0     */
-    double sigT;          /* asinh(T/tc)                                    */
-    double ST;            /* S(T): psi_x(0) = T S(T)                        */
-    double A0;            /* x of the midpoint (= Xh unless plateau)        */
-    double A0_err;        /* its error (panels + root)                      */
+    double w;           /* root variable: y/psi_m = e^w                  */
+    double y, psi_m, T; /* y = psi_b - psi_m, T = sqrt(psi_m)            */
+    double g, W0, tc;   /* g = -F(psi_m), W0 = F'(psi_m), tc^2 = 2g/Wsub  */
+    double Wsub, dW;    /* max(W0, 2g/(1e12 T^2)) and Wsub - W0 >= 0     */
+    double sigT;        /* asinh(T/tc)                                    */
+    double ST;          /* S(T): psi_x(0) = T S(T)                        */
+    double A0;          /* x of the midpoint (= Xh unless plateau)        */
+    double A0_err;      /* its error (panels + root)                      */
     double y_err;
-    int plateau;          /* Xh beyond reach: bulk between x = A0 and Xh     */
-    int parabolic;        /* F and G constant on [0, psi_m] to double precision:
+    int plateau;    /* Xh beyond reach: bulk between x = A0 and Xh     */
+    int parabolic;  /* F and G constant on [0, psi_m] to double precision:
                              psi = |F(0)| (Xh x - x^2/2), v = |G(0)| (Xh x - x^2/2) */
-    double par_err;       /* relative error of the parabola                 */
+    double par_err; /* relative error of the parabola                 */
     /* tension */
-    double Gm;            /* G(psi_m)                                       */
-    double RT;            /* sqrt(T^2 + tc^2)                               */
-    double den;           /* -expm1(-2 sigT)                                */
-    double pp, pp_err;    /* sqrt(tau) dPhi_m/dtau = C(0)/X_m(0)              */
+    double Gm;         /* G(psi_m)                                       */
+    double RT;         /* sqrt(T^2 + tc^2)                               */
+    double den;        /* -expm1(-2 sigT)                                */
+    double pp, pp_err; /* sqrt(tau) dPhi_m/dtau = C(0)/X_m(0)              */
     double Btot, Ctot, Dtot;
     double area, area_err; /* int_0^Xh psi dx, without cancellation           */
     /* panels */
     bkp_panels PA, PB, PC, PD;
-    double cumE[BKP_CHEB_MAXPAN + 1];  /* error of x at the panel breakpoints    */
+    double cumE[BKP_CHEB_MAXPAN + 1]; /* error of x at the panel breakpoints    */
     int haveA, haveB, haveC, haveD;
     size_t evals;
     int bad;
@@ -148,8 +148,8 @@ enum bk_status bkp_adia_half_tension(bkp_adia_half *h, bk_error *err);
 enum bk_status bkp_adia_half_area(bkp_adia_half *h, bk_error *err);
 /* At scaled distance x in [0, Xh] from the end: psi, psi_x and (if v != NULL,
  * after bkp_adia_half_tension) v; error estimates in *psi_err, *v_err. */
-void bkp_adia_half_eval(const bkp_adia_half *h, double x, double *psi, double *psi_x,
-                        double *v, double *psi_err, double *v_err);
+void bkp_adia_half_eval(const bkp_adia_half *h, double x, double *psi, double *psi_x, double *v,
+                        double *psi_err, double *v_err);
 void bkp_adia_half_free(bkp_adia_half *h);
 
 /* ---- observables (adiabatic_observe.c) -------------------------------------- */

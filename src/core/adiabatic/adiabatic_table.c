@@ -162,8 +162,8 @@ enum bk_status bkp_adia_table_coeffs(bkp_adia_model *m, int K, bk_error *err)
     double r0 = fabs(es1 - es2) / es1 + 64.0 * DBL_EPSILON;
     m->Crel[0] = r0;
     for (int k = 1; k <= K + 2; k++)
-        m->Crel[k] = r0 + (m->C[k] > 0.0 ? fabs(m->C[k] - C2[k]) / m->C[k] : 0.0) +
-                     8.0 * DBL_EPSILON * k;
+        m->Crel[k] =
+            r0 + (m->C[k] > 0.0 ? fabs(m->C[k] - C2[k]) / m->C[k] : 0.0) + 8.0 * DBL_EPSILON * k;
     free(C2);
     for (int k = 1; k <= K + 2; k++)
         m->C[k] /= es1;

@@ -17,8 +17,8 @@ double bk_amplification_log_scaled(double alpha, double u)
     return 2.0 * alpha * u2 * (2.0 - u2);
 }
 
-enum bk_status bk_amplification_curve(double alpha, double u_max, size_t n, double *u,
-                                      double *A, double *logA, bk_error *err)
+enum bk_status bk_amplification_curve(double alpha, double u_max, size_t n, double *u, double *A,
+                                      double *logA, bk_error *err)
 {
     if (!isfinite(alpha) || alpha < 0.0)
         return bk_error_set(err, BK_EINVAL, "alpha", "alpha must be a finite number >= 0");

@@ -29,11 +29,11 @@
 typedef struct {
     double p, c, k;
     double K0, K0_err;
-    double J1;              /* J(1) = 1 - K0, computed directly         */
-    double yT;              /* Taylor below, closed form above          */
-    double g[NTAYLOR + 1];  /* Taylor coefficients of G(1 - yT t) in t  */
-    double gabs;            /* their largest magnitude                  */
-    double noise;           /* max rounding error of h (chebpanel)      */
+    double J1;             /* J(1) = 1 - K0, computed directly         */
+    double yT;             /* Taylor below, closed form above          */
+    double g[NTAYLOR + 1]; /* Taylor coefficients of G(1 - yT t) in t  */
+    double gabs;           /* their largest magnitude                  */
+    double noise;          /* max rounding error of h (chebpanel)      */
     int bad;
 } t1ctx;
 
@@ -126,9 +126,9 @@ static void taylor_kd(const t1ctx *t, double y, double *kappa, double *D)
 {
     double x = y / t->yT, xp = 1.0, sk = 0.0, sd = 0.0;
     for (int n = 1; n <= NTAYLOR; n++) {
-        sk -= t->g[n] * xp / (n + 1.0);                    /* x^(n-1) */
+        sk -= t->g[n] * xp / (n + 1.0); /* x^(n-1) */
         if (n >= 2)
-            sd += t->g[n] * (xp / x) / (n + 1.0);          /* x^(n-2) */
+            sd += t->g[n] * (xp / x) / (n + 1.0); /* x^(n-2) */
         xp *= x;
         if (n > 8 && fabs(t->g[n]) * xp < 1e-18 * fabs(sk))
             break;
@@ -247,8 +247,8 @@ enum bk_status bk_boundary_type1_bound(double beta, double tol, bk_value *alpha_
 }
 
 /* The arguments of bk_boundary_type1: their domain, before any work. */
-static enum bk_status type1_check_args(double beta, double alpha_inf, const double *xi,
-                                       size_t n, double tol, bk_error *err)
+static enum bk_status type1_check_args(double beta, double alpha_inf, const double *xi, size_t n,
+                                       double tol, bk_error *err)
 {
     enum bk_status st;
     if ((st = bkp_check_tol(tol, err)) != BK_OK)
@@ -271,8 +271,8 @@ static enum bk_status type1_check_args(double beta, double alpha_inf, const doub
         return bk_error_set(err, BK_EINVAL, "xi", "at least one xi is needed");
     for (size_t i = 0; i < n; i++)
         if (!isfinite(xi[i]) || xi[i] < 0.0)
-            return bk_error_set(err, BK_EINVAL, "xi",
-                                "xi must be finite and >= 0 (xi[%zu] = %g)", i, xi[i]);
+            return bk_error_set(err, BK_EINVAL, "xi", "xi must be finite and >= 0 (xi[%zu] = %g)",
+                                i, xi[i]);
     return BK_OK;
 }
 
@@ -342,8 +342,7 @@ static void type1_point(const t1ctx *t, bkp_energy *E, double xi, double dpsi0, 
     /* (u, u') belong to xi + dxi: chi moves by (u' - xi u''/2) dxi/... and
      * the speed's own error enters as xi du'/2 */
     *ep = sp * xerr + 4.0 * DBL_EPSILON;
-    *ec = fabs(sp - 0.5 * xi * d2) * xerr + 0.5 * xi * serr +
-          4.0 * DBL_EPSILON * (1.0 + xi * sp);
+    *ec = fabs(sp - 0.5 * xi * d2) * xerr + 0.5 * xi * serr + 4.0 * DBL_EPSILON * (1.0 + xi * sp);
     *u_out = u;
     *sp_out = sp;
     *chi_out = u - 0.5 * xi * sp;

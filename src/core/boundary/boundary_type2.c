@@ -76,8 +76,8 @@ static enum bk_status check_grid(const double *xi, size_t n, bk_error *err)
         return bk_error_set(err, BK_EINVAL, "xi", "at least one xi is needed");
     for (size_t i = 0; i < n; i++)
         if (!isfinite(xi[i]) || xi[i] < 0.0)
-            return bk_error_set(err, BK_EINVAL, "xi",
-                                "xi must be finite and >= 0 (xi[%zu] = %g)", i, xi[i]);
+            return bk_error_set(err, BK_EINVAL, "xi", "xi must be finite and >= 0 (xi[%zu] = %g)",
+                                i, xi[i]);
     return BK_OK;
 }
 
@@ -101,8 +101,8 @@ static enum bk_status type2_check_args(double beta, const double *xi, size_t n, 
  * ep (psi) and ec (chi).  The error of psi_inf moves the whole profile:
  * psi by about dpsi_inf, chi by about dpsi_inf/psi_inf relative. */
 static void type2_point(const bkp_fbeta *fb, bkp_energy *E, const bk_value *pinf, double delta,
-                        double xi, double *ps_out, double *sp_out, double *chi_out,
-                        double *ep, double *ec)
+                        double xi, double *ps_out, double *sp_out, double *chi_out, double *ep,
+                        double *ec)
 {
     double psi_inf = pinf->val, sa = 0.5 * psi_inf, rel_pinf = pinf->err / psi_inf;
     double y, sp, xerr, serr;
@@ -140,9 +140,8 @@ static void t2_point(const void *ctx, double xi, double *ps, double *sp, double 
     type2_point(p->fb, p->E, p->pinf, p->delta, xi, ps, sp, c, ep, ec);
 }
 
-enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double tol,
-                                 double *psi, double *dpsi, double *chi, bk_profile_info *info,
-                                 bk_error *err)
+enum bk_status bk_boundary_type2(double beta, const double *xi, size_t n, double tol, double *psi,
+                                 double *dpsi, double *chi, bk_profile_info *info, bk_error *err)
 {
     enum bk_status st;
     if ((st = type2_check_args(beta, xi, n, tol, err)) != BK_OK)

@@ -14,10 +14,10 @@
 #include "chebpanel.h"
 
 typedef struct bkp_energy {
-    double Y0;     /* y at the wall (psi = 0)                           */
-    double k;      /* psi' ~ k y as y -> 0                              */
-    double Itot;   /* int_0^Y0 h                                        */
-    bkp_panels P;  /* h on [0, Y0]                                      */
+    double Y0;    /* y at the wall (psi = 0)                           */
+    double k;     /* psi' ~ k y as y -> 0                              */
+    double Itot;  /* int_0^Y0 h                                        */
+    bkp_panels P; /* h on [0, Y0]                                      */
 } bkp_energy;
 
 /* Build the panels of h to absolute tolerance xitol on xi; noise as in

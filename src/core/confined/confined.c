@@ -22,7 +22,7 @@
 struct bk_confined {
     bk_spectrum spec;
     bkp_spec s;
-    double *cache; /* ell(n), n = 1..ncache */
+    double *cache;  /* ell(n), n = 1..ncache */
     double *wcache; /* e^ell(n) */
     double ncache;
     double J; /* upper bound of <q^4>/<q^2> of eps0 (may be +inf) */
@@ -103,8 +103,7 @@ static enum bk_status check_spectrum(const bk_spectrum *spec, bk_error *err)
             return bk_error_set(err, BK_EINVAL, "w", "w must be a finite number > 0");
         /* a peak beyond 2^53 must be wide enough for the spacing of doubles */
         double lo = spec->n0 - 40.0 * spec->w;
-        if (lo > BK_CONFINED_EXACT_INDEX && lo <= spec->N &&
-            !(spec->w >= 1e3 * EPS * spec->n0))
+        if (lo > BK_CONFINED_EXACT_INDEX && lo <= spec->N && !(spec->w >= 1e3 * EPS * spec->n0))
             return bk_error_set(err, BK_EDOM, "w",
                                 "the peak at n0 = %.6g lies beyond 2^53, where consecutive "
                                 "modes are not distinct doubles, and is narrower (w = %.3g) "
@@ -217,28 +216,28 @@ void bk_confined_counters(const bk_confined *c, size_t *iterations, size_t *exps
 
 /* ---- plan ---------------------------------------------------------------- */
 typedef struct plan_range {
-    double a, b;   /* modes a..b */
-    int em;        /* continuum for [em_r.a, em_r.b], direct head [a, em_r.a - 1] */
+    double a, b; /* modes a..b */
+    int em;      /* continuum for [em_r.a, em_r.b], direct head [a, em_r.a - 1] */
     bkp_em_range em_r;
 } plan_range;
 
 typedef struct plan {
     bkp_expo e;
-    bkp_window W4;        /* the window of the n^4 moment (phi's numerator), if has_w4 */
+    bkp_window W4; /* the window of the n^4 moment (phi's numerator), if has_w4 */
     int has_w4;
     bkp_window W0, W, W2; /* the window at the upper bracket, the union with
                            * that of the r^-1 moment, and the latter */
     int nr;
     plan_range r[BKP_MAX_RANGES];
     double W_out, W_out_err; /* linear form: -(sum over the dropped modes), its error */
-    int nsub; /* dropped ranges, cut where a = -1 and -40, and their weights */
+    int nsub;                /* dropped ranges, cut where a = -1 and -40, and their weights */
     double sub_lo[5 * (BKP_MAX_RANGES + 2)], sub_hi[5 * (BKP_MAX_RANGES + 2)];
     double dw[5 * (BKP_MAX_RANGES + 2)], dw_err[5 * (BKP_MAX_RANGES + 2)];
     int sub_mom[5 * (BKP_MAX_RANGES + 2)];
     double sub_lm[5 * (BKP_MAX_RANGES + 2)][4], sub_lerr[5 * (BKP_MAX_RANGES + 2)];
-    double count;            /* modes in the window */
+    double count; /* modes in the window */
     unsigned method;
-    int ncref;               /* critical points at the reference point (peaked) */
+    int ncref; /* critical points at the reference point (peaked) */
     double cref[4];
 } plan;
 
@@ -537,8 +536,7 @@ static enum bk_status find_root(bk_confined *c, plan *P, double Dhi, double Fnoi
             return BK_OK;
         }
         return bk_error_set(err, BK_ERANGE, "tau",
-                            "the upper bracket of Phi failed (residual %.3g): internal error",
-                            f);
+                            "the upper bracket of Phi failed (residual %.3g): internal error", f);
     }
     double lo = 0.0, hi = Dhi, D = Dhi;
     int done = 0, polish = 0;
@@ -558,7 +556,8 @@ static enum bk_status find_root(bk_confined *c, plan *P, double Dhi, double Fnoi
         }
         hi = D;
         /* at the noise floor take one more (quadratic) step, then stop */
-        if (fabs(D - Dprev) <= fmax(steptol, 4.0 * EPS) * D || (fabs(f) <= 2.0 * nz && polish++)) {
+        if (fabs(D - Dprev) <= fmax(steptol, 4.0 * EPS) * D ||
+            (fabs(f) <= 2.0 * nz && polish++)) {
             done = 1;
             break;
         }
@@ -831,7 +830,7 @@ typedef struct attempt {
     bkp_sums S;                        /* full sums at the root */
     double F, dF, Verr;                /* residual, its slope, linear-form error */
     double U[BKP_NMOM], merr[BKP_NMOM], rel[BKP_NMOM], comp[BKP_NMOM];
-    double dg;                         /* rounding of the exponents in F */
+    double dg; /* rounding of the exponents in F */
 } attempt;
 
 /* The moment scale xs: the largest g over the modes of the window -- at
@@ -1031,8 +1030,8 @@ static enum bk_status final_evaluation(bk_confined *c, attempt *A, bk_error *err
         for (int k = BKP_M(-1); k <= BKP_M(2); k++)
             emrel = fmax(emrel, A->merr[k] / A->U[k]);
         if (P->e.linear)
-            emrel = fmax(emrel, A->Verr / (1.0 + A->S.V + A->S.Vc - P->W_out) /
-                                    fmax(P->W.amax, 1e-300));
+            emrel = fmax(emrel,
+                         A->Verr / (1.0 + A->S.V + A->S.Vc - P->W_out) / fmax(P->W.amax, 1e-300));
         if (redo == 1 || !(P->method & BK_CONFINED_CONTINUUM) || emrel <= 0.3 * A->eta)
             return BK_OK;
         e->C = 2.0 * BKP_PI2 * A->D;
@@ -1076,9 +1075,9 @@ static double dropped_piece(const bk_confined *c, const attempt *A, int k, const
         /* r <= r^2 (xs/lo)^2: the r^2 window's pieces bound the r^1 moment too */
         for (int j = 0; j < P->W4.nds; j++)
             if (P->W4.ds_lo[j] <= lo && P->W4.ds_hi[j] >= hi)
-                bk = fmin(bk, exp(P->W4.ds_g[j] - e->m +
-                                  log(P->W4.ds_hi[j] - P->W4.ds_lo[j] + 1.0) +
-                                  2.0 * (lxs - log(P->W4.ds_lo[j]))));
+                bk = fmin(bk,
+                          exp(P->W4.ds_g[j] - e->m + log(P->W4.ds_hi[j] - P->W4.ds_lo[j] + 1.0) +
+                              2.0 * (lxs - log(P->W4.ds_lo[j]))));
     }
     if (!(bk <= EPS * A->U[BKP_M(k)]) && c->s.kind != BK_SPECTRUM_PEAKED) {
         /* max_n e^a_n times the closed-form moment of the weights, at the
@@ -1328,8 +1327,8 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
                                  bk_error *err)
 {
     enum bk_status st;
-    attempt A = {.tau = tau, .tol = tol, .eta = eta, .T = T, .Dhi = Dhi, .Dref = Dref,
-                 .P = &sv->P};
+    attempt A = {
+        .tau = tau, .tol = tol, .eta = eta, .T = T, .Dhi = Dhi, .Dref = Dref, .P = &sv->P};
     if ((st = lay_out(c, &A, err)) != BK_OK)
         return st;
     choose_form(c, &A);
@@ -1353,10 +1352,19 @@ static enum bk_status attempt_at(bk_confined *c, double tau, double tol, double 
     for (int k = 0; k < BKP_NMOM; k++)
         sv->U[k] = A.U[k];
     /* no NaN or Inf leaves */
-    const double *vals[] = {&out->Phi.val, &out->Phi.err, &out->phi.val, &out->phi.err,
-                            &out->phi_over_phi1.val, &out->phi_over_phi1.err, &out->Q.val,
-                            &out->Q.err, &out->alpha.val, &out->alpha.err, &out->w2.val,
-                            &out->w2.err, &out->rel_err};
+    const double *vals[] = {&out->Phi.val,
+                            &out->Phi.err,
+                            &out->phi.val,
+                            &out->phi.err,
+                            &out->phi_over_phi1.val,
+                            &out->phi_over_phi1.err,
+                            &out->Q.val,
+                            &out->Q.err,
+                            &out->alpha.val,
+                            &out->alpha.err,
+                            &out->w2.val,
+                            &out->w2.err,
+                            &out->rel_err};
     for (size_t i = 0; i < sizeof vals / sizeof vals[0]; i++)
         if (!isfinite(*vals[i]))
             return bk_error_set(err, BK_ERANGE, "tau",
@@ -1384,9 +1392,8 @@ enum bk_status bk_confined_history(bk_confined *c, const double *tau, size_t n, 
 }
 
 enum bk_status bk_confined_modes(bk_confined *c, double tau, double tol, double rel_min,
-                                 size_t max_rows, double *n, double *q, double *eps,
-                                 double *eps0, double *log_A, bk_confined_modes_info *info,
-                                 bk_error *err)
+                                 size_t max_rows, double *n, double *q, double *eps, double *eps0,
+                                 double *log_A, bk_confined_modes_info *info, bk_error *err)
 {
     if (!isfinite(rel_min) || !(rel_min >= 1e-300 && rel_min <= 1.0))
         return bk_error_set(err, BK_EINVAL, "rel_min", "rel_min must be in [1e-300, 1]");

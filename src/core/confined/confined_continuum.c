@@ -58,10 +58,14 @@ static const double binom[JMAX + 1][JMAX + 1] = {
     {1, 14, 91, 364, 1001, 2002, 3003, 3432, 3003, 2002, 1001, 364, 91, 14, 1},
     {1, 15, 105, 455, 1365, 3003, 5005, 6435, 6435, 5005, 3003, 1365, 455, 105, 15, 1},
     {1, 16, 120, 560, 1820, 4368, 8008, 11440, 12870, 11440, 8008, 4368, 1820, 560, 120, 16, 1},
-    {1, 17, 136, 680, 2380, 6188, 12376, 19448, 24310, 24310, 19448, 12376, 6188, 2380, 680, 136, 17, 1},
-    {1, 18, 153, 816, 3060, 8568, 18564, 31824, 43758, 48620, 43758, 31824, 18564, 8568, 3060, 816, 153, 18, 1},
-    {1, 19, 171, 969, 3876, 11628, 27132, 50388, 75582, 92378, 92378, 75582, 50388, 27132, 11628, 3876, 969, 171, 19, 1},
-    {1, 20, 190, 1140, 4845, 15504, 38760, 77520, 125970, 167960, 184756, 167960, 125970, 77520, 38760, 15504, 4845, 1140, 190, 20, 1},
+    {1, 17, 136, 680, 2380, 6188, 12376, 19448, 24310, 24310, 19448, 12376, 6188, 2380, 680, 136,
+     17, 1},
+    {1, 18, 153, 816, 3060, 8568, 18564, 31824, 43758, 48620, 43758, 31824, 18564, 8568, 3060,
+     816, 153, 18, 1},
+    {1,     19,    171,   969,   3876,  11628, 27132, 50388, 75582, 92378,
+     92378, 75582, 50388, 27132, 11628, 3876,  969,   171,   19,    1},
+    {1,      20,     190,   1140,  4845,  15504, 38760, 77520, 125970, 167960, 184756,
+     167960, 125970, 77520, 38760, 15504, 4845,  1140,  190,   20,     1},
 };
 _Static_assert(JMAX == 20, "binom[][] is written out for JMAX = 20");
 
@@ -123,8 +127,8 @@ static void panel_point(double l, double r, size_t i, double *x, double *w,
  * singularity, x = 0, lies outside the Bernstein ellipse rho = 3). */
 #define GEOSTEP 4.0
 
-static void gl_panel(const bkp_expo *e, const gsl_integration_glfixed_table *t, double l, double r,
-                     double *I, size_t *exps)
+static void gl_panel(const bkp_expo *e, const gsl_integration_glfixed_table *t, double l,
+                     double r, double *I, size_t *exps)
 {
     I[0] = I[1] = I[2] = 0.0;
     for (size_t i = 0; i < t->n; i++) {
@@ -275,8 +279,7 @@ typedef struct design {
 
 /* First panels on [a, b]: ends, critical points, geometric steps <= 2.5;
  * -1 if more than room. */
-static int first_panels(const bkp_em_range *r, const double *brk, int nbrk, int room,
-                        design *d)
+static int first_panels(const bkp_em_range *r, const double *brk, int nbrk, int room, design *d)
 {
     double pts[BKP_MAX_PANELS + 1];
     int npts = 0, np = 0;
@@ -327,8 +330,8 @@ static void first_estimates(const bkp_cont *C, const bkp_expo *e, double eta, de
 
 /* Bisects every panel above its share of the error (of any moment) until
  * the estimates are below eta / 10; -1 if room or 40 rounds run out. */
-static int refine_panels(const bkp_cont *C, const bkp_expo *e, double eta, int room,
-                         design *d, size_t *exps)
+static int refine_panels(const bkp_cont *C, const bkp_expo *e, double eta, int room, design *d,
+                         size_t *exps)
 {
     for (int iter = 0;; iter++) {
         int np = d->np;
@@ -381,13 +384,25 @@ static void sort_panels(design *d)
     for (int i = 1; i < d->np; i++)
         for (int j = i; j > 0 && d->pl[j - 1] > d->pl[j]; j--) {
             double t;
-            t = d->pl[j]; d->pl[j] = d->pl[j - 1]; d->pl[j - 1] = t;
-            t = d->pr[j]; d->pr[j] = d->pr[j - 1]; d->pr[j - 1] = t;
-            t = d->I[j]; d->I[j] = d->I[j - 1]; d->I[j - 1] = t;
-            t = d->est[j]; d->est[j] = d->est[j - 1]; d->est[j - 1] = t;
+            t = d->pl[j];
+            d->pl[j] = d->pl[j - 1];
+            d->pl[j - 1] = t;
+            t = d->pr[j];
+            d->pr[j] = d->pr[j - 1];
+            d->pr[j - 1] = t;
+            t = d->I[j];
+            d->I[j] = d->I[j - 1];
+            d->I[j - 1] = t;
+            t = d->est[j];
+            d->est[j] = d->est[j - 1];
+            d->est[j - 1] = t;
             for (int k = 0; k < NDES; k++) {
-                t = d->Im[j][k]; d->Im[j][k] = d->Im[j - 1][k]; d->Im[j - 1][k] = t;
-                t = d->Em[j][k]; d->Em[j][k] = d->Em[j - 1][k]; d->Em[j - 1][k] = t;
+                t = d->Im[j][k];
+                d->Im[j][k] = d->Im[j - 1][k];
+                d->Im[j - 1][k] = t;
+                t = d->Em[j][k];
+                d->Em[j][k] = d->Em[j - 1][k];
+                d->Em[j - 1][k] = t;
             }
         }
 }
@@ -639,7 +654,8 @@ void bkp_em_check(bkp_cont *C, const bkp_expo *e, const bkp_em_range *r, double 
             /* h = e^ell expm1(a) = e^g - e^ell: the better of two bounds */
             double b1 = panel_fac_h(e, C->pl[i], C->pr[i], r->p) * hw;
             double b2 = fac * C->I0[i] + panel_fac_w(e, C->pl[i], C->pr[i], r->p) * hw;
-            *absV += gl_est(C->IV[i], hv, C->pl[i], C->pr[i]) + fmin(b1, b2) + 8.0 * DBL_EPSILON * hvabs;
+            *absV += gl_est(C->IV[i], hv, C->pl[i], C->pr[i]) + fmin(b1, b2) +
+                     8.0 * DBL_EPSILON * hvabs;
         }
     }
 }

@@ -31,20 +31,20 @@
 #include "constants.h"
 #include "sums.h"
 
-#define BKP_NMOM 5            /* moments r^-1 .. r^3                          */
-#define BKP_M(k) ((k) + 1)    /* index of r^k in U[]                          */
-#define BKP_MAX_RANGES 8      /* kept ranges of the window                    */
-#define BKP_MAX_PANELS 160    /* Gauss-Legendre panels per tau                */
-#define BKP_GL_N 20           /* nodes per panel (check rule: BKP_GL_N / 2)   */
-#define BKP_ETA_QUAD 2e-14    /* the continuum limit is designed for at least this */
+#define BKP_NMOM 5         /* moments r^-1 .. r^3                          */
+#define BKP_M(k) ((k) + 1) /* index of r^k in U[]                          */
+#define BKP_MAX_RANGES 8   /* kept ranges of the window                    */
+#define BKP_MAX_PANELS 160 /* Gauss-Legendre panels per tau                */
+#define BKP_GL_N 20        /* nodes per panel (check rule: BKP_GL_N / 2)   */
+#define BKP_ETA_QUAD 2e-14 /* the continuum limit is designed for at least this */
 
 #define BKP_DIRECT_MAX 4194304.0 /* 2^22 direct terms at most per tau         */
-#define BKP_CACHE 65536       /* cached log weights of modes 1..BKP_CACHE     */
+#define BKP_CACHE 65536          /* cached log weights of modes 1..BKP_CACHE     */
 
 /* ---- spectrum -------------------------------------------------------- */
 typedef struct bkp_spec {
     enum bk_spectrum_kind kind;
-    double M;      /* floor(N) */
+    double M; /* floor(N) */
     double beta, n0, w;
     double log_s0; /* ln sum_{n=1}^M eps0_n */
     double log_s0_err;
@@ -93,14 +93,14 @@ double bkp_log_power_sum_bound(double p, double a, double b);
 /* ---- one evaluation point ------------------------------------------------ */
 typedef struct bkp_expo {
     const bkp_spec *s;
-    const double *cache; /* ell(n) for n = 1..ncache (cache[n-1]) */
+    const double *cache;  /* ell(n) for n = 1..ncache (cache[n-1]) */
     const double *wcache; /* e^ell(n), same range */
     double ncache;
     double C, A4; /* a(x) = x^2 (C - A4 (x^2 - 1)) */
     double m;     /* shift of g */
     double xs, inv_xs2;
-    int linear;   /* residual in expm1 form */
-    double sm;    /* window and critical points of g + sm ln(x/xs) (moment weight) */
+    int linear;              /* residual in expm1 form */
+    double sm;               /* window and critical points of g + sm ln(x/xs) (moment weight) */
     gsl_root_fsolver *brent; /* workspace for window and critical points */
 } bkp_expo;
 
@@ -136,9 +136,9 @@ void bkp_direct_sum(const bkp_expo *e, double a, double b, int full, bkp_sums *S
 
 /* ---- continuum limit ------------------------------------------------------ */
 typedef struct bkp_em_range {
-    double a, b;    /* integer endpoints, sum over n = a..b */
-    int p0, np;     /* panels [p0, p0 + np) */
-    int p;          /* Euler-Maclaurin order: B_2 .. B_2p */
+    double a, b;                      /* integer endpoints, sum over n = a..b */
+    int p0, np;                       /* panels [p0, p0 + np) */
+    int p;                            /* Euler-Maclaurin order: B_2 .. B_2p */
     double bound_fac[BKP_MAX_PANELS]; /* per panel: 2 zeta(2p)/(2pi)^2p Y_2p(G) */
 } bkp_em_range;
 
@@ -149,9 +149,9 @@ typedef struct bkp_cont {
     double x[BKP_MAX_PANELS * BKP_GL_N], wq[BKP_MAX_PANELS * BKP_GL_N];
     double ell[BKP_MAX_PANELS * BKP_GL_N];
     double wl[BKP_MAX_PANELS * BKP_GL_N]; /* e^ell at the nodes */
-    double I0[BKP_MAX_PANELS]; /* panel integrals of e^(g-m) at the last evaluation */
-    double Ik[BKP_MAX_PANELS][BKP_NMOM]; /* ... of the moments (full evaluations) */
-    double IV[BKP_MAX_PANELS];           /* ... of e^ell expm1(a) (linear form) */
+    double I0[BKP_MAX_PANELS];            /* panel integrals of e^(g-m) at the last evaluation */
+    double Ik[BKP_MAX_PANELS][BKP_NMOM];  /* ... of the moments (full evaluations) */
+    double IV[BKP_MAX_PANELS];            /* ... of e^ell expm1(a) (linear form) */
 } bkp_cont;
 
 /* Design panels on [a, b] for the exponent at *e (breakpoints brk[] inside),
@@ -179,11 +179,11 @@ typedef struct bkp_window {
     int nds;          /* dropped pieces: modes ds_lo..ds_hi, each <= e^ds_g */
     double ds_lo[6], ds_hi[6], ds_g[6];
     double ds_slope[6]; /* < 0: g concave beyond ds_lo with this slope there (upper tails) */
-    double beyond;    /* bound on sum_{n > xcap} e^g */
-    double crit[4];   /* critical points of g (real) */
+    double beyond;      /* bound on sum_{n > xcap} e^g */
+    double crit[4];     /* critical points of g (real) */
     int ncrit;
-    double amax;      /* max |a| over the kept ranges */
-    double gmax;      /* max g over breakpoints and critical points */
+    double amax; /* max |a| over the kept ranges */
+    double gmax; /* max g over breakpoints and critical points */
     double xcap;
 } bkp_window;
 

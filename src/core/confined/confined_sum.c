@@ -43,7 +43,8 @@ void bkp_direct_sum(const bkp_expo *e, double a, double b, int full, bkp_sums *S
             double t;
             if (e->linear) {
                 /* one transcendental: e^ell is cached, t = w (1 + expm1(a)) */
-                double w = flat ? wf : (n <= e->ncache ? e->wcache[(size_t)n - 1] : exp(bkp_ell(e, n)));
+                double w =
+                    flat ? wf : (n <= e->ncache ? e->wcache[(size_t)n - 1] : exp(bkp_ell(e, n)));
                 double h = w * expm1(av);
                 t = w + h;
                 v += h;

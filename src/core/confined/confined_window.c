@@ -79,8 +79,8 @@ static double mono_fn(double t, void *v)
         double amx = bkp_a(m->e, x);
         if (m->wt > x)
             amx = fmax(amx, bkp_a(m->e, m->wt));
-        y = amx - s->beta * log(x) + 4.0 * log(x) + log(x / (s->beta - 5.0) + 1.0) -
-            s->log_s0 - m->level;
+        y = amx - s->beta * log(x) + 4.0 * log(x) + log(x / (s->beta - 5.0) + 1.0) - s->log_s0 -
+            m->level;
         break;
     }
     }

@@ -11,8 +11,8 @@ typedef struct {
     void *ctx;
     size_t evals;
     int bad;
-    double *noise;      /* f's report channel, or NULL     */
-    double nsum, nmax;  /* noise over the current panel    */
+    double *noise;     /* f's report channel, or NULL     */
+    double nsum, nmax; /* noise over the current panel    */
 } call_ctx;
 
 static double call(double x, void *p)

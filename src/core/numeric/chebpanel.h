@@ -21,15 +21,15 @@
 #define BKP_CHEB_MAXPAN 256
 
 typedef struct bkp_panels {
-    int n;                                /* number of panels              */
-    double x[BKP_CHEB_MAXPAN + 1];        /* breakpoints x[0] = a ... b    */
-    double cum[BKP_CHEB_MAXPAN + 1];      /* int_a^{x[i]} f                */
-    double ftail[BKP_CHEB_MAXPAN];        /* fit error (tail) on panel i   */
-    double fnoise[BKP_CHEB_MAXPAN];       /* largest noise of f on panel i */
-    gsl_cheb_series *f[BKP_CHEB_MAXPAN];  /* f on panel i                  */
-    gsl_cheb_series *F[BKP_CHEB_MAXPAN];  /* int_{x[i]}^x f on panel i     */
-    double err;                           /* estimate of the integral error */
-    size_t evals;                         /* evaluations of f              */
+    int n;                               /* number of panels              */
+    double x[BKP_CHEB_MAXPAN + 1];       /* breakpoints x[0] = a ... b    */
+    double cum[BKP_CHEB_MAXPAN + 1];     /* int_a^{x[i]} f                */
+    double ftail[BKP_CHEB_MAXPAN];       /* fit error (tail) on panel i   */
+    double fnoise[BKP_CHEB_MAXPAN];      /* largest noise of f on panel i */
+    gsl_cheb_series *f[BKP_CHEB_MAXPAN]; /* f on panel i                  */
+    gsl_cheb_series *F[BKP_CHEB_MAXPAN]; /* int_{x[i]}^x f on panel i     */
+    double err;                          /* estimate of the integral error */
+    size_t evals;                        /* evaluations of f              */
 } bkp_panels;
 
 typedef double (*bkp_panel_fn)(double x, void *ctx);

@@ -45,11 +45,11 @@ enum bk_status bkp_fbeta_init(bkp_fbeta *fb, double beta, int kmax, bk_error *er
 enum bk_status bkp_fbeta_eval(const bkp_fbeta *fb, double psi, bk_value *F, bk_value *dF,
                               bk_value *H)
 {
-    double f = 0.0, df = 0.0, h = 0.0;       /* sums                           */
-    double af = 0.0, adf = 0.0, ah = 0.0;    /* sums of |term|                 */
-    double rf = 0.0, rdf = 0.0, rh = 0.0;    /* sums of k |term| (recurrence)  */
-    double pk = 1.0;                         /* psi^k                          */
-    double pkm1 = 0.0;                       /* psi^(k-1)                      */
+    double f = 0.0, df = 0.0, h = 0.0;    /* sums                           */
+    double af = 0.0, adf = 0.0, ah = 0.0; /* sums of |term|                 */
+    double rf = 0.0, rdf = 0.0, rh = 0.0; /* sums of k |term| (recurrence)  */
+    double pk = 1.0;                      /* psi^k                          */
+    double pkm1 = 0.0;                    /* psi^(k-1)                      */
     double psi2 = psi * psi;
     double last = INFINITY, prev = INFINITY; /* |terms| of the last two k     */
     int k, converged = 0, want_h = H != NULL;

@@ -10,9 +10,9 @@
 
 typedef struct bkp_fbeta {
     double beta;
-    int kmax;                      /* c[k] stored for k <= kmax            */
-    double c[BKP_FBETA_KMAX + 1];  /* series coefficients                  */
-    double c_relerr;               /* relative error of c[0], c[1] (GSL)   */
+    int kmax;                     /* c[k] stored for k <= kmax            */
+    double c[BKP_FBETA_KMAX + 1]; /* series coefficients                  */
+    double c_relerr;              /* relative error of c[0], c[1] (GSL)   */
 } bkp_fbeta;
 
 /* Coefficients c_0 .. c_kmax for 1 < beta < 3 (BK_EDOM otherwise; BK_ERANGE

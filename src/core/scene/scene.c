@@ -85,8 +85,8 @@ void bk_scene_result_free(bk_scene_result *r)
         return;
     for (size_t i = 0; i < r->nt; i++) {
         bk_scene_time *T = &r->times[i];
-        double *owned[] = {T->s, T->f, T->f_err, T->deps, T->deps_err, T->q, T->eq, T->eq_err,
-                           T->e0q};
+        double *owned[] = {T->s, T->f,  T->f_err,  T->deps, T->deps_err,
+                           T->q, T->eq, T->eq_err, T->e0q};
         for (size_t k = 0; k < sizeof owned / sizeof owned[0]; k++)
             free(owned[k]);
     }
@@ -104,9 +104,8 @@ typedef struct {
     size_t ntext;
 } row_t;
 
-__attribute__((format(printf, 5, 0))) static void fill_row(row_t r, const char *name, int flag,
-                                                            double num, const char *fmt,
-                                                            va_list ap)
+__attribute__((format(printf, 5, 0))) static void
+fill_row(row_t r, const char *name, int flag, double num, const char *fmt, va_list ap)
 {
     *r.name = name;
     *r.flag = flag;
@@ -136,8 +135,8 @@ static void add_check(bk_scene_time *T, const char *name, int holds, double valu
         bk_scene_check *c = &T->checks[T->nchecks++];
         va_list ap;
         va_start(ap, fmt);
-        fill_row((row_t){&c->name, &c->holds, &c->value, c->criterion, sizeof c->criterion},
-                 name, holds, value, fmt, ap);
+        fill_row((row_t){&c->name, &c->holds, &c->value, c->criterion, sizeof c->criterion}, name,
+                 holds, value, fmt, ap);
         va_end(ap);
     }
 }
@@ -174,18 +173,18 @@ static double local_beta(const bk_eps0 *sp, double q)
 typedef struct {
     const bk_scene *sc;
     bk_units u;
-    bk_eps0 sp;              /* SI, continuum, defaults filled in          */
+    bk_eps0 sp; /* SI, continuum, defaults filled in          */
     double tol;
-    bk_adiabatic *e;         /* scratch: one end of the semi-infinite rod  */
-    bk_adiabatic *a;         /* the general solver                         */
-    int simclass;            /* type II power law without cutoffs          */
+    bk_adiabatic *e; /* scratch: one end of the semi-infinite rod  */
+    bk_adiabatic *a; /* the general solver                         */
+    int simclass;    /* type II power law without cutoffs          */
     int sim_ready;
-    bk_adiabatic_end sim;            /* its tau-independent scaled data            */
-    bk_value alpha;          /* alpha_beta (bk_similarity_alpha)           */
+    bk_adiabatic_end sim; /* its tau-independent scaled data            */
+    bk_value alpha;       /* alpha_beta (bk_similarity_alpha)           */
     bk_value tau_f;
     int tau_f_found;
-    double eps_wb;           /* stored length int_{pi/L} eps0 dq (0: infinite) */
-    double ac_beta, ac;      /* the last type I bound alpha_c(ac_beta)     */
+    double eps_wb;      /* stored length int_{pi/L} eps0 dq (0: infinite) */
+    double ac_beta, ac; /* the last type I bound alpha_c(ac_beta)     */
 } ctx_t;
 
 /* Everything one time needs between its steps. */
@@ -195,7 +194,7 @@ typedef struct {
     double e_far, e_bl, e_disc, e_up, e_lo, nlive;
     int sim, sim_ok, ends_far, bulk_rg, can_disc, inc_disc, inc_up, inc_lo, disc_fallback;
     int need_gen;
-    bk_eps0 se;              /* the spectrum the computation uses          */
+    bk_eps0 se; /* the spectrum the computation uses          */
     bk_value phib, Pbse;
     bk_adiabatic_result ar;
 } step_t;
@@ -227,8 +226,8 @@ static int has(unsigned obs, unsigned bit)
 }
 
 /* observables only the general solver gives */
-#define OBS_GENERAL (BK_OBS_RELEASE | BK_OBS_SPECTRUM | BK_OBS_W2 | BK_OBS_ENERGY | \
-                     BK_OBS_DISSIPATION)
+#define OBS_GENERAL                                                                              \
+    (BK_OBS_RELEASE | BK_OBS_SPECTRUM | BK_OBS_W2 | BK_OBS_ENERGY | BK_OBS_DISSIPATION)
 
 /* Step 1: the bulk and the scaled tail by the cheapest route; lambda, Q and
  * the live modes of the free rod (k_n L ~ (n + 1/2) pi below sqrt(2) Q L). */
@@ -278,7 +277,8 @@ static void time_estimates(const ctx_t *c, const bk_scene_time *T, step_t *P)
     double be = T->beta_eff, Dt = P->Dt, e;
     if (sp->qmin > 0.0) {
         double qa = sp->qmin * st4;
-        e = Dt * psi_b * pow(qa, 2.0 - be) + 2.0 * psi_b * fabs(zeta_32(be - 2.0)) * pow(Dt, 3.0 - be);
+        e = Dt * psi_b * pow(qa, 2.0 - be) +
+            2.0 * psi_b * fabs(zeta_32(be - 2.0)) * pow(Dt, 3.0 - be);
     } else {
         e = 2.0 * psi_b * fabs(zeta_32(be - 2.0)) * pow(Dt, 3.0 - be) +
             fabs(2.0 * psi_b * psi_b - 2.0) * fabs(zeta_32(be - 4.0)) * pow(Dt, 5.0 - be);
@@ -297,8 +297,9 @@ static void time_estimates(const ctx_t *c, const bk_scene_time *T, step_t *P)
                       ? pow(sp->qmax * st4, 1.0 - sp->beta) / (sp->beta - 1.0) / (Fp * psi_b)
                       : 1.0;
     if (sp->kind != BK_EPS0_TABLE && sp->qmin > 0.0)
-        P->e_lo = bkp_regime_of(sp->beta) != BK_REGIME_GROUND ? 2.0 * pow(sp->qmin * st4, 3.0 - sp->beta) / (3.0 - sp->beta) / Fp
-                                 : 1.0;
+        P->e_lo = bkp_regime_of(sp->beta) != BK_REGIME_GROUND
+                      ? 2.0 * pow(sp->qmin * st4, 3.0 - sp->beta) / (3.0 - sp->beta) / Fp
+                      : 1.0;
 }
 
 /* Step 3: which effects the computation includes, with what method */
@@ -333,8 +334,8 @@ static enum bk_status time_plan(ctx_t *c, bk_scene_time *T, step_t *P, bk_error 
     }
     /* the similarity solutions hold when what is left is a cutoff-free type II
      * power law */
-    P->sim_ok = sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II && !P->inc_disc &&
-                !P->inc_up && !P->inc_lo;
+    P->sim_ok = sp->kind != BK_EPS0_TABLE && bkp_regime_of(sp->beta) == BK_REGIME_II &&
+                !P->inc_disc && !P->inc_up && !P->inc_lo;
     if (P->sim_ok && !P->sim) {
         enum bk_status st = prepare_sim(c, err);
         if (st != BK_OK)
@@ -463,7 +464,8 @@ static enum bk_status obs_ends(ctx_t *c, bk_scene_time *T, step_t *P, bk_error *
             if ((st = bk_boundary_type2(sp->beta, &x0, 1, c->tol, NULL, NULL, &ch, &info, err)) !=
                 BK_OK)
                 return st;
-            double es_ln = (1.0 - sp->beta) * log(sp->Lambda) + 0.25 * (sp->beta - 1.0) * log(tau);
+            double es_ln =
+                (1.0 - sp->beta) * log(sp->Lambda) + 0.25 * (sp->beta - 1.0) * log(tau);
             double pre = 2.0 * exp(es_ln) * P->ell;
             T->delta_R.val = pre * info.psi_prime_0;
             T->delta_R.err = pre * info.psi_prime_0_err + 8.0 * DBL_EPSILON * T->delta_R.val;
@@ -478,13 +480,14 @@ static enum bk_status obs_ends(ctx_t *c, bk_scene_time *T, step_t *P, bk_error *
             /* R_G dR_G/dtau = phi_b/zeta, i.e. 2 sqrt3 Phi_b/(zeta L) */
             double Pb = P->sim_ok ? 2.0 * sqrt(c->alpha.val) : P->Pbse.val / sqrt(tau);
             T->delta_RG.val = pre * Pb;
-            T->delta_RG.err = pre * (P->sim_ok ? c->alpha.err / sqrt(c->alpha.val)
-                                               : P->Pbse.err / sqrt(tau));
+            T->delta_RG.err =
+                pre * (P->sim_ok ? c->alpha.err / sqrt(c->alpha.val) : P->Pbse.err / sqrt(tau));
         } else if (sim_far) {
             const bk_adiabatic_end *sm = &P->sm;
             T->delta_RG.val = pre * (sm->psi_b - 2.0 * P->ell * sm->D.val / L);
-            T->delta_RG.err = pre * (2.0 * P->ell * sm->D.err / L + 4.0 * DBL_EPSILON * sm->psi_b +
-                                     c->alpha.err / sqrt(c->alpha.val));
+            T->delta_RG.err =
+                pre * (2.0 * P->ell * sm->D.err / L + 4.0 * DBL_EPSILON * sm->psi_b +
+                       c->alpha.err / sqrt(c->alpha.val));
         } else {
             if ((st = bk_adiabatic_delta_RG(c->a, &T->delta_RG, err)) != BK_OK)
                 return st;
@@ -718,8 +721,7 @@ static void check_scope(const ctx_t *c, bk_scene_time *T, const step_t *P)
         add_check(T, "overdamped", r >= much, r,
                   "t / (rho d^2/eta) = %.3g %s %g: %s (viscous time %.3g s)", r,
                   r >= much ? ">=" : "<", much,
-                  r >= much ? "the solvent's inertia has relaxed" : "inertia still matters",
-                  tv);
+                  r >= much ? "the solvent's inertia has relaxed" : "inertia still matters", tv);
         double cq = 1.0 / (P->Q * u->d);
         add_check(T, "continuum", cq >= much, cq,
                   "1/(Q d) = %.3g %s %g: the dominant wavelength %s the diameter", cq,
@@ -783,8 +785,8 @@ static enum bk_status one_time(ctx_t *c, size_t i, bk_scene_time *T, bk_error *e
 static enum bk_status check_scene(const bk_scene *sc, bk_error *err)
 {
     if (!isfinite(sc->tol) || !(sc->tol >= BK_TOL_MIN && sc->tol <= BK_TOL_MAX))
-        return bk_error_set(err, BK_EINVAL, "tol", "tol must be a number in [%g, %g]",
-                            BK_TOL_MIN, BK_TOL_MAX);
+        return bk_error_set(err, BK_EINVAL, "tol", "tol must be a number in [%g, %g]", BK_TOL_MIN,
+                            BK_TOL_MAX);
     if (sc->nt == 0 || sc->t == NULL)
         return bk_error_set(err, BK_EINVAL, "times", "at least one time is needed");
     for (size_t i = 0; i < sc->nt; i++)
@@ -864,9 +866,9 @@ static enum bk_status run_times(ctx_t *c, bk_scene_result *r, bk_error *err)
         bk_scene_time *T = &r->times[i];
         bk_error e;
         bk_error_clear(&e);
-        st = bk_interrupted() ? bk_error_set(&e, BK_ECANCELED, "times",
-                                             "interrupted before times[%zu]", i)
-                              : one_time(c, i, T, &e);
+        st = bk_interrupted()
+                 ? bk_error_set(&e, BK_ECANCELED, "times", "interrupted before times[%zu]", i)
+                 : one_time(c, i, T, &e);
         T->status = st;
         if (st == BK_OK) {
             ok++;

@@ -16,15 +16,15 @@
 #define DEFAULT_REALISATIONS 16
 #define MAX_REALISATIONS 10000
 #define DEFAULT_TOL 1e-4
-#define GRID_RESOLVE 8.0 /* the grid's modes reach 8 tau_min^(-1/4) */
+#define GRID_RESOLVE 8.0  /* the grid's modes reach 8 tau_min^(-1/4) */
 #define ANISO_SAFETY 10.0 /* the scene's rule: an effect counts when 10 x size >= tol */
 #define MAX_KEPT 1e7      /* M x times of a run: the ensemble keeps its profiles per time */
 #define COST_MARGIN 0.5   /* fit runs to half the budget: bk_sim_cost is good to a factor 2 */
 
 /* what one time asks of the simulation */
 typedef struct {
-    int upper, lower;   /* keep the spectrum's cutoff */
-    unsigned effects;   /* BK_SIM_* */
+    int upper, lower; /* keep the spectrum's cutoff */
+    unsigned effects; /* BK_SIM_* */
 } wish;
 
 static int wish_eq(const wish *a, const wish *b)
@@ -76,7 +76,8 @@ static wish decide(const bk_scene_result *r, const bk_scene_time *T, double tol,
         add(V, always[i], 1, e ? e->size : 0.0,
             "always in the simulated finite free rod (scene: %.150s)", e ? e->criterion : "-");
     }
-    const bk_scene_effect *up = find_effect(T, "upper cutoff"), *lo = find_effect(T, "lower cutoff");
+    const bk_scene_effect *up = find_effect(T, "upper cutoff"),
+                          *lo = find_effect(T, "lower cutoff");
     w.upper = up && up->included;
     w.lower = lo && lo->included;
     if (up)
@@ -141,8 +142,8 @@ static size_t grid_M(double tau_min, const bk_eps0 *sp)
 
 typedef struct {
     wish w;
-    size_t n;           /* its times */
-    double *tau;        /* reduced, increasing, unique */
+    size_t n;    /* its times */
+    double *tau; /* reduced, increasing, unique */
 } group;
 
 static int cmp_double(const void *a, const void *b)
@@ -411,8 +412,8 @@ static enum bk_status run_groups(const bk_scene *sc, const bk_scene_result *r, b
 }
 
 enum bk_status bk_scene_verify_simulate(const bk_scene *sc, const bk_scene_result *r,
-                                   const bk_scene_verify_opts *opt, bk_scene_verify **out,
-                                   bk_error *err)
+                                        const bk_scene_verify_opts *opt, bk_scene_verify **out,
+                                        bk_error *err)
 {
     bk_scene_verify_opts o, none = {0, 1, 0.0, 0.0};
     *out = NULL;

@@ -11,8 +11,8 @@
 
 #include "sim_private.h"
 
-#define EPS0_MAX 0.1   /* stored length per length above which r'^2 << 1 fails */
-#define TOL_MIN 1e-12  /* below, rounding in the extrapolation tableau dominates */
+#define EPS0_MAX 0.1  /* stored length per length above which r'^2 << 1 fails */
+#define TOL_MIN 1e-12 /* below, rounding in the extrapolation tableau dominates */
 #define REAL_MAX 1000000
 #define SAMPLES_MAX 50000000 /* realisations x times x scalars kept */
 
@@ -22,17 +22,17 @@ struct bk_sim {
     bkp_sim_model m;
     bkp_sim_stepper st;
     double *eps_init, *eps_now;
-    double *mode_eps;      /* stored length of each grid mode k = 1..M-1 */
+    double *mode_eps; /* stored length of each grid mode k = 1..M-1 */
     /* results */
     size_t nt, nreal;
     double *tau;
-    double *pmean, *pm2;   /* [field][it][e] */
-    double *samples;       /* [real][it][scalar] */
+    double *pmean, *pm2; /* [field][it][e] */
+    double *samples;     /* [real][it][scalar] */
     bk_sim_stats stats;
 };
 
-static const char *scalar_names[BK_SIM_NSCALAR] = {
-    "phi_mean", "phi_mid", "Phi_mid", "width", "delta_R", "delta_RG", "w2", "stored"};
+static const char *scalar_names[BK_SIM_NSCALAR] = {"phi_mean", "phi_mid",  "Phi_mid", "width",
+                                                   "delta_R",  "delta_RG", "w2",      "stored"};
 
 const char *bk_sim_scalar_name(enum bk_sim_scalar k)
 {
@@ -94,7 +94,8 @@ static enum bk_status check_grid(const bk_sim_params *p, bk_error *err)
     if (p->ends != BK_SIM_FREE && p->ends != BK_SIM_HINGED)
         return bk_error_set(err, BK_EINVAL, "ends", "ends must be free or hinged");
     if (!(p->zeta > 0.0 && p->zeta <= 1.0))
-        return bk_error_set(err, BK_EINVAL, "zeta", "zeta = zeta_par/zeta_perp must be in (0, 1]");
+        return bk_error_set(err, BK_EINVAL, "zeta",
+                            "zeta = zeta_par/zeta_perp must be in (0, 1]");
     if (p->effects & ~BK_SIM_ANISOTROPY)
         return bk_error_set(err, BK_EINVAL, "effects", "unknown effect bits 0x%x",
                             p->effects & ~BK_SIM_ANISOTROPY);
@@ -118,7 +119,8 @@ static enum bk_status check_init(const bk_sim_params *p, const bkp_sim_model *m,
             return bk_error_set(err, BK_EINVAL, "contour", "no contour given");
         for (size_t i = 0; i < n; i++)
             if (!isfinite(p->contour[i]))
-                return bk_error_set(err, BK_EINVAL, "contour", "contour value %zu is not finite", i);
+                return bk_error_set(err, BK_EINVAL, "contour", "contour value %zu is not finite",
+                                    i);
         return BK_OK;
     }
     if (p->init == BK_SIM_INIT_MODES) {
@@ -263,7 +265,8 @@ static void accumulate(bk_sim *s, size_t it, size_t k, const double *const f[BK_
 /* seed of realisation i: splitmix64 of (seed, i), so realisations are independent streams */
 static unsigned long real_seed(unsigned long seed, size_t i)
 {
-    unsigned long long z = (unsigned long long)seed * 0x9E3779B97F4A7C15ull + (unsigned long long)i + 1;
+    unsigned long long z =
+        (unsigned long long)seed * 0x9E3779B97F4A7C15ull + (unsigned long long)i + 1;
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return (unsigned long)(z ^ (z >> 31));
@@ -342,8 +345,8 @@ static double cost_seconds(const bk_sim_params *p, size_t M, const double *tau, 
     return *points * BKP_SIM_SEC_PER_POINT_STEP;
 }
 
-enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, size_t n,
-                                    size_t R, double budget_s, bk_sim_cost *out, bk_error *err)
+enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, size_t n, size_t R,
+                                    double budget_s, bk_sim_cost *out, bk_error *err)
 {
     if (p == NULL || out == NULL)
         return bk_error_set(err, BK_EINVAL, "", "no parameters or no output");
@@ -376,7 +379,10 @@ enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, s
     return BK_OK;
 }
 
-size_t bk_sim_edges(const bk_sim *s) { return s ? s->p.M : 0; }
+size_t bk_sim_edges(const bk_sim *s)
+{
+    return s ? s->p.M : 0;
+}
 
 double bk_sim_edge_s(const bk_sim *s, size_t e)
 {

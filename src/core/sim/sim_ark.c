@@ -55,10 +55,10 @@ static const double AI[NS][NS] = {
     {82889.0 / 524892.0, 0.0, 15625.0 / 83664.0, 69875.0 / 102672.0, -2260.0 / 8211.0, 0.25},
 };
 static const double B[NS] = {82889.0 / 524892.0, 0.0, 15625.0 / 83664.0, 69875.0 / 102672.0,
-                             -2260.0 / 8211.0, 0.25};
-static const double BH[NS] = {4586570599.0 / 29645900160.0, 0.0, 178811875.0 / 945068544.0,
-                              814220225.0 / 1159782912.0, -3700637.0 / 11593932.0,
-                              61727.0 / 225920.0};
+                             -2260.0 / 8211.0,   0.25};
+static const double BH[NS] = {4586570599.0 / 29645900160.0, 0.0,
+                              178811875.0 / 945068544.0,    814220225.0 / 1159782912.0,
+                              -3700637.0 / 11593932.0,      61727.0 / 225920.0};
 
 /* W^-1 [-K + B(phi)] r per node (0 at fixed nodes) for state r, into f */
 static void full_rate(bkp_sim_model *m, const double *r, const double *phi, double *f)
@@ -180,4 +180,3 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
     *e = isfinite(x) ? x : INFINITY;
     return BK_OK;
 }
-

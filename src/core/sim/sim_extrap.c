@@ -37,8 +37,8 @@ static double *tab(bkp_sim_stepper *st, int j, int l)
 }
 
 /* One IMEX Euler substep of size h from yin (whose tension is phi) to yout. */
-static enum bk_status substep(bkp_sim_stepper *st, const double *yin, const double *phi,
-                              double h, const gsl_matrix *AB, double *yout)
+static enum bk_status substep(bkp_sim_stepper *st, const double *yin, const double *phi, double h,
+                              const gsl_matrix *AB, double *yout)
 {
     bkp_sim_model *m = st->m;
     size_t d = m->d, M = m->M, nr = (M + 1) * d;
@@ -134,4 +134,3 @@ enum bk_status bkp_sim_attempt_extrap(bkp_sim_stepper *st, double H, double tol,
     *e = isfinite(err) ? err : INFINITY;
     return BK_OK;
 }
-

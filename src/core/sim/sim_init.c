@@ -76,8 +76,8 @@ static enum bk_status synth(const bkp_sim_model *m, double *data, double *r, siz
     return st;
 }
 
-enum bk_status bkp_sim_initial(const bkp_sim_model *m, const bk_sim_params *p,
-                               const double *eps, gsl_rng *rng, double *r, bk_error *err)
+enum bk_status bkp_sim_initial(const bkp_sim_model *m, const bk_sim_params *p, const double *eps,
+                               gsl_rng *rng, double *r, bk_error *err)
 {
     size_t M = m->M, d = m->d;
     if (p->init == BK_SIM_INIT_CONTOUR) {

@@ -87,8 +87,8 @@ void bkp_sim_model_free(bkp_sim_model *m)
     free(m->c);
     free(m->u0);
     free(m->force);
-    gsl_vector *v[] = {m->dg, m->up, m->lo, m->rhs, m->x, m->bdg, m->bup, m->blo, m->brhs,
-                       m->by, m->bz};
+    gsl_vector *v[] = {m->dg,  m->up,  m->lo,   m->rhs, m->x, m->bdg,
+                       m->bup, m->blo, m->brhs, m->by,  m->bz};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (v[i])
             gsl_vector_free(v[i]);
@@ -216,8 +216,8 @@ static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
     for (size_t k = 0; k < M; k++) {
         double S = 0.0;
         for (size_t q = 0; q < d; q++)
-            S -= zd * t[k * d + q] *
-                 (m->iw[k + 1] * c[(k + 1) * d + q] - m->iw[k] * c[k * d + q]);
+            S -=
+                zd * t[k * d + q] * (m->iw[k + 1] * c[(k + 1) * d + q] - m->iw[k] * c[k * d + q]);
         if (k == 0)
             den += S;
         else {

@@ -23,7 +23,9 @@ static double mid_mean(const bkp_sim_model *m, const double *v)
 }
 
 /* trapezoid moments of x(s) = s - p(s) with p the node values of r_par */
-typedef struct { double var_s, cov, var_p; } moments;
+typedef struct {
+    double var_s, cov, var_p;
+} moments;
 
 static moments rpar_moments(const bkp_sim_model *m, const double *eps)
 {

@@ -15,15 +15,15 @@
 
 /* The discrete rod and the work arrays of one right-hand side. */
 typedef struct bkp_sim_model {
-    size_t M, d;      /* intervals (= edges), components               */
+    size_t M, d; /* intervals (= edges), components               */
     double L, ds, zeta;
     int hinged;
-    int aniso;        /* BK_SIM_ANISOTROPY                              */
-    size_t j0, nmov;  /* first movable node, movable nodes             */
-    double *w, *iw;   /* friction weight per node and its inverse (0: fixed) */
+    int aniso;       /* BK_SIM_ANISOTROPY                              */
+    size_t j0, nmov; /* first movable node, movable nodes             */
+    double *w, *iw;  /* friction weight per node and its inverse (0: fixed) */
     /* work: (M+1) d for node vectors, M d for edge vectors, M scalars */
-    double *t, *c, *Kr, *u0, *force; /* slopes, curvatures, K r, -W^-1 K r, force */
-    gsl_vector *dg, *up, *lo, *rhs, *x;       /* tridiagonal system, size M   */
+    double *t, *c, *Kr, *u0, *force;              /* slopes, curvatures, K r, -W^-1 K r, force */
+    gsl_vector *dg, *up, *lo, *rhs, *x;           /* tridiagonal system, size M   */
     gsl_vector *bdg, *bup, *blo, *brhs, *by, *bz; /* hinged: rows 1..M-1   */
 } bkp_sim_model;
 
@@ -49,16 +49,16 @@ void bkp_sim_tension_force(const bkp_sim_model *m, const double *phi, double *fo
 #define BKP_SIM_STAGES 6 /* ARK stages */
 typedef struct bkp_sim_stepper {
     bkp_sim_model *m;
-    int ark;             /* BK_SIM_ARK, else extrapolation                 */
-    size_t ny;           /* (M+1) d + M: r then Phi                        */
-    double *work;        /* the tableau (extrapolation) or the stage rates  */
-    double *T;           /* extrapolation tableau, ORDER (ORDER+1)/2 x ny  */
+    int ark;      /* BK_SIM_ARK, else extrapolation                 */
+    size_t ny;    /* (M+1) d + M: r then Phi                        */
+    double *work; /* the tableau (extrapolation) or the stage rates  */
+    double *T;    /* extrapolation tableau, ORDER (ORDER+1)/2 x ny  */
     double *FE[BKP_SIM_STAGES], *FI[BKP_SIM_STAGES]; /* ARK stage rates    */
-    double *y, *z, *ynew; /* state, scratch, the attempt's end             */
+    double *y, *z, *ynew;              /* state, scratch, the attempt's end             */
     double *phi0, *phin, *phi1, *phi2; /* tension of y, of ynew; scratch  */
-    gsl_matrix *band[BKP_SIM_ORDER]; /* implicit matrices, Cholesky factors */
-    gsl_vector *b;       /* one component's right-hand side, nmov        */
-    double h;            /* next step to try                              */
+    gsl_matrix *band[BKP_SIM_ORDER];   /* implicit matrices, Cholesky factors */
+    gsl_vector *b;                     /* one component's right-hand side, nmov        */
+    double h;                          /* next step to try                              */
     size_t steps, rejected, evals;
     double h_min, h_max;
 } bkp_sim_stepper;
@@ -90,12 +90,11 @@ double bkp_sim_steps_estimate(const bk_sim_params *p, double ds, const double *t
 void bkp_sim_mode_eps(const bkp_sim_model *m, const bk_sim_params *p, double *eps);
 /* Initial state into r ((M+1) d values) for one realisation, from the
  * modes' stored lengths eps[] (bkp_sim_mode_eps) or the contour. */
-enum bk_status bkp_sim_initial(const bkp_sim_model *m, const bk_sim_params *p,
-                               const double *eps, gsl_rng *rng, double *r, bk_error *err);
+enum bk_status bkp_sim_initial(const bkp_sim_model *m, const bk_sim_params *p, const double *eps,
+                               gsl_rng *rng, double *r, bk_error *err);
 
 /* Observables of the state (r, Phi, phi); r_par(0) reference eps0e[M]. */
 void bkp_sim_observe(const bkp_sim_model *m, const double *r, const double *Phi,
-                     const double *phi, const double *eps_init, double *scalars,
-                     double *eps_out);
+                     const double *phi, const double *eps_init, double *scalars, double *eps_out);
 
 #endif

@@ -109,8 +109,7 @@ static double next_step(double H, double e)
     return H * fmin(GROW_MAX, fmax(SHRINK_MIN, f));
 }
 
-enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
-                               double tau_final,
+enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end, double tau_final,
                                double tol, size_t *steps_left, const bk_sim_params *p,
                                double done, double share, bk_error *err)
 {
@@ -145,7 +144,8 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
             e = 0.0; /* fixed steps: always accepted */
         if (s != BK_OK || e > 1.0) {
             st->rejected++;
-            st->h = H * (s != BK_OK ? 0.25 : fmax(SHRINK_MIN, SAFETY * pow(e, -1.0 / BKP_SIM_ORDER)));
+            st->h =
+                H * (s != BK_OK ? 0.25 : fmax(SHRINK_MIN, SAFETY * pow(e, -1.0 / BKP_SIM_ORDER)));
             continue;
         }
         memcpy(st->y, st->ynew, st->ny * sizeof *st->y);
@@ -157,8 +157,10 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
         double hn = next_step(H, e);
         st->h = last ? fmax(st->h, hn) : hn; /* a clipped last step does not shrink h */
         if (p->progress && p->progress(p->progress_ctx, done + share * (*tau / tau_final)))
-            return bk_error_set(err, BK_ECANCELED, "", "cancelled by the progress callback at "
-                                "tau = %.6g", *tau);
+            return bk_error_set(err, BK_ECANCELED, "",
+                                "cancelled by the progress callback at "
+                                "tau = %.6g",
+                                *tau);
     }
     return BK_OK;
 }
@@ -190,6 +192,7 @@ double bkp_sim_steps_estimate(const bk_sim_params *p, double ds, const double *t
     double h0 = bkp_sim_first_step(ds, tau[0]);
     double decades = log10(fmax(tend / h0, 1.0));
     double per_decade = STEPS_PER_DECADE * pow(p->tol, -1.0 / BKP_SIM_ORDER);
-    double growth = log(fmax(tau[0] * pow(p->tol, 1.0 / BKP_SIM_ORDER) / h0, 1.0)) / log(GROW_MAX);
+    double growth =
+        log(fmax(tau[0] * pow(p->tol, 1.0 / BKP_SIM_ORDER) / h0, 1.0)) / log(GROW_MAX);
     return 1.1 * (decades * per_decade + growth) + (double)n + 1.0;
 }

@@ -177,8 +177,8 @@ static void uniform(bk_sim_theory *o, bk_value Phi, bk_value phi, double stored)
     predict(o, BK_SIM_STORED, stored, 0.0);
 }
 
-static enum bk_status hinged_rod(const bk_sim_params *p, double tau, double tol,
-                                 bk_sim_theory *o, bk_error *err)
+static enum bk_status hinged_rod(const bk_sim_params *p, double tau, double tol, bk_sim_theory *o,
+                                 bk_error *err)
 {
     bk_error e;
     bk_error_clear(&e);

@@ -9,8 +9,8 @@
 #include "regime.h"
 #include "tolerance.h"
 
-enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value *F,
-                                   bk_value *dF, bk_value *H, bk_error *err)
+enum bk_status bk_similarity_fbeta(double beta, double psi, double tol, bk_value *F, bk_value *dF,
+                                   bk_value *H, bk_error *err)
 {
     enum bk_status st;
     if ((st = bkp_check_tol(tol, err)) != BK_OK)
@@ -114,12 +114,10 @@ enum bk_status bk_similarity_exponents(double beta, bk_exponents *out, bk_error 
         break;
     case BK_REGIME_II:
         /* type II: Eq. lambda-beta and Sec. simulation */
-        *out = (bk_exponents){BK_REGIME_II, 1, -0.5, (3.0 - beta) / 8.0, (beta + 1.0) / 8.0,
+        *out = (bk_exponents){BK_REGIME_II,      1, -0.5, (3.0 - beta) / 8.0, (beta + 1.0) / 8.0,
                               (beta - 1.0) / 4.0};
         break;
-    case BK_REGIME_GROUND:
-        *out = (bk_exponents){BK_REGIME_GROUND, 0, 0.0, 0.0, 0.0, 0.0};
-        break;
+    case BK_REGIME_GROUND: *out = (bk_exponents){BK_REGIME_GROUND, 0, 0.0, 0.0, 0.0, 0.0}; break;
     }
     return BK_OK;
 }

@@ -40,8 +40,8 @@ enum bk_status bk_slender_body_friction(double L, double d, double eta, double *
     double p = L / d;
     if (!(p >= SLENDER_MIN_ASPECT))
         return bk_error_set(err, BK_EINVAL, "d",
-                            "L/d = %.3g: slender-body friction needs a slender rod, L/d >= %g",
-                            p, SLENDER_MIN_ASPECT);
+                            "L/d = %.3g: slender-body friction needs a slender rod, L/d >= %g", p,
+                            SLENDER_MIN_ASPECT);
     double lp = log(p), ip = 1.0 / p;
     double g_perp = 0.839 + (0.185 + 0.233 * ip) * ip;
     double g_par = -0.207 + (0.980 - 0.133 * ip) * ip;
