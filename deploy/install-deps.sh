@@ -10,7 +10,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git ca-certificates
       libgsl-dev libjansson-dev libmicrohttpd-dev zlib1g-dev
-      clang clang-tidy libclang-rt-14-dev curl libcurl4-openssl-dev
+      clang clang-format clang-tidy libclang-rt-14-dev curl libcurl4-openssl-dev
       python3 python3-mpmath python3-numpy python3-scipy python3-jsonschema python3-yaml
       nodejs npm chromium fonts-dejavu-core wrk nginx-light gnuplot-nox procps
       systemd strace debootstrap valgrind)

@@ -50,6 +50,11 @@ add_test(NAME clang_tidy_core
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/tidy.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(clang_tidy_core PROPERTIES TIMEOUT 1200 LABELS tidy)
 
+# the tree stays as .clang-format lays it out (issue 12)
+add_test(NAME format_check
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_check PROPERTIES TIMEOUT 300 LABELS tidy)
+
 find_package(Threads REQUIRED)
 add_subdirectory(core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)
