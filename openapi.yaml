@@ -679,10 +679,22 @@ paths:
             examples:
               hinged:
                 summary: A hinged rod, eight flat modes, against the confined-rod solver; docs/simulate-hinged.json
-                value: {"rod": {"L": 1, "M": 128, "ends": "hinged"}, "initial": {"modes": "flat", "N": 8, "eps0": 1e-08}, "times": [0.0001, 0.01], "observables": ["phi_mean", "Phi_mid"], "tol": 1e-07}
+                value:
+                  rod: {"L": 1, "M": 128, "ends": "hinged"}
+                  initial: {"modes": "flat", "n_max": 8, "eps0": 1.0e-08}
+                  times: [0.0001, 0.01]
+                  observables: ["tension_mean", "Phi_mid"]
+                  tol: 1.0e-07
               free:
                 summary: A free rod with a β = 2 spectrum, 16 realisations, against the adiabatic solver; docs/simulate-free.json
-                value: {"rod": {"L": 100, "M": 200}, "initial": {"spectrum": "power", "beta": 2, "Lambda": 2000, "qmin": 0.05}, "times": [1, 10], "observables": ["phi_mid", "width", "delta_R", "delta_RG", "w2"], "realisations": 16, "seed": 7, "tol": 0.0001}
+                value:
+                  rod: {"L": 100, "M": 200}
+                  initial: {"spectrum": "power", "beta": 2, "Lambda": 2000, "qmin": 0.05}
+                  times: [1, 10]
+                  observables: ["tension_mid", "width", "delta_R", "delta_RG", "w2"]
+                  realisations: 16
+                  seed: 7
+                  tol: 0.0001
       responses:
         '200':
           $ref: '#/components/responses/Simulate'
@@ -1199,7 +1211,7 @@ components:
                 cost: {"estimated_seconds": 0.17242670223681106, "estimated_steps": 334.16027565273464}
                 stats: {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007935553170059142}
                 accuracy: {"tol": 1.0e-07, "error_estimate": 1.0e-06}
-                times: [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1.0e-08}, "phi_mean": {"value": 97.09405266298387, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174661135530053e-06}, "Phi_mid": {"value": 0.015510508432759511, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.000249126195746935}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1.0e-08}, "phi_mean": {"value": 9.869113287285472, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.01921624657004e-05}, "Phi_mid": {"value": 0.20404217097025876, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.909530088235179e-06}}]
+                times: [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1.0e-08}, "tension_mean": {"value": 97.09405266298387, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174661135530053e-06}, "Phi_mid": {"value": 0.015510508432759511, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.000249126195746935}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1.0e-08}, "tension_mean": {"value": 9.869113287285472, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.01921624657004e-05}, "Phi_mid": {"value": 0.20404217097025876, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.909530088235179e-06}}]
     SimulateUnprocessable:
       description: 'Valid, but not simulable as asked: the estimated cost exceeds the compute deadline (`/problems/cost-exceeds-deadline`: `detail` says how many realisations or grid points would fit, `param` names which), the run was stopped at the deadline or its client left (`/problems/deadline-exceeded`), an effect that is not simulated, a state that is not weakly bending (`/problems/outside-domain`), or the step limit (`/problems/not-converged`).'
       headers: *problemHeaders
@@ -1883,12 +1895,12 @@ components:
           description: 'The initial state.'
           oneOf:
             - type: object
-              description: 'The confined rod''s spectra (as `/bulk`) over the sine modes q_n = nπ/L, n = 1 .. N (N < M), normalised to the stored length eps0 per length.'
-              required: [modes, N, eps0]
+              description: 'The confined rod''s spectra (as `/bulk`) over the sine modes q_n = nπ/L, n = 1 .. n_max (n_max < rod.M), normalised to the stored length eps0 per length.'
+              required: [modes, n_max, eps0]
               additionalProperties: false
               properties:
                 modes: {type: string, enum: [flat, power, peaked], description: 'How the modes are treated (see the enum).'}
-                N: {type: integer, minimum: 1, description: 'The highest mode number N of a mode spectrum (1).'}
+                n_max: {type: integer, minimum: 1, description: 'The highest mode number N of the mode spectrum (the paper''s N; 1), below rod.M. (Called `N` before v1: that name is a 400 that names this one.)'}
                 eps0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.1, description: 'Initial stored length ε⁰ (per mode or at q), in the unit of the spectrum.'}
                 beta: {type: number, description: 'power: ε⁰_n ∝ n^−β.'}
                 n0: {type: number, description: 'peaked: centre.'}
@@ -1930,11 +1942,11 @@ components:
                 contour: {type: array, minItems: 9, items: {type: number}, description: 'An explicit initial contour.'}
         times: {type: array, description: 'Reduced times τ, increasing.', minItems: 1, maxItems: 1000, items: {type: number, exclusiveMinimum: 0}}
         observables:
-          description: 'The observables asked, in the order of the enum.'
+          description: 'The observables asked (each becomes the member of that name of every time; see SimTime). Named in the v1 vocabulary: the tension φ is `tension`, its time integral Φ `Phi`; the names of before v1 (`phi_mean`, `phi_mid`, `phi_profile`) are a 400 that names the new one.'
           type: array
           minItems: 1
           maxItems: 64
-          items: {type: string, enum: [phi_mean, phi_mid, Phi_mid, width, delta_R, delta_RG, w2, stored, phi_profile, Phi_profile, eps_profile]}
+          items: {type: string, enum: [tension_mean, tension_mid, Phi_mid, width, delta_R, delta_RG, w2, stored, tension_profile, Phi_profile, eps_profile]}
         realisations: {type: integer, minimum: 1, maximum: 1000000, default: 1, description: 'Number of independent realisations of the ensemble.'}
         seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1, description: 'Seed of the random initial amplitudes (bit-for-bit reproducible).'}
         effects:
@@ -1981,17 +1993,17 @@ components:
             solver: {type: string, enum: [adiabatic, confined, discrete bulk, bulk, none], description: 'Which of libbuckle''s solvers made the prediction.'}
             dropped: {type: number, minimum: 0, description: 'Relative size of the terms the leading-order theory drops (the stored length per length).'}
             why: {type: string, description: 'Why solver is none.'}
-        phi_mean: {$ref: '#/components/schemas/SimScalar'}
-        phi_mid: {$ref: '#/components/schemas/SimScalar'}
-        Phi_mid: {$ref: '#/components/schemas/SimScalar'}
-        width: {$ref: '#/components/schemas/SimScalar'}
-        delta_R: {$ref: '#/components/schemas/SimScalar'}
-        delta_RG: {$ref: '#/components/schemas/SimScalar'}
-        w2: {$ref: '#/components/schemas/SimScalar'}
-        stored: {$ref: '#/components/schemas/SimScalar'}
-        phi_profile: {$ref: '#/components/schemas/SimProfile'}
-        Phi_profile: {$ref: '#/components/schemas/SimProfile'}
-        eps_profile: {$ref: '#/components/schemas/SimProfile'}
+        tension_mean: {$ref: '#/components/schemas/SimScalar', description: 'The tension φ averaged along the rod, (1/L)∫φ ds (1/length²).'}
+        tension_mid: {$ref: '#/components/schemas/SimScalar', description: 'The tension φ in the middle: its mean over the middle quarter of the rod (1/length²).'}
+        Phi_mid: {$ref: '#/components/schemas/SimScalar', description: 'The time-integrated tension Φ = ∫₀^τ φ dτ in the middle: its mean over the middle quarter of the rod (length²).'}
+        width: {$ref: '#/components/schemas/SimScalar', description: 'Boundary-layer width ∫₀^{L/2} (1 − Φ/Φ_mid) ds, the mean of both ends; 0 for hinged ends (length).'}
+        delta_R: {$ref: '#/components/schemas/SimScalar', description: 'δR∥ = −∫(ε − ε(0)) ds, the stored length released (length).'}
+        delta_RG: {$ref: '#/components/schemas/SimScalar', description: 'R_G,∥(τ) − R_G,∥(0), the change of the longitudinal radius of gyration (length).'}
+        w2: {$ref: '#/components/schemas/SimScalar', description: 'w² = (1/L)∫|r⊥ − ⟨r⊥⟩|² ds, the mean squared transverse amplitude (length²).'}
+        stored: {$ref: '#/components/schemas/SimScalar', description: 'The stored length per length (1/L)∫ε ds (1).'}
+        tension_profile: {$ref: '#/components/schemas/SimProfile', description: 'The tension φ(s) at the edge midpoints s (1/length²).'}
+        Phi_profile: {$ref: '#/components/schemas/SimProfile', description: 'The time-integrated tension Φ(s) at the edge midpoints s (length²).'}
+        eps_profile: {$ref: '#/components/schemas/SimProfile', description: 'The stored length per length ε(s) at the edge midpoints s (1).'}
     Simulate:
       type: object
       required: [meta, rod, realisations, seed, tol, effects, cost, stats, accuracy, times]
@@ -2102,5 +2114,6 @@ components:
       required: [status, version]
       additionalProperties: false
       properties:
-        status: {const: ok, description: 'HTTP status code.'}
+        status: {const: ok, description: 'Always `ok` while the daemon serves.'}
         version: {type: string, description: 'The software version.'}
+        meta: {$ref: '#/components/schemas/Meta', description: 'The software, version and API of the answer, as on every body.'}

@@ -7,7 +7,8 @@ Each example below names the operation's example key, the words of the
 `buckle` command that makes its body, and where the block sits.  The value
 of the example is replaced by the command's JSON output, written as YAML:
 one top-level key per line, each value in JSON (flow) form, which is YAML.
-Request examples of POST /scene are the docs/scene-*.json files themselves.
+Request examples of POST /scene and /simulate are the docs/scene-*.json and
+docs/simulate-*.json files themselves.
 """
 import json
 import os
@@ -21,6 +22,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXAMPLES = [
     ("              actin:\n", ("file", "docs/scene-actin.json"), 18),
     ("              microtubule:\n", ("file", "docs/scene-microtubule.json"), 18),
+    ("              hinged:\n", ("file", "docs/simulate-hinged.json"), 18),
+    ("              free:\n", ("file", "docs/simulate-free.json"), 18),
     ("            thermal:\n", ("cli", ["tension", "spectrum=thermal", "lp=1", "L=10", "tau=1", "n=5"]), 16),
     ("            actin:\n", ("cli", ["scene", "docs/scene-actin.json"]), 16),
     ("            microtubule:\n", ("cli", ["scene", "docs/scene-microtubule.json"]), 16),

@@ -166,7 +166,7 @@ enum bk_sim_scalar {
     BK_SIM_STORED,       /* (1/L) int eps ds                                   */
     BK_SIM_NSCALAR
 };
-BK_API const char *bk_sim_scalar_name(enum bk_sim_scalar k); /* "phi_mean", ... */
+BK_API const char *bk_sim_scalar_name(enum bk_sim_scalar k); /* "tension_mean", ... */
 
 /* Edge profiles. */
 enum bk_sim_field { BK_SIM_PHI = 0, BK_SIM_PHI_INT, BK_SIM_EPS, BK_SIM_NFIELD };

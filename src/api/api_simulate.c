@@ -7,20 +7,24 @@
  *   {
  *     "rod":      {"L": length, ["M": grid intervals, default 256],
  *                  ["ends": "free" | "hinged"], ["zeta": zeta_par/zeta_perp, default 1/2]},
- *     "initial":  {"modes": "flat" | "power" | "peaked", "N": modes, ["beta"], ["n0", "w"],
+ *     "initial":  {"modes": "flat" | "power" | "peaked", "n_max": modes, ["beta"], ["n0", "w"],
  *                  "eps0": stored length per length, ["random": false]}
  *               | {"spectrum": "power", "beta", "Lambda", ["qmin"], ["qmax"]}
  *               | {"spectrum": "thermal", "lp", ["dims": 3 | 2], ["qmin"], ["qmax"]}
  *               | {"spectrum": "table", "q": [...], "eps": [...]}
  *               | {"contour": [(M + 1) x components numbers, node-major]},
  *     "times":        [tau, ...]  (1 .. SIM_MAX_TIMES, increasing),
- *     "observables":  ["phi_mean" | "phi_mid" | "Phi_mid" | "width" | "delta_R" | "delta_RG" |
- *                      "w2" | "stored" | "phi_profile" | "Phi_profile" | "eps_profile", ...],
+ *     "observables":  ["tension_mean" | "tension_mid" | "Phi_mid" | "width" | "delta_R" |
+ *                      "delta_RG" | "w2" | "stored" | "tension_profile" | "Phi_profile" |
+ *                      "eps_profile", ...],
  *     ["realisations": 1 .. 1e6, default 1], ["seed": 0 .. 2^53, default 1],
  *     ["effects": ["anisotropy" | "two_components" | "thermal_noise" |
  *                  "longitudinal_bending", ...]], ["tol": default 1e-6],
  *     ["max_steps": per realisation], ["theory": true], ["theory_tol": default 1e-8]
  *   }
+ * The names are the v1 vocabulary (docs/API.md "Names"): the tension phi is
+ * "tension", the paper's mode number N is "n_max"; the names of before
+ * (phi_mean, phi_mid, phi_profile, N) are a 400 that names the new one.
  * The effects "thermal_noise" and "longitudinal_bending" are not simulated
  * by libbuckle (sim.h): asking for them is a 422 that says so.
  *
@@ -58,8 +62,11 @@
 
 /* observables: the scalars in enum order, then the profiles */
 #define OBS_PROFILE0 BK_SIM_NSCALAR
-static const char *const profile_names[BK_SIM_NFIELD] = {"phi_profile", "Phi_profile",
+static const char *const profile_names[BK_SIM_NFIELD] = {"tension_profile", "Phi_profile",
                                                          "eps_profile"};
+/* renamed for v1: {before, now} */
+static const char *const renamed[][2] = {
+    {"phi_mean", "tension_mean"}, {"phi_mid", "tension_mid"}, {"phi_profile", "tension_profile"}};
 static const char *const effect_names[] = {"anisotropy", "two_components", "thermal_noise",
                                            "longitudinal_bending"};
 enum { EFF_ANISO = 1, EFF_TWO = 2, EFF_NOISE = 4, EFF_LBEND = 8 };
@@ -76,6 +83,7 @@ typedef struct {
     unsigned effects; /* EFF_* asked */
     int theory;
     double theory_tol;
+    const char *slug; /* of a refused body: NULL is invalid-parameter */
     char param[BK_ERROR_PARAM_LEN];
     char detail[BK_ERROR_MSG_LEN + 64];
 } sim_in;
@@ -161,10 +169,16 @@ static int parse_modes(sim_in *in, json_t *ini, const char *kind)
     int random = 0;
     double N;
     p->init = BK_SIM_INIT_MODES;
-    if (unpack(in, ini, "initial", "{s:s, s:o, s:F, s?F, s?F, s?F, s?b}", "modes", &kind, "N",
+    if (json_object_get(ini, "N") != NULL) { /* as GET's N: docs/API.md "Errors" */
+        in->slug = "unknown-parameter";
+        return bad(
+            in, "initial.N",
+            "initial has no member N -- did you mean n_max? (the paper's N, renamed for v1)");
+    }
+    if (unpack(in, ini, "initial", "{s:s, s:o, s:F, s?F, s?F, s?F, s?b}", "modes", &kind, "n_max",
                &jN, "eps0", &p->eps0, "beta", &p->modes.beta, "n0", &p->modes.n0, "w",
                &p->modes.w, "random", &random) ||
-        whole(in, jN, "initial.N", 1, BK_SIM_M_MAX, &N))
+        whole(in, jN, "initial.n_max", 1, BK_SIM_M_MAX, &N))
         return -1;
     p->modes.N = N;
     p->random = random;
@@ -255,6 +269,22 @@ static int name_index(const char *s, const char *const *names, int n)
     return -1;
 }
 
+/* observables[i] = s is not a name: the v1 name of a renamed one, or the list */
+static int bad_observable(sim_in *in, size_t i, const char *s)
+{
+    for (size_t r = 0; s && r < sizeof renamed / sizeof renamed[0]; r++)
+        if (strcmp(s, renamed[r][0]) == 0)
+            return bad(in, "observables", "observables[%zu]: %s is called %s in v1", i, s,
+                       renamed[r][1]);
+    char list[256] = "";
+    size_t n = 0;
+    for (int j = 0; j < OBS_PROFILE0 + BK_SIM_NFIELD && n < sizeof list; j++)
+        n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", j ? ", " : "",
+                              j < OBS_PROFILE0 ? bk_sim_scalar_name((enum bk_sim_scalar)j)
+                                               : profile_names[j - OBS_PROFILE0]);
+    return bad(in, "observables", "observables[%zu] must be one of %s", i, list);
+}
+
 static int parse_names(sim_in *in, json_t *obs, json_t *eff)
 {
     if (!json_is_array(obs) || json_array_size(obs) == 0 || json_array_size(obs) > 64)
@@ -267,10 +297,7 @@ static int parse_names(sim_in *in, json_t *obs, json_t *eff)
                 k = j;
         int f = name_index(s, profile_names, BK_SIM_NFIELD);
         if (k < 0 && f < 0)
-            return bad(in, "observables",
-                       "observables[%zu] must be one of phi_mean, phi_mid, Phi_mid, width, "
-                       "delta_R, delta_RG, w2, stored, phi_profile, Phi_profile, eps_profile",
-                       i);
+            return bad_observable(in, i, s);
         in->obs |= 1u << (k >= 0 ? k : OBS_PROFILE0 + f);
     }
     if (eff != NULL && (!json_is_array(eff) || json_array_size(eff) > 16))
@@ -499,7 +526,7 @@ static const char *body_param(const char *p)
                {"ends", "rod.ends"},
                {"components", "effects"},
                {"effects", "effects"},
-               {"modes.N", "initial.N"},
+               {"modes.N", "initial.n_max"},
                {"modes.beta", "initial.beta"},
                {"modes.w", "initial.w"},
                {"modes.kind", "initial.modes"},
@@ -624,7 +651,9 @@ static void simulate(const char *body, size_t len, const bk_api_options *opt, bk
     sim_in in;
     memset(&in, 0, sizeof in);
     if (parse(&in, root) != 0) {
-        bk_response_problem(out, 400, "invalid-parameter", "Invalid parameter", in.param,
+        int unknown = in.slug != NULL;
+        bk_response_problem(out, 400, unknown ? in.slug : "invalid-parameter",
+                            unknown ? "Unknown parameter" : "Invalid parameter", in.param,
                             in.detail);
     } else {
         bkp_out o;

@@ -70,8 +70,17 @@ static const char simulate_help[] =
     "buckle simulate FILE.json -- the rod's equations of motion simulated, with the theory's\n"
     "  prediction beside every scalar: POST " BK_API_PREFIX "/simulate with FILE as its body\n"
     "  (FILE - reads standard input; openapi.yaml, SimulateRequest; docs/SIMULATION.md)\n\n"
-    "Members of the JSON body: rod {L, M, ends}, initial (mode spectra, eps0(q) or a\n"
-    "contour), times, observables, realisations, seed, effects, tol.\n\n"
+    "Members of the JSON body (reduced units, kappa = zeta_perp = 1):\n"
+    "  rod          required  {L, M (default 256), ends: free | hinged, zeta (default 0.5)}\n"
+    "  initial      required  {modes: flat | power | peaked, n_max, eps0 [beta, n0, w, random]\n"
+    "                          | spectrum: power, beta, Lambda [qmin, qmax]\n"
+    "                          | spectrum: thermal, lp [dims, qmin, qmax]\n"
+    "                          | spectrum: table, q[], eps[] | contour: [...]}\n"
+    "  times        required  [tau, ...], 1 to 1000, increasing\n"
+    "  observables  required  [tension_mean, tension_mid, Phi_mid, width, delta_R, delta_RG,\n"
+    "                          w2, stored, tension_profile, Phi_profile, eps_profile]\n"
+    "  realisations default 1, seed default 1, effects [anisotropy, two_components],\n"
+    "  tol default 1e-6, max_steps, theory default true, theory_tol default 1e-8\n\n"
     "Example:\n  buckle simulate docs/simulate-hinged.json\n";
 
 int bk_api_help(const char *endpoint, void *file)

@@ -42,16 +42,14 @@ function walk(where, s) {
 walk("#/components/schemas", spec.components.schemas);
 walk("#/paths", spec.paths);
 let described = 0, members = 0;
-// Known and not yet renamed: the simulator's observables (POST /v1/simulate,
-// issue 16) name phi_mid and Phi_mid as the library does (bk_sim_scalar_name).
-const KNOWN_CLASHES = new Set(["#/components/schemas/SimTime"]);
+// no exceptions: every object of every request and response body
+let clashFree = 0;
 for (const [where, s] of objects) {
   const names = Object.keys(s.properties);
   const lower = new Map();
   for (const n of names) {
     const l = n.toLowerCase();
-    if (lower.has(l) && KNOWN_CLASHES.has(where)) console.log(`note: ${where}: ${n} and ${lower.get(l)} differ only by case (known, not renamed yet)`);
-    else ok(!lower.has(l), `${where}: ${n} and ${lower.get(l)} differ only by case`);
+    ok(!lower.has(l), `${where}: ${n} and ${lower.get(l)} differ only by case`);
     lower.set(l, n);
     const p = s.properties[n];
     members++;
@@ -59,7 +57,18 @@ for (const [where, s] of objects) {
     if (d) described++;
     else ok(false, `${where}/properties/${n} has no description`);
   }
+  if (new Set(names.map((n) => n.toLowerCase())).size === names.length) clashFree++;
 }
+ok(clashFree === objects.length, `no case-only clashes: ${clashFree} of ${objects.length} objects`);
+// the members a request's enum turns into (observables of /simulate, /scene):
+// their values must not clash by case either
+for (const [where, s] of objects)
+  for (const [n, p] of Object.entries(s.properties)) {
+    const en = p.items && deref(p.items).enum;
+    if (!en) continue;
+    const l = en.map((x) => String(x).toLowerCase());
+    ok(new Set(l).size === l.length, `${where}/${n}: enum values ${en} differ only by case`);
+  }
 ok(objects.length > 40 && described === members, `vocabulary: ${described} of ${members} members of ${objects.length} objects described`);
 for (const [path, item] of Object.entries(spec.paths)) {
   for (const op of Object.values(item)) {
@@ -143,6 +152,14 @@ for (const [ep, rows] of Object.entries(tables)) {
 }
 ok(Object.keys(tables).length === Object.keys(spec.paths).filter((p) => p.startsWith("/v1/") && spec.paths[p].get).length,
    "every GET endpoint of the spec has a CLI table");
+// the JSON endpoints' help names every observable the spec has, and no other
+for (const [ep, schema] of [["scene", "SceneRequest"], ["simulate", "SimulateRequest"]]) {
+  const obs = deref(spec.components.schemas[schema].properties.observables.items).enum;
+  const hs = spawnSync(buckle, [ep, "--help"], { encoding: "utf8" });
+  const listed = (hs.stdout.match(/observables\s+required\s+\[([^\]]*)\]/) || [, ""])[1].split(/[,\s]+/).filter(Boolean);
+  ok(hs.status === 0 && JSON.stringify([...listed].sort()) === JSON.stringify([...obs].sort()),
+     `buckle ${ep} --help lists the observables ${listed} (spec ${obs})`);
+}
 const h = spawnSync(buckle, ["help"], { encoding: "utf8" });
 ok(h.status === 0 && Object.keys(tables).every((e) => h.stdout.includes(e)), "buckle help lists every endpoint");
 const hn = spawnSync(buckle, ["help", "nope"], { encoding: "utf8" });
@@ -175,6 +192,8 @@ async function call(method, target, body) {
 const SCENE = { rod: { L: 10e-6, lp: 17e-6 }, solvent: { eta: 1e-3, T: 293.15 }, initial: { spectrum: "thermal" },
                 times: [1e-4], observables: ["tension_mid"], tol: 1e-6 };
 const scene = (f) => { const b = JSON.parse(JSON.stringify(SCENE)); f(b); return b; };
+const SIM = JSON.parse(readFileSync(join(apiMd, "..", "simulate-hinged.json"), "utf8"));
+const sim = (f) => { const b = JSON.parse(JSON.stringify(SIM)); f(b); return b; };
 // [label, method, target, body, status, problem type, param, detail must match]
 const rows = [
   ["missing member", "POST", "/v1/scene", scene((b) => delete b.rod), 400, "missing-parameter", "rod"],
@@ -199,6 +218,9 @@ const rows = [
   ["advice the endpoint can follow", "GET", "/v1/amplification?alpha=1e300", undefined, 422, "out-of-range", "u_max", /ask u_max </],
   ["a non-list parameter twice", "GET", "/v1/alpha?beta=2&beta=2", undefined, 400, "duplicate-parameter", "beta"],
   ["N of before v1", "GET", "/v1/bulk?spectrum=flat&N=100&tau=1", undefined, 400, "unknown-parameter", "N", /did you mean n_max\?/],
+  ["simulate: initial.N of before v1", "POST", "/v1/simulate", sim((b) => { b.initial.N = b.initial.n_max; delete b.initial.n_max; }), 400, "unknown-parameter", "initial.N", /did you mean n_max\?/],
+  ["simulate: phi_mid of before v1", "POST", "/v1/simulate", sim((b) => { b.observables = ["phi_mid"]; }), 400, "invalid-parameter", "observables", /tension_mid/],
+  ["simulate: an unknown observable", "POST", "/v1/simulate", sim((b) => { b.observables = ["lambda"]; }), 400, "invalid-parameter", "observables", /one of tension_mean, tension_mid, Phi_mid/],
 ];
 for (const [label, method, target, body, status, type, param, detail] of rows) {
   const r = await call(method, target, body);

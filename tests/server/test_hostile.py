@@ -180,8 +180,8 @@ def scene(**kw):
 
 
 SIM_OK = {"rod": {"L": 1, "M": 32, "ends": "hinged"},
-          "initial": {"modes": "flat", "N": 4, "eps0": 1e-6},
-          "times": [1e-4, 1e-2], "observables": ["phi_mean", "Phi_mid"], "tol": 1e-5}
+          "initial": {"modes": "flat", "n_max": 4, "eps0": 1e-6},
+          "times": [1e-4, 1e-2], "observables": ["tension_mean", "Phi_mid"], "tol": 1e-5}
 
 
 def sim(**kw):
@@ -231,15 +231,16 @@ def simulate_rows():
         ("simulate rod.zeta=0", post(sim(**{"rod.zeta": 0})), 400, P, "rod.zeta"),
         ("simulate rod.zeta=1.5", post(sim(**{"rod.zeta": 1.5})), 400, P, "rod.zeta"),
         ("simulate two initial kinds", post(sim(**{"initial.spectrum": "power"})), 400, P, "initial"),
-        ("simulate no initial kind", post(sim(initial={"N": 4})), 400, P, "initial"),
+        ("simulate no initial kind", post(sim(initial={"n_max": 4})), 400, P, "initial"),
         ("simulate initial.modes", post(sim(**{"initial.modes": "bumpy"})), 400, P, "initial.modes"),
         ("simulate initial.modes number", post(sim(**{"initial.modes": 1})), 400, P, "initial"),
-        ("simulate initial.N=0", post(sim(**{"initial.N": 0})), 400, P, "initial.N"),
-        ("simulate initial.N=M", post(sim(**{"initial.N": 32})), 422, "outside-domain", "initial.N"),
+        ("simulate initial.n_max=0", post(sim(**{"initial.n_max": 0})), 400, P, "initial.n_max"),
+        ("simulate initial.n_max=M", post(sim(**{"initial.n_max": 32})), 422, "outside-domain", "initial.n_max"),
+        ("simulate initial.N of before v1", post(sim(**{"initial.N": 4})), 400, "unknown-parameter", "initial.N"),
         ("simulate initial.eps0=0.2", post(sim(**{"initial.eps0": 0.2})), 422, "outside-domain", "initial.eps0"),
         ("simulate initial.eps0=-1", post(sim(**{"initial.eps0": -1})), 400, P, "initial.eps0"),
-        ("simulate peaked w=0", post(sim(initial={"modes": "peaked", "N": 8, "n0": 3, "w": 0, "eps0": 1e-6})), 400, P, "initial.w"),
-        ("simulate power beta=1e5", post(sim(initial={"modes": "power", "N": 8, "beta": 1e5, "eps0": 1e-6})), 400, P, "initial.beta"),
+        ("simulate peaked w=0", post(sim(initial={"modes": "peaked", "n_max": 8, "n0": 3, "w": 0, "eps0": 1e-6})), 400, P, "initial.w"),
+        ("simulate power beta=1e5", post(sim(initial={"modes": "power", "n_max": 8, "beta": 1e5, "eps0": 1e-6})), 400, P, "initial.beta"),
         ("simulate spectrum too bent", post(sim(initial={"spectrum": "power", "beta": 2, "Lambda": 1e-6, "qmin": 1})), 422, "outside-domain", "initial"),
         ("simulate spectrum bogus", post(sim(initial={"spectrum": "pink"})), 400, P, "initial.spectrum"),
         ("simulate spectrum Lambda<0", post(sim(initial=dict(free, Lambda=-1))), 400, P, "initial.Lambda"),
@@ -253,7 +254,8 @@ def simulate_rows():
         ("simulate times negative", post(sim(times=[-1.0])), 400, P, "times"),
         ("simulate times 1e301", post(sim(times=[1e301])), 400, P, "times"),
         ("simulate observables []", post(sim(observables=[])), 400, P, "observables"),
-        ("simulate observables bogus", post(sim(observables=["tension_mid"])), 400, P, "observables"),
+        ("simulate observables bogus", post(sim(observables=["lambda"])), 400, P, "observables"),
+        ("simulate phi_mid of before v1", post(sim(observables=["phi_mid"])), 400, P, "observables"),
         ("simulate realisations 0", post(sim(realisations=0)), 400, P, "realisations"),
         ("simulate realisations 1e6+1", post(sim(realisations=1000001)), 400, P, "realisations"),
         ("simulate realisations 2.5", post(sim(realisations=2.5)), 400, P, "realisations"),
@@ -268,9 +270,9 @@ def simulate_rows():
         ("simulate theory_tol=1e-16", post(sim(theory_tol=1e-16)), 400, P, "theory_tol"),
         ("simulate theory not a bool", post(sim(theory=1)), 400, P, "simulate"),
         ("simulate max_steps=1", post(sim(max_steps=1)), 422, "not-converged", "max_steps"),
-        ("simulate profiles 2e5+", post(sim(**{"rod.M": 100000, "observables": ["phi_profile"], "times": [1e-3 * (i + 1) for i in range(3)]})), 400, P, "observables"),
+        ("simulate profiles 2e5+", post(sim(**{"rod.M": 100000, "observables": ["tension_profile"], "times": [1e-3 * (i + 1) for i in range(3)]})), 400, P, "observables"),
         ("simulate a million realisations", post(sim(realisations=1000000)), 422, "cost-exceeds-deadline", "realisations"),
-        ("simulate M=2^20 x 1000 times", post(sim(**{"rod.M": 1048576, "initial.N": 4, "times": [1e-6 * (i + 1) for i in range(1000)]})), 400, P, "times"),
+        ("simulate M=2^20 x 1000 times", post(sim(**{"rod.M": 1048576, "initial.n_max": 4, "times": [1e-6 * (i + 1) for i in range(1000)]})), 400, P, "times"),
         ("simulate M=2^20", post(sim(**{"rod.M": 1048576, "times": [1e-6]})), 422, "cost-exceeds-deadline", "rod.M"),
     ]
 

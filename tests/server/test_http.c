@@ -653,10 +653,10 @@ static void group_basic(void)
      * none, profiles), small enough for the deadline on a loaded machine */
     static const char *const sims[] = {
         "{\"rod\": {\"L\": 1, \"M\": 32, \"ends\": \"hinged\"}, \"initial\": {\"modes\":"
-        " \"flat\", \"N\": 4, \"eps0\": 1e-6}, \"times\": [1e-3, 1e-2], \"observables\":"
-        " [\"phi_mean\", \"width\", \"delta_RG\", \"phi_profile\"], \"tol\": 1e-5}",
+        " \"flat\", \"n_max\": 4, \"eps0\": 1e-6}, \"times\": [1e-3, 1e-2], \"observables\":"
+        " [\"tension_mean\", \"width\", \"delta_RG\", \"tension_profile\"], \"tol\": 1e-5}",
         "{\"rod\": {\"L\": 20, \"M\": 40}, \"initial\": {\"spectrum\": \"power\", \"beta\": 2,"
-        " \"Lambda\": 2000, \"qmin\": 0.2}, \"times\": [1], \"observables\": [\"phi_mid\","
+        " \"Lambda\": 2000, \"qmin\": 0.2}, \"times\": [1], \"observables\": [\"tension_mid\","
         " \"delta_R\", \"w2\", \"eps_profile\"], \"realisations\": 4, \"seed\": 3,"
         " \"effects\": [\"anisotropy\", \"two_components\"], \"tol\": 1e-3}",
         "{\"rod\": {\"L\": 1, \"M\": 8}, \"initial\": {\"contour\": [0, 1e-3, 2e-3, 1e-3, 0,"
@@ -867,9 +867,10 @@ static void group_errors(void)
     r = req("POST", "/simulate", jt, "{\"rod\": ");
     check_problem("POST /simulate, malformed JSON", &r, 400, "malformed-body");
     resp_free(&r);
-    r = req("POST", "/simulate", jt,
-            "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"N\": 4, \"eps0\": 1e-6},"
-            " \"times\": [1e-3], \"observables\": [\"phi_mid\"], \"realisations\": 1000000}");
+    r = req(
+        "POST", "/simulate", jt,
+        "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"n_max\": 4, \"eps0\": 1e-6},"
+        " \"times\": [1e-3], \"observables\": [\"tension_mid\"], \"realisations\": 1000000}");
     check_problem("POST /simulate, a million realisations", &r, 422, "cost-exceeds-deadline");
     bkt_ok(r.body.data && strstr(r.body.data, "\"param\":\"realisations\"") &&
                strstr(r.body.data, "realisations <= "),
@@ -877,8 +878,9 @@ static void group_errors(void)
     resp_free(&r);
     r = req(
         "POST", "/simulate", jt,
-        "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"N\": 4, \"eps0\": 1e-6},"
-        " \"times\": [1e-3], \"observables\": [\"phi_mid\"], \"effects\": [\"thermal_noise\"]}");
+        "{\"rod\": {\"L\": 1}, \"initial\": {\"modes\": \"flat\", \"n_max\": 4, \"eps0\": 1e-6},"
+        " \"times\": [1e-3], \"observables\": [\"tension_mid\"], \"effects\": "
+        "[\"thermal_noise\"]}");
     check_problem("POST /simulate, thermal noise", &r, 422, "outside-domain");
     resp_free(&r);
     r = get("/simulate");

@@ -31,8 +31,10 @@ struct bk_sim {
     bk_sim_stats stats;
 };
 
-static const char *scalar_names[BK_SIM_NSCALAR] = {"phi_mean", "phi_mid",  "Phi_mid", "width",
-                                                   "delta_R",  "delta_RG", "w2",      "stored"};
+/* the names of the API's v1 vocabulary (docs/API.md "Names"): the tension phi
+ * is "tension", its time integral Phi keeps "Phi" */
+static const char *scalar_names[BK_SIM_NSCALAR] = {
+    "tension_mean", "tension_mid", "Phi_mid", "width", "delta_R", "delta_RG", "w2", "stored"};
 
 const char *bk_sim_scalar_name(enum bk_sim_scalar k)
 {
