@@ -4,8 +4,9 @@
 // endpoint of the spec against a buckled on 127.0.0.1 (run.sh starts it).
 // The accesses below are typed: a renamed member fails the compile.
 import createClient from "openapi-fetch";
-import type { paths } from "./api.js";
+import type { paths, components } from "./api.js";
 import { readFileSync } from "node:fs";
+import { isDeepStrictEqual } from "node:util";
 
 const [base, docs] = process.argv.slice(2);
 // JSON bodies (and problem+json): the CSV of the same operations is another client
@@ -54,15 +55,29 @@ const csv = await csvClient.GET("/v1/tension", { params: { query: { spectrum: "t
 ok(typeof csv.data === "string" && csv.data.startsWith("# buckle ") &&
    csv.response.headers.get("content-disposition") === 'attachment; filename="buckle-tension.csv"', "/v1/tension as CSV");
 
-const sc = await client.POST("/v1/scene", { body: json("scene-actin.json") as never });
+const scBody: components["schemas"]["SceneRequest"] = {
+  rod: { L: 10e-6, lp: 17e-6, d: 7e-9 }, solvent: { eta: 1.0e-3, T: 293.15 }, initial: { spectrum: "thermal" },
+  times: [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 1, 10], observables: ["tension_mid", "lambda", "delta_R", "delta_RG"], tol: 1e-6 };
+ok(isDeepStrictEqual(scBody, json("scene-actin.json")), "docs/scene-actin.json is the typed request");
+const sc = await client.POST("/v1/scene", { body: scBody });
 ok(sc.data !== undefined && sc.data.spectrum.kind === "thermal" && sc.data.times.length > 0, "POST /v1/scene");
 
-const sim = await client.POST("/v1/simulate", { body: json("simulate-hinged.json") as never });
-ok(sim.data !== undefined && sim.data.times.length === 2 && sim.data.meta.request === "POST /v1/simulate", "POST /v1/simulate");
+// the request typed by the spec (a renamed member fails the compile), and the
+// very body of docs/simulate-hinged.json
+const simBody: components["schemas"]["SimulateRequest"] = {
+  rod: { L: 1, M: 128, ends: "hinged" }, initial: { modes: "flat", n_max: 8, eps0: 1e-8 },
+  times: [1e-4, 1e-2], observables: ["tension_mean", "Phi_mid"], tol: 1e-7 };
+ok(isDeepStrictEqual(simBody, json("simulate-hinged.json")), "docs/simulate-hinged.json is the typed request");
+const sim = await client.POST("/v1/simulate", { body: simBody });
+const st = sim.data && sim.data.times[1];
+ok(sim.data !== undefined && sim.data.times.length === 2 && sim.data.meta.request === "POST /v1/simulate" &&
+   st !== undefined && st.tension_mean !== undefined && st.Phi_mid !== undefined && st.tension_mid === undefined &&
+   st.tension_mean.theory !== null && Math.abs(st.tension_mean.value / st.tension_mean.theory.value - 1) < 1e-3,
+   "POST /v1/simulate: tension_mean and Phi_mid, typed, against the theory");
 
 // a problem is typed too
 const bad = await client.GET("/v1/alpha", { params: { query: { beta: 1 } } });
 ok(bad.response.status === 422 && bad.error !== undefined && bad.error.param === "beta", "/v1/alpha?beta=1: a typed 422");
 
 console.log(`client: ${passed} passed, ${failed} failed`);
-process.exit(failed || passed < 13 ? 1 : 0);
+process.exit(failed || passed < 15 ? 1 : 0);

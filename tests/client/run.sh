@@ -3,13 +3,15 @@
 # tests/client/run.sh OPENAPI_YAML BUCKLED DOCS OUTDIR: generates the types
 # of openapi.yaml (openapi-typescript), type-checks client.ts against them
 # with tsc --strict, then runs it against a buckled this script starts on
-# 127.0.0.1 with port 0 (and stops).
+# 127.0.0.1 with port 0 (and stops).  --default-non-nullable=false: a
+# member with a default is optional in a request (the spec's `required`
+# says what a response always has).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 spec=$1 buckled=$2 docs=$3 out=$4
 mkdir -p "$out"
 cd "$here"
-node node_modules/openapi-typescript/bin/cli.js "$spec" -o "$out/api.d.ts" --alphabetize
+node node_modules/openapi-typescript/bin/cli.js "$spec" -o "$out/api.d.ts" --alphabetize --default-non-nullable=false
 echo "client: types of $(grep -c '^    "/' "$out/api.d.ts") paths generated"
 sed "s#BUILD_DIR#$out#" tsconfig.json > "$out/tsconfig.json"
 cp client.ts "$out/"
