@@ -614,8 +614,8 @@ paths:
       responses:
         '200':
           $ref: '#/components/responses/Scene'
-        '304':
-          $ref: '#/components/responses/NotModified'
+        '412':
+          $ref: '#/components/responses/PreconditionFailed'
         '400':
           $ref: '#/components/responses/SceneBadRequest'
         '404':
@@ -698,8 +698,8 @@ paths:
       responses:
         '200':
           $ref: '#/components/responses/Simulate'
-        '304':
-          $ref: '#/components/responses/NotModified'
+        '412':
+          $ref: '#/components/responses/PreconditionFailed'
         '400':
           $ref: '#/components/responses/SceneBadRequest'
         '404':
@@ -1146,6 +1146,10 @@ components:
       content: &problemContent
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
+    PreconditionFailed:
+      description: 'A conditional POST (`If-None-Match`, `If-Match`, …): RFC 9110 §13.1.2 answers a POST whose condition fails with 412, never 304 (`/problems/precondition-failed`); send the body without the condition.'
+      headers: *problemHeaders
+      content: *problemContent
     NotFound:
       description: No such resource.
       headers: *problemHeaders

@@ -12,10 +12,13 @@
 //     daemon parses with) agree with openapi.yaml: names, required,
 //     defaults, bounds, enums, lists as exploded arrays;
 //  4. against a daemon on 127.0.0.1 (port 0): every error row of issue 13
-//     (status, problem type, param), lists both ways, the version header.
+//     (status, problem type, param), lists both ways, the version header,
+//     the HTTP details (304, 412, gzip and Vary, 415, 414 with CORS); every
+//     answer received is validated against openapi.yaml (Ajv strict).
 // Exit status 0 when every check passed; the count of each is printed.
 import { readFileSync, writeFileSync, mkdtempSync } from "node:fs";
 import { spawn, execFileSync, spawnSync } from "node:child_process";
+import http from "node:http";
 import { join } from "node:path";
 import { tmpdir } from "node:os";
 import YAML from "yaml";
@@ -180,14 +183,50 @@ const port = await new Promise((res, rej) => {
 });
 const base = `http://127.0.0.1:${port}`;
 const VERSION = spec.info.version;
-async function call(method, target, body) {
-  const init = { method, headers: {}, redirect: "manual", signal: AbortSignal.timeout(60000) };
-  if (body !== undefined) { init.body = typeof body === "string" ? body : JSON.stringify(body); init.headers["Content-Type"] = "application/json"; }
+// every answer this suite receives is validated against openapi.yaml (Ajv
+// strict, the compiled spec of section 2): its status and media type must be
+// documented for the operation, and a JSON body must match that schema
+const esc = (k) => k.replace(/~/g, "~0").replace(/\//g, "~1");
+const compiled = new Map();
+let validated = 0;
+const templated = Object.keys(spec.paths).filter((p) => p.includes("{"))
+  .map((p) => [new RegExp("^" + p.replace(/\{[^}]+\}/g, ".+") + "$"), p]);
+function responseSchema(method, target, status, mt) {
+  let path = target.split("?")[0];
+  if (!spec.paths[path]) for (const [re, p] of templated) if (re.test(path)) path = p;
+  const item = spec.paths[path];
+  if (!item) return spec.paths["/v1" + path] ? (status === 308 ? "/components/schemas/Problem" : `old path ${path} answered ${status}`)
+                                            : (status === 404 ? "/components/schemas/Problem" : `unknown path ${path} answered ${status}`);
+  const m = method.toLowerCase();
+  if (!item[m]) return status === 405 ? "/components/schemas/Problem" : `${method} ${path} answered ${status}, not 405`;
+  let ptr = `/paths/${esc(path)}/${m}/responses/${status}`, r = item[m].responses[String(status)];
+  if (!r) return `${method} ${path} does not document ${status}`;
+  while (r.$ref) { ptr = r.$ref.slice(1); r = deref(r); }
+  if (!r.content) return mt ? `${method} ${path} ${status} documents no body, got ${mt}` : null;
+  if (!r.content[mt]) return `${method} ${path} ${status} does not document ${mt} (has ${Object.keys(r.content)})`;
+  return `${ptr}/content/${esc(mt)}/schema`;
+}
+function validate(method, target, res) {
+  const mt = (res.headers.get("content-type") || "").split(";")[0].trim();
+  const ptr = responseSchema(method, target, res.status, res.text === "" ? "" : mt);
+  if (ptr === null) { validated++; return; }
+  if (!ptr.startsWith("/")) { ok(false, `${method} ${target}: ${ptr}`); return; }
+  if (!mt.endsWith("json")) { ok(res.text.length > 0, `${method} ${target}: ${res.status} ${mt} body is empty`); validated++; return; }
+  if (!compiled.has(ptr)) compiled.set(ptr, ajv.compile({ $ref: "openapi#" + encodeURI(ptr) }));
+  const v = compiled.get(ptr);
+  ok(res.json !== null && v(res.json), `${method} ${target} -> ${res.status}: the body does not match ${ptr}: ${ajv.errorsText(v.errors)}`);
+  validated++;
+}
+async function call(method, target, body, headers = {}) {
+  const init = { method, headers: { ...headers }, redirect: "manual", signal: AbortSignal.timeout(60000) };
+  if (body !== undefined) { init.body = typeof body === "string" ? body : JSON.stringify(body); init.headers["Content-Type"] ??= "application/json"; }
   const r = await fetch(base + target, init);
   const text = await r.text();
   let json = null;
   try { json = JSON.parse(text); } catch { /* CSV */ }
-  return { status: r.status, headers: r.headers, text, json };
+  const res = { status: r.status, headers: r.headers, text, json };
+  validate(method, target, res);
+  return res;
 }
 const SCENE = { rod: { L: 10e-6, lp: 17e-6 }, solvent: { eta: 1e-3, T: 293.15 }, initial: { spectrum: "thermal" },
                 times: [1e-4], observables: ["tension_mid"], tol: 1e-6 };
@@ -258,9 +297,63 @@ for (const [m, t, b] of every) {
   else if (r.json) ok(r.json.meta && r.json.meta.version === VERSION, `${m} ${t}: meta.version in the body`);
   else if (r.status === 200 && t.includes("csv")) ok(r.text.startsWith(`# buckle ${VERSION}, API v1: GET /v1/`), `${t}: the CSV names the version`);
 }
+// the HTTP details of issue 13: 304 without a body's headers, 412 for a
+// conditional POST, gzip negotiated with Vary, 415 for an encoded body,
+// problem+json with CORS for an over-long request
+const first = await call("GET", "/v1/alpha?beta=2");
+const etag = first.headers.get("etag");
+const nm = await call("GET", "/v1/alpha?beta=2", undefined, { "If-None-Match": etag });
+// RFC 9110 §8.6: a 304's Content-Length, if any, is the 200's (fetch asks for gzip)
+ok(nm.status === 304 && nm.text === "" && nm.headers.get("etag") === etag &&
+   (!nm.headers.has("content-length") || nm.headers.get("content-length") === first.headers.get("content-length")),
+   `304: the ETag, no Content-Length but the 200's (got ${nm.status}, ${nm.headers.get("content-length")} vs ${first.headers.get("content-length")})`);
+for (const [t, body] of [["/v1/scene", SCENE], ["/v1/simulate", SIM]]) {
+  const sc = await call("POST", t, body);
+  const cp = await call("POST", t, body, { "If-None-Match": sc.headers.get("etag") });
+  ok(sc.status === 200 && cp.status === 412 && cp.json && cp.json.type === "/problems/precondition-failed",
+     `POST ${t} with a matching If-None-Match: 412 precondition-failed (got ${cp.status} ${cp.json && cp.json.type})`);
+}
+const gz = await fetch(base + "/v1/tension?spectrum=thermal&lp=1&L=10&tau=1", { headers: { "Accept-Encoding": "gzip" } });
+const gzText = await gz.text();
+ok(gz.status === 200 && gz.headers.get("content-encoding") === "gzip" && /accept-encoding/i.test(gz.headers.get("vary") || "") &&
+   JSON.parse(gzText).meta.version === VERSION,
+   `gzip: Content-Encoding ${gz.headers.get("content-encoding")}, Vary ${gz.headers.get("vary")}`);
+const enc = await call("POST", "/v1/scene", JSON.stringify(SCENE), { "Content-Encoding": "gzip" });
+ok(enc.status === 415 && enc.json && enc.json.type === "/problems/unsupported-media-type",
+   `POST /v1/scene with Content-Encoding: gzip: 415 (got ${enc.status} ${enc.json && enc.json.type})`);
+// on a new connection (fetch would reuse one: see the report of issue 13)
+const long = await new Promise((res, rej) => {
+  const target = "/v1/alpha?beta=" + "2".repeat(200000);
+  const q = http.get({ host: "127.0.0.1", port, path: target, agent: false, headers: { Origin: "http://example.org" } }, (r) => {
+    let text = "";
+    r.setEncoding("utf8");
+    r.on("data", (c) => { text += c; });
+    r.on("end", () => {
+      let json = null;
+      try { json = JSON.parse(text); } catch { /* not JSON */ }
+      const res1 = { status: r.statusCode, headers: new Headers(r.headers), text, json };
+      validate("GET", target, res1);
+      res(res1);
+    });
+  });
+  q.on("error", rej);
+  q.setTimeout(30000, () => q.destroy(new Error("timeout")));
+});
+ok(long.status === 414 && (long.headers.get("content-type") || "").startsWith("application/problem+json") &&
+   long.headers.get("access-control-allow-origin") === "*",
+   `a 200 kB request line: 414 problem+json with CORS (got ${long.status} ${long.headers.get("content-type")} ${long.headers.get("access-control-allow-origin")})`);
+// the service resources the tables above do not reach
+const ck = await call("GET", "/cache-key/v1/alpha?beta=2.0");
+ok(ck.status === 200 && ck.headers.get("buckle-cache-key") === `${VERSION} alpha?beta=2&tol=1e-10`,
+   `/cache-key/v1/alpha?beta=2.0: ${ck.status} ${ck.headers.get("buckle-cache-key")}`);
+for (const t of ["/metrics", "/openapi.yaml", "/", "/favicon.ico", "/favicon.svg"]) {
+  const r = await call("GET", t);
+  ok(r.status === 200 && r.text.length > 0, `GET ${t}: ${r.status}`);
+}
 const old = await call("GET", "/profile?type=II&beta=2&xi=0.5&xi=1");
 ok(old.status === 308 && old.headers.get("location") === "/v1/profile?type=II&beta=2&xi=0.5&xi=1", `the old path redirects (${old.status} ${old.headers.get("location")})`);
 d.kill("SIGTERM");
 await new Promise((res) => d.on("exit", res));
-console.log(`contract: ${passed} passed, ${failed} failed`);
+ok(validated >= rows.length + 2 * lists.length + every.length + 15, `${validated} answers validated against openapi.yaml`);
+console.log(`contract: ${passed} passed, ${failed} failed; ${validated} answers validated against openapi.yaml`);
 process.exit(failed || passed < 100 ? 1 : 0);
