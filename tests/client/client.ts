@@ -75,9 +75,17 @@ ok(sim.data !== undefined && sim.data.times.length === 2 && sim.data.meta.reques
    st.tension_mean.theory !== null && Math.abs(st.tension_mean.value / st.tension_mean.theory.value - 1) < 1e-3,
    "POST /v1/simulate: tension_mean and Phi_mid, typed, against the theory");
 
+// the service resources: /healthz typed, the text ones as text
+const hz = await client.GET("/healthz");
+ok(hz.data !== undefined && hz.data.status === "ok" && (hz.data.meta === undefined || hz.data.meta.api === "v1"), "/healthz");
+for (const t of ["/openapi.yaml", "/metrics"] as const) {
+  const r = await csvClient.GET(t, { parseAs: "text" });
+  ok(r.response.status === 200 && typeof r.data === "string" && r.data.length > 0, t);
+}
+
 // a problem is typed too
 const bad = await client.GET("/v1/alpha", { params: { query: { beta: 1 } } });
 ok(bad.response.status === 422 && bad.error !== undefined && bad.error.param === "beta", "/v1/alpha?beta=1: a typed 422");
 
 console.log(`client: ${passed} passed, ${failed} failed`);
-process.exit(failed || passed < 15 ? 1 : 0);
+process.exit(failed || passed < 18 ? 1 : 0);
