@@ -65,11 +65,7 @@ static const bkp_param alpha_params_t[] = {{"beta", BKP_NUMBER, 1, NULL, 0, 0, 0
                                            BKP_P_FORMAT_JSON,
                                            BKP_P_END};
 const bkp_endpoint bkp_ep_alpha = {
-    .path = "alpha",
-    .params_size = sizeof(alpha_params),
-    .parse = alpha_parse,
-    .compute = alpha_compute,
-    .params = alpha_params_t,
+    BKP_ENDPOINT_CODE("alpha", alpha),
     .summary =
         "similarity amplitude alpha_beta of the type II bulk tension phi = sqrt(alpha_beta/tau)",
     .example = "beta=2"};
@@ -129,11 +125,9 @@ static void curve_compute(const void *p, bkp_out *o)
     free(buf);
 }
 
-static const bkp_column curve_cols[] = {
-    {"beta", "spectrum exponent beta [1]"},
-    {"alpha", "similarity amplitude alpha_beta of phi = sqrt(alpha_beta/tau) [1]"},
-    {"sqrt_alpha", "sqrt(alpha_beta) [1]"},
-    {NULL, NULL}};
+BKP_COLUMNS(curve_cols, {"beta", "spectrum exponent beta [1]"},
+            {"alpha", "similarity amplitude alpha_beta of phi = sqrt(alpha_beta/tau) [1]"},
+            {"sqrt_alpha", "sqrt(alpha_beta) [1]"});
 static const bkp_param curve_params_t[] = {
     {"beta_min", BKP_NUMBER, 0, "1.01", BKP_LO | BKP_XLO, 1.0, 0, NULL,
      "first beta of the grid, > 1"},
@@ -141,16 +135,9 @@ static const bkp_param curve_params_t[] = {
      "last beta of the grid, < 3 and >= beta_min"},
     {"n", BKP_INTEGER, 0, "100", BKP_LO | BKP_HI, 1, BKP_MAX_LIST, NULL,
      "grid points (beta_min = beta_max needs n = 1)"},
-    BKP_P_TOL,
-    BKP_P_FORMAT_ARRAY,
-    BKP_P_END};
+    BKP_P_TOL_CSV_END};
 const bkp_endpoint bkp_ep_alpha_curve = {
-    .path = "alpha/curve",
-    .params_size = sizeof(curve_params),
-    .parse = curve_parse,
-    .compute = curve_compute,
-    .csv_columns = curve_cols,
-    .params = curve_params_t,
+    BKP_ENDPOINT_CSV("alpha/curve", curve),
     .summary = "alpha_beta and sqrt(alpha_beta) on a uniform grid of beta",
     .example = "beta_min=1.1 beta_max=2.9 n=5"};
 

@@ -84,11 +84,8 @@ static void amp_compute(const void *p, bkp_out *o)
     free(buf);
 }
 
-static const bkp_column amp_cols[] = {
-    {"u", "u = q/Q, wave number over Q = sqrt(Phi/(2 tau)) [1]"},
-    {"A", "amplification factor A(u) [1]"},
-    {"log_A", "natural logarithm of A [1]"},
-    {NULL, NULL}};
+BKP_COLUMNS(amp_cols, {"u", "u = q/Q, wave number over Q = sqrt(Phi/(2 tau)) [1]"},
+            {"A", "amplification factor A(u) [1]"}, {"log_A", "natural logarithm of A [1]"});
 static const bkp_param amp_params_t[] = {
     {"alpha", BKP_NUMBER, 1, NULL, BKP_LO, 0.0, 0, NULL, "alpha = tau Q^4 >= 0"},
     {"u_max", BKP_NUMBER, 0, "2", BKP_LO | BKP_XLO, 0.0, 0, NULL,
@@ -97,11 +94,6 @@ static const bkp_param amp_params_t[] = {
     BKP_P_FORMAT_ARRAY,
     BKP_P_END};
 const bkp_endpoint bkp_ep_amplification = {
-    .path = "amplification",
-    .params_size = sizeof(amp_params),
-    .parse = amp_parse,
-    .compute = amp_compute,
-    .csv_columns = amp_cols,
-    .params = amp_params_t,
+    BKP_ENDPOINT_CSV("amplification", amp),
     .summary = "amplification factor A(u) = exp[2 alpha u^2 (2 - u^2)] on a grid of u = q/Q",
     .example = "alpha=0.5 u_max=1.5 n=4"};

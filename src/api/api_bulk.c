@@ -130,6 +130,11 @@ static const char *method_name(unsigned m)
     }
 }
 
+/* What the endpoints of a confined rod share: their spectrum's parameters
+ * named on the wire as the request names them. */
+static const char *const spectrum_names[] = {"N", "n_max", NULL};
+#define CONFINED_ENDPOINT(path, x) BKP_ENDPOINT_CSV(path, x), .wire_names = spectrum_names
+
 /* ---- /bulk --------------------------------------------------------------- */
 typedef struct {
     bk_spectrum sp;
@@ -241,17 +246,14 @@ static void bulk_compute(const void *p, bkp_out *o)
     bk_confined_free(c);
 }
 
-static const bkp_column bulk_cols[] = {
-    {"tau", "reduced time tau = kappa t/zeta_perp [l^4]"},
-    {"Phi", "time-integrated tension Phi = int_0^tau phi dtau [l^2]"},
-    {"tension", "tension phi = f/kappa [1/l^2]"},
-    {"tension_over_phi1", "tension phi over the Euler force phi_1 = (pi/l)^2 [1]"},
-    {"Q", "Q = sqrt(Phi/(2 tau)), wave number of the fastest-growing mode [1/l]"},
-    {"alpha", "alpha = tau Q^4 [1]"},
-    {"w2", "mean squared amplitude w^2 = 2 sum eps_n/q_n^2 [l^2]"},
-    {"dominant_mode", "mode number n that carries most stored length [1]"},
-    {NULL, NULL}};
-static const char *const spectrum_names[] = {"N", "n_max", NULL};
+BKP_COLUMNS(bulk_cols, {"tau", "reduced time tau = kappa t/zeta_perp [l^4]"},
+            {"Phi", "time-integrated tension Phi = int_0^tau phi dtau [l^2]"},
+            {"tension", "tension phi = f/kappa [1/l^2]"},
+            {"tension_over_phi1", "tension phi over the Euler force phi_1 = (pi/l)^2 [1]"},
+            {"Q", "Q = sqrt(Phi/(2 tau)), wave number of the fastest-growing mode [1/l]"},
+            {"alpha", "alpha = tau Q^4 [1]"},
+            {"w2", "mean squared amplitude w^2 = 2 sum eps_n/q_n^2 [l^2]"},
+            {"dominant_mode", "mode number n that carries most stored length [1]"});
 static const bkp_param bulk_params_t[] = {
     SPECTRUM_ROWS,
     {"tau", BKP_LIST, 0, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL,
@@ -262,17 +264,9 @@ static const bkp_param bulk_params_t[] = {
      "last tau of the logarithmic grid (without tau), >= tau_min"},
     {"n", BKP_INTEGER, 0, "200", BKP_LO | BKP_HI, 1, BKP_MAX_GRID, NULL,
      "points of the logarithmic grid (without tau; tau_min = tau_max needs n = 1)"},
-    BKP_P_TOL,
-    BKP_P_FORMAT_ARRAY,
-    BKP_P_END};
+    BKP_P_TOL_CSV_END};
 const bkp_endpoint bkp_ep_bulk = {
-    .path = "bulk",
-    .params_size = sizeof(bulk_params),
-    .parse = bulk_parse,
-    .compute = bulk_compute,
-    .csv_columns = bulk_cols,
-    .wire_names = spectrum_names,
-    .params = bulk_params_t,
+    CONFINED_ENDPOINT("bulk", bulk),
     .summary = "tension history of the confined rod with discrete modes (reduced units, l = 1)",
     .example = "spectrum=flat n_max=1e20 tau_min=1e-12 tau_max=1e3 n=5"};
 
@@ -355,13 +349,11 @@ static void modes_compute(const void *p, bkp_out *o)
     bk_confined_free(c);
 }
 
-static const bkp_column modes_cols[] = {
-    {"mode_number", "mode number n [1]"},
-    {"q", "wave number q_n = n pi/l [1/l]"},
-    {"eps", "stored length eps_n(tau), normalised to sum eps0 = 1 [1]"},
-    {"eps0", "initial stored length eps0_n, normalised to sum 1 [1]"},
-    {"log_A", "natural logarithm of the amplification A(q_n, tau) [1]"},
-    {NULL, NULL}};
+BKP_COLUMNS(modes_cols, {"mode_number", "mode number n [1]"},
+            {"q", "wave number q_n = n pi/l [1/l]"},
+            {"eps", "stored length eps_n(tau), normalised to sum eps0 = 1 [1]"},
+            {"eps0", "initial stored length eps0_n, normalised to sum 1 [1]"},
+            {"log_A", "natural logarithm of the amplification A(q_n, tau) [1]"});
 static const bkp_param modes_params_t[] = {
     SPECTRUM_ROWS,
     {"tau", BKP_NUMBER, 1, NULL, BKP_LO | BKP_XLO, 0.0, 0, NULL, "reduced time tau > 0 (l^4)"},
@@ -369,16 +361,8 @@ static const bkp_param modes_params_t[] = {
      "list the modes with eps_n >= rel_min * max eps"},
     {"max_rows", BKP_INTEGER, 0, "10000", BKP_LO | BKP_HI, 1, MODES_MAX_ROWS, NULL,
      "at most this many rows (sampled with a uniform stride in n)"},
-    BKP_P_TOL,
-    BKP_P_FORMAT_ARRAY,
-    BKP_P_END};
+    BKP_P_TOL_CSV_END};
 const bkp_endpoint bkp_ep_modes = {
-    .path = "modes",
-    .params_size = sizeof(modes_params),
-    .parse = modes_parse,
-    .compute = modes_compute,
-    .csv_columns = modes_cols,
-    .wire_names = spectrum_names,
-    .params = modes_params_t,
+    CONFINED_ENDPOINT("modes", modes),
     .summary = "mode spectrum eps_n(tau) of the confined rod at one tau",
     .example = "spectrum=power n_max=1e20 beta=1.5 tau=1e-6 max_rows=20"};

@@ -88,6 +88,8 @@ double bkp_now(void);
 typedef struct bkp_column {
     const char *name, *desc;
 } bkp_column;
+/* A static table of columns {name, desc}, ..., ended by {NULL, NULL}. */
+#define BKP_COLUMNS(table, ...) static const bkp_column table[] = {__VA_ARGS__, {NULL, NULL}}
 
 /* The "meta" member of every body (software, version, API, request). */
 json_t *bkp_meta(const char *request);
@@ -138,6 +140,8 @@ extern const char *const bkp_formats_json[], *const bkp_formats_array[];
     {                                                                                            \
         NULL, BKP_NUMBER, 0, NULL, 0, 0, 0, NULL, NULL                                           \
     }
+/* The last rows of most tables with CSV output: tol, format, the end. */
+#define BKP_P_TOL_CSV_END BKP_P_TOL, BKP_P_FORMAT_ARRAY, BKP_P_END
 
 typedef struct bkp_endpoint {
     const char *path;
@@ -154,6 +158,14 @@ typedef struct bkp_endpoint {
     const char *summary;     /* one line for the CLI's help */
     const char *example;     /* CLI words of a typical request */
 } bkp_endpoint;
+/* An endpoint at path and the members it has by name: its parsed parameters
+ * (the struct x_params), x_parse, x_compute and the parameter table
+ * x_params_t. */
+#define BKP_ENDPOINT_CODE(path_, x)                                                              \
+    .path = path_, .params_size = sizeof(x##_params), .parse = x##_parse,                        \
+    .compute = x##_compute, .params = x##_params_t
+/* ... and its CSV columns x_cols. */
+#define BKP_ENDPOINT_CSV(path_, x) BKP_ENDPOINT_CODE(path_, x), .csv_columns = x##_cols
 
 /* POST /scene with options (api_scene.c; bk_api_handle_json_ex dispatches). */
 void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out);

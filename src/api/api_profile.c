@@ -108,13 +108,10 @@ static void profile_compute(const void *p, bkp_out *o)
 }
 
 /* CSV columns: sqrt_alpha_chi exists for type II only. */
-static const bkp_column profile_cols[] = {
-    {"xi", "boundary-layer coordinate xi = s/lambda [1]"},
-    {"psi", "scaled integrated tension psi(xi) [1]"},
-    {"psi_prime", "d psi / d xi [1]"},
-    {"chi", "scaled stored length chi(xi) [1]"},
-    {"sqrt_alpha_chi", "sqrt(alpha_beta) chi (type II) [1]"},
-    {NULL, NULL}};
+BKP_COLUMNS(profile_cols, {"xi", "boundary-layer coordinate xi = s/lambda [1]"},
+            {"psi", "scaled integrated tension psi(xi) [1]"}, {"psi_prime", "d psi / d xi [1]"},
+            {"chi", "scaled stored length chi(xi) [1]"},
+            {"sqrt_alpha_chi", "sqrt(alpha_beta) chi (type II) [1]"});
 static const bkp_param profile_params_t[] = {
     {"type", BKP_ENUM, 1, NULL, 0, 0, 0, profile_types, "boundary-layer type"},
     {"beta", BKP_NUMBER, 1, NULL, 0, 0, 0, NULL,
@@ -131,11 +128,6 @@ static const bkp_param profile_params_t[] = {
     BKP_P_FORMAT_ARRAY,
     BKP_P_END};
 const bkp_endpoint bkp_ep_profile = {
-    .path = "profile",
-    .params_size = sizeof(profile_params),
-    .parse = profile_parse,
-    .compute = profile_compute,
-    .csv_columns = profile_cols,
-    .params = profile_params_t,
+    BKP_ENDPOINT_CSV("profile", profile),
     .summary = "boundary-layer profile psi(xi), chi(xi) of type I or type II",
     .example = "type=II beta=2 xi=0.5,1,2"};

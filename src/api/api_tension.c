@@ -370,12 +370,10 @@ static void tension_compute(const void *p, bkp_out *o)
     free(t.buf);
 }
 
-static const bkp_column tension_cols[] = {
-    {"s", "arc length s along the rod, 0..L [reduced length]"},
-    {"Phi", "time-integrated tension Phi(s, tau) = int_0^tau phi dtau [L^2]"},
-    {"tension", "tension phi(s, tau) = f/kappa [1/L^2]"},
-    {"release", "released stored length Delta eps(s) = Phi''/zeta_hat [1]"},
-    {NULL, NULL}};
+BKP_COLUMNS(tension_cols, {"s", "arc length s along the rod, 0..L [reduced length]"},
+            {"Phi", "time-integrated tension Phi(s, tau) = int_0^tau phi dtau [L^2]"},
+            {"tension", "tension phi(s, tau) = f/kappa [1/L^2]"},
+            {"release", "released stored length Delta eps(s) = Phi''/zeta_hat [1]"});
 static const bkp_param tension_params_t[] = {
     {"spectrum", BKP_ENUM, 1, NULL, 0, 0, 0, tension_kinds, "kind of initial spectrum eps0(q)"},
     {"beta", BKP_NUMBER, 0, NULL, 0, 0, 0, NULL,
@@ -407,16 +405,9 @@ static const bkp_param tension_params_t[] = {
      "arc lengths in [0, L] (1 to 10000 values); instead of n"},
     {"n", BKP_INTEGER, 0, "201", BKP_LO | BKP_HI, 2, BKP_MAX_GRID, NULL,
      "points of the uniform grid on [0, L] (without s)"},
-    BKP_P_TOL,
-    BKP_P_FORMAT_ARRAY,
-    BKP_P_END};
+    BKP_P_TOL_CSV_END};
 const bkp_endpoint bkp_ep_tension = {
-    .path = "tension",
-    .params_size = sizeof(tension_params),
-    .parse = tension_parse,
-    .compute = tension_compute,
-    .csv_columns = tension_cols,
-    .params = tension_params_t,
+    BKP_ENDPOINT_CSV("tension", tension),
     .summary =
         "whole-rod tension profile of a free rod at time tau (adiabatic solver, reduced units)",
     .example = "spectrum=thermal lp=1 L=10 tau=1 n=5"};
