@@ -21,13 +21,11 @@ import sys
 
 LIMIT = 100
 
-# Functions over the limit in files another issue owns today; each entry
-# names the issue that will split it. A new long function fails the test.
-# (Issue 12 splits them once their owners' work of today has landed.)
-KNOWN = {
-    # (path relative to SRC_DIR, function name): issue that splits it
-    ('api/api_scene.c', 'parse'): 12,                         # file of #10
-}
+# Functions over the limit that another issue will split, each entry
+# naming that issue: (path relative to SRC_DIR, function name): issue.
+# None today (issue 12 split the last one, api_scene.c parse); a new long
+# function fails the test.
+KNOWN = {}
 
 
 def blank(text):
