@@ -409,19 +409,84 @@ static void test_status(void)
         enum bk_status want;
         const char *param;
     } rows[] = {
-        {bk_eps0_power(2.0, 1.0), 1.0, 1.0, 0.0, BK_EINVAL, "tol"},
-        {bk_eps0_power(2.0, 1.0), 1.0, 1.0, 0.5, BK_EINVAL, "tol"},
-        {bk_eps0_power(2.0, 1.0), 0.0, 1.0, 1e-8, BK_EINVAL, "L"},
-        {bk_eps0_power(2.0, 1.0), INFINITY, 1.0, 1e-8, BK_EINVAL, "L"},
-        {bk_eps0_power(2.0, 1.0), 1.0, -1.0, 1e-8, BK_EINVAL, "tau"},
-        {bk_eps0_power(2.0, 1.0), 1.0, NAN, 1e-8, BK_EINVAL, "tau"},
-        {bk_eps0_power(2.0, 1.0), 1.0, 1e-301, 1e-8, BK_EDOM, "tau"},
-        {bk_eps0_power(NAN, 1.0), 1.0, 1.0, 1e-8, BK_EINVAL, "beta"},
-        {bk_eps0_power(2.0, -1.0), 1.0, 1.0, 1e-8, BK_EINVAL, "Lambda"},
-        {bk_eps0_power(0.5, 1.0), 1.0, 1.0, 1e-8, BK_EDOM, "qmax"},
-        {bk_eps0_power(3.5, 1.0), 1.0, 1.0, 1e-8, BK_EDOM, "qmin"},
-        {bk_eps0_power(5.5, 1.0), 1.0, 1.0, 1e-8, BK_EDOM, "qmin"},
-        {bk_eps0_table(NULL, NULL, 0), 1.0, 1.0, 1e-8, BK_EINVAL, "q"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 0.0,
+         .want = BK_EINVAL,
+         .param = "tol"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 0.5,
+         .want = BK_EINVAL,
+         .param = "tol"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = 0.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "L"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = INFINITY,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "L"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = 1.0,
+         .tau = -1.0,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "tau"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = 1.0,
+         .tau = NAN,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "tau"},
+        {.sp = bk_eps0_power(2.0, 1.0),
+         .L = 1.0,
+         .tau = 1e-301,
+         .tol = 1e-8,
+         .want = BK_EDOM,
+         .param = "tau"},
+        {.sp = bk_eps0_power(NAN, 1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "beta"},
+        {.sp = bk_eps0_power(2.0, -1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "Lambda"},
+        {.sp = bk_eps0_power(0.5, 1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EDOM,
+         .param = "qmax"},
+        {.sp = bk_eps0_power(3.5, 1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EDOM,
+         .param = "qmin"},
+        {.sp = bk_eps0_power(5.5, 1.0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EDOM,
+         .param = "qmin"},
+        {.sp = bk_eps0_table(NULL, NULL, 0),
+         .L = 1.0,
+         .tau = 1.0,
+         .tol = 1e-8,
+         .want = BK_EINVAL,
+         .param = "q"},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         enum bk_status st =
@@ -453,45 +518,86 @@ static void test_status(void)
     bk_eps0 t3 = bk_eps0_power(0.0, 1.0);
     t3.qmax = 1e200;
     enum bk_status st = bk_adiabatic_bulk(&t3, 1.0, 1.0, 1e-8, NULL, NULL, NULL, &err);
-    bkt_ok(st == BK_EDOM || st == BK_ERANGE, "type I with q_N tau^1/4 = 1e200: refused (%d: %s)",
-           st, err.msg);
+    bkt_ok(st == BK_ERANGE && err.msg[0] != '\0',
+           "type I with q_N tau^1/4 = 1e200: %s, expected %s (%s)", bk_strerror(st),
+           bk_strerror(BK_ERANGE), err.msg);
 }
 
+/* Extreme tau (1e-300 .. 1e300) at L = 0.1, 3 and 1000 lambda, and
+ * tolerances 1e-2 .. 1e-14: each row pins its status; the counts of solved
+ * cases are asserted. */
 static void test_extremes(void)
 {
     bk_error err;
     bk_eps0 sp = bk_eps0_power(2.0, 1.0);
-    double taus[] = {1e-300, 1e-150, 1e150, 1e300};
-    for (int i = 0; i < 4; i++) {
+    static const struct {
+        double tau;
+        double L_over_lambda[3];
+        enum bk_status want[3];
+    } ext[] = {
+        {.tau = 1e-300, .L_over_lambda = {0.1, 3.0, 1e3}, .want = {BK_OK, BK_OK, BK_OK}},
+        {.tau = 1e-150, .L_over_lambda = {0.1, 3.0, 1e3}, .want = {BK_OK, BK_OK, BK_OK}},
+        {.tau = 1e150, .L_over_lambda = {0.1, 3.0, 1e3}, .want = {BK_OK, BK_OK, BK_OK}},
+        {.tau = 1e300, .L_over_lambda = {0.1, 3.0, 1e3}, .want = {BK_OK, BK_OK, BK_OK}},
+    };
+    int solved = 0, cases = 0;
+    for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++) {
         bk_value lam;
-        BKT_OK(bk_adiabatic_lambda(&sp, 1.0, taus[i], 1e-10, &lam, NULL, &err));
-        double Ls[3] = {0.1 * lam.val, 3.0 * lam.val, 1e3 * lam.val};
+        BKT_OK(bk_adiabatic_lambda(&sp, 1.0, ext[i].tau, 1e-10, &lam, NULL, &err));
         for (int j = 0; j < 3; j++) {
-            enum bk_status st = bk_adiabatic_solve(A, &sp, Ls[j], taus[i], 1e-10, &err);
+            double L = ext[i].L_over_lambda[j] * lam.val;
+            enum bk_status st = bk_adiabatic_solve(A, &sp, L, ext[i].tau, 1e-10, &err);
+            cases++;
+            bkt_ok(st == ext[i].want[j], "tau = %g, L = %g lambda: %s, expected %s (%s)",
+                   ext[i].tau, ext[i].L_over_lambda[j], bk_strerror(st),
+                   bk_strerror(ext[i].want[j]), err.msg);
+            if (st != BK_OK)
+                continue;
+            solved++;
             bk_adiabatic_result r;
             BKT_OK(bk_adiabatic_get(A, &r, &err));
-            int fin = isfinite(r.Phi_mid.val) && isfinite(r.phi_mid.val) &&
-                      isfinite(r.delta_R.val) && r.phi_mid.val > 0.0;
-            bkt_ok(st == BK_OK && fin, "tau = %g, L = %g lambda: status %d, finite values",
-                   taus[i], Ls[j] / lam.val, st);
+            bkt_ok(isfinite(r.Phi_mid.val) && isfinite(r.phi_mid.val) &&
+                       isfinite(r.delta_R.val) && r.phi_mid.val > 0.0,
+                   "tau = %g, L = %g lambda: finite values", ext[i].tau, ext[i].L_over_lambda[j]);
         }
     }
-    /* tolerances 1e-2 .. 1e-14: met or refused with BK_ETOL, never worse */
-    for (double tol = 1e-2; tol >= 1e-14; tol /= 100.0) {
-        enum bk_status st = bk_adiabatic_solve(A, &sp, 5.0, 1.0, tol, &err);
-        bkt_ok(st == BK_OK || st == BK_ETOL, "tol = %g: status %d", tol, st);
+    bkt_ok(solved == 12 && cases == 12, "extremes: %d of %d solved (12 of 12 expected)", solved,
+           cases);
+    /* tolerances at L = 5, tau = 1: met (within tol) or refused with BK_ETOL */
+    static const struct {
+        double tol;
+        enum bk_status want;
+    } tols[] = {
+        {.tol = 1e-2, .want = BK_OK},
+        {.tol = 1e-4, .want = BK_OK},
+        {.tol = 1e-6, .want = BK_OK},
+        {.tol = 1e-8, .want = BK_OK},
+        {.tol = 1e-10, .want = BK_OK},
+        {.tol = 1e-12, .want = BK_OK},
+        /* the mid-rod values are known to ~4e-14 relative only */
+        {.tol = 1e-14, .want = BK_ETOL},
+    };
+    solved = 0;
+    for (size_t i = 0; i < sizeof tols / sizeof tols[0]; i++) {
+        enum bk_status st = bk_adiabatic_solve(A, &sp, 5.0, 1.0, tols[i].tol, &err);
+        bkt_ok(st == tols[i].want, "tol = %g: %s, expected %s (%s)", tols[i].tol, bk_strerror(st),
+               bk_strerror(tols[i].want), err.msg);
         bk_adiabatic_result r;
-        if (st == BK_OK && BKT_OK(bk_adiabatic_get(A, &r, &err)) == BK_OK)
-            bkt_ok(r.phi_mid.err <= tol * r.phi_mid.val && r.Phi_mid.err <= tol * r.Phi_mid.val,
-                   "tol = %g: mid-rod estimates within tol", tol);
+        if (st != BK_OK || BKT_OK(bk_adiabatic_get(A, &r, &err)) != BK_OK)
+            continue;
+        solved++;
+        bkt_ok(r.phi_mid.err <= tols[i].tol * r.phi_mid.val &&
+                   r.Phi_mid.err <= tols[i].tol * r.Phi_mid.val,
+               "tol = %g: mid-rod estimates within tol", tols[i].tol);
     }
+    bkt_ok(solved == 6, "tolerances: %d of 7 met (6 expected)", solved);
 }
 
 /* bounded random run: statuses only, never a NaN */
 static void test_random(void)
 {
     unsigned long x = 88172645463325252UL;
-    int nan_seen = 0, ok = 0, n = 0;
+    int nan_seen = 0, ok = 0, n = 0, by_status[BK_ECANCELED + 1] = {0};
     for (int i = 0; i < 300; i++) {
         x ^= x << 13;
         x ^= x >> 7;
@@ -511,6 +617,8 @@ static void test_random(void)
         bk_error err;
         enum bk_status st = bk_adiabatic_solve(A, &sp, L, tau, 1e-8, &err);
         n++;
+        if (st >= BK_OK && st <= BK_ECANCELED)
+            by_status[st]++;
         if (st == BK_OK) {
             ok++;
             bk_adiabatic_result r;
@@ -529,6 +637,14 @@ static void test_random(void)
     }
     bkt_ok(!nan_seen, "random run: no NaN or Inf in %d solves (%d solved)", n, ok);
     printf("random run: %d of %d solved, the rest refused with a status\n", ok, n);
+    /* the inputs are deterministic: so is the tally of statuses */
+    static const int want[BK_ECANCELED + 1] = {
+        [BK_OK] = 164,   [BK_EINVAL] = 52,  [BK_EDOM] = 84,  [BK_ENOSOL] = 0,   [BK_ETOL] = 0,
+        [BK_ERANGE] = 0, [BK_EMAXITER] = 0, [BK_ENOMEM] = 0, [BK_ECANCELED] = 0};
+    for (int k = 0; k <= BK_ECANCELED; k++)
+        bkt_ok(by_status[k] == want[k], "random run: %d solves with status %s (%d expected)",
+               by_status[k], bk_strerror((enum bk_status)k), want[k]);
+    bkt_ok(n == 300 && ok == 164, "random run: %d of %d solved (164 of 300 expected)", ok, n);
 }
 
 int main(void)
