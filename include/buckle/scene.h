@@ -99,8 +99,24 @@ typedef struct bk_scene {
 #define BK_SCENE_DISCRETE_LIVE 3.0
 #define BK_SCENE_MUCH 10.0
 
+/* The effects a scene sizes at each time (bk_scene_run), and those a
+ * verifying simulation adds (bk_scene_verify_simulate). */
+enum bk_scene_effect_id {
+    BK_SCENE_EFFECT_FREE_ENDS,           /* "free ends"            */
+    BK_SCENE_EFFECT_END_INTERACTION,     /* "end interaction"      */
+    BK_SCENE_EFFECT_DISCRETENESS,        /* "discreteness"         */
+    BK_SCENE_EFFECT_UPPER_CUTOFF,        /* "upper cutoff"         */
+    BK_SCENE_EFFECT_LOWER_CUTOFF,        /* "lower cutoff"         */
+    BK_SCENE_EFFECT_ANISOTROPY,          /* "anisotropy" (verify)  */
+    BK_SCENE_EFFECT_TWO_COMPONENTS,      /* "two components" (verify) */
+    BK_SCENE_EFFECT_THERMAL_NOISE,       /* "thermal noise" (verify) */
+    BK_SCENE_EFFECT_LONGITUDINAL_BENDING /* "longitudinal bending" (verify) */
+};
+/* The name of an effect as in the comments above ("?" if unknown). */
+BK_API const char *bk_scene_effect_name(enum bk_scene_effect_id e);
+
 typedef struct bk_scene_effect {
-    const char *name; /* "free ends", "end interaction", ...         */
+    enum bk_scene_effect_id id;
     int included;
     double size;         /* estimated relative size (raw: skipped when 10 x size < tol) */
     char criterion[200]; /* the number that decided it                   */
@@ -109,9 +125,19 @@ typedef struct bk_scene_effect {
 /* A validity check of the theory at one time: holds is 1 (holds), 0 (fails:
  * the time is still answered, but outside the theory's scope) or -1 (cannot
  * be checked: a quantity is missing, named in the criterion). */
+enum bk_scene_check_id {
+    BK_SCENE_CHECK_WEAKLY_BENDING, /* "weakly bending"          */
+    BK_SCENE_CHECK_SEPARATION,     /* "length-scale separation" */
+    BK_SCENE_CHECK_OVERDAMPED,     /* "overdamped"              */
+    BK_SCENE_CHECK_CONTINUUM,      /* "continuum"               */
+    BK_SCENE_CHECK_QUENCH,         /* "quench"                  */
+    BK_SCENE_CHECK_FRICTION        /* "friction"                */
+};
+/* The name of a check as in the comments above ("?" if unknown). */
+BK_API const char *bk_scene_check_name(enum bk_scene_check_id c);
+
 typedef struct bk_scene_check {
-    const char *name; /* "weakly bending", "length-scale separation",
-                              "overdamped", "continuum", "quench", "friction" */
+    enum bk_scene_check_id id;
     int holds;
     double value; /* the ratio that decided it (0 when unknown)   */
     char criterion[200];
@@ -125,14 +151,42 @@ enum bk_scene_regime {
 };
 BK_API const char *bk_scene_regime_name(enum bk_scene_regime r);
 
+/* The type of the relaxation at one time (the rules above). */
+enum bk_scene_type {
+    BK_SCENE_TYPE_II,        /* "II": self-affine type II, 1 < beta < 3       */
+    BK_SCENE_TYPE_I,         /* "I": the type I cascade, beta <= 1            */
+    BK_SCENE_TYPE_TRANSIENT, /* "transient": beta <= 1, no type I layer yet   */
+    BK_SCENE_TYPE_GROUND,    /* "ground": the lowest modes carry the tension  */
+    BK_SCENE_TYPE_CUTOFF     /* "cutoff": the modes at the cutoff not relaxed */
+};
+BK_API const char *bk_scene_type_name(enum bk_scene_type t); /* "II", ...; "?" */
+
+enum bk_scene_modes {
+    BK_SCENE_MODES_CONTINUUM, /* "continuum"                                   */
+    BK_SCENE_MODES_DISCRETE   /* "discrete": < BK_SCENE_DISCRETE_LIVE live modes */
+};
+BK_API const char *bk_scene_modes_name(enum bk_scene_modes m); /* "continuum", ...; "?" */
+
+/* The cheapest valid method a time was solved with; its name says it in
+ * words ("similarity solutions (alpha_beta, type II boundary layer)", "bulk
+ * root of the continuum constraint", "general adiabatic solver (energy
+ * integral)", the last "... over the free rod's modes"). */
+enum bk_scene_method {
+    BK_SCENE_METHOD_SIMILARITY,        /* alpha_beta and chi_beta              */
+    BK_SCENE_METHOD_BULK_ROOT,         /* the bulk root (bk_adiabatic_bulk)    */
+    BK_SCENE_METHOD_GENERAL,           /* bk_adiabatic_solve, continuum        */
+    BK_SCENE_METHOD_GENERAL_FREE_MODES /* bk_adiabatic_solve, free-rod modes   */
+};
+BK_API const char *bk_scene_method_name(enum bk_scene_method m); /* "?" if unknown */
+
 typedef struct bk_scene_time {
     double t, tau; /* s, m^4                                  */
     enum bk_scene_regime regime;
-    const char *type;         /* "I", "II", "ground", "cutoff", "transient" */
-    char type_criterion[200]; /* the numbers that decided the type      */
-    double beta_eff;          /* local exponent of eps0 at q ~ tau^(-1/4)  */
-    const char *modes;        /* "continuum" or "discrete" (live modes)   */
-    const char *method;       /* the cheapest valid method used           */
+    enum bk_scene_type type;
+    char type_criterion[200];  /* the numbers that decided the type      */
+    double beta_eff;           /* local exponent of eps0 at q ~ tau^(-1/4)  */
+    enum bk_scene_modes modes; /* continuum or discrete (live modes)      */
+    enum bk_scene_method method;
     double lambda_over_L, tau_over_tau_f, live_modes, alpha_bulk;
     double alpha_c;                   /* type I existence bound (beta < 1), else 0 */
     bk_value lambda;                  /* m                                        */
@@ -160,7 +214,7 @@ typedef struct bk_scene_result {
     bk_value t_f;   /* s                                        */
     int tau_f_found;
     char tau_f_detail[BK_ERROR_MSG_LEN]; /* why there is none              */
-    const char *lambda_def;              /* "lambda-beta", "b-of-t", "general"      */
+    enum bk_lambda_def lambda_def;       /* bk_lambda_def_name: "lambda-beta", ... */
     double eps_total; /* stored length of the spectrum within the rod's modes */
     size_t nt;
     bk_scene_time *times; /* nt entries, owned                         */

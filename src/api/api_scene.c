@@ -424,7 +424,7 @@ static void put_spectrum(bkp_out *o, json_t *b, const bk_eps0 *sp)
 static json_t *check_json(bkp_out *o, const bk_scene_check *c)
 {
     json_t *x = json_object();
-    bkp_set_str(o, x, "assumption", c->name);
+    bkp_set_str(o, x, "assumption", bk_scene_check_name(c->id));
     json_object_set_new(x, "holds", c->holds < 0 ? json_null() : json_boolean(c->holds));
     if (c->holds < 0)
         json_object_set_new(x, "value", json_null());
@@ -488,11 +488,11 @@ static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene
     /* docs/API.md "Names": regime is I, II, ground (and cutoff, transient
      * here) on every endpoint; the stage of the relaxation is "stage" */
     bkp_set_str(o, j, "stage", bk_scene_regime_name(T->regime));
-    bkp_set_str(o, j, "regime", T->type);
+    bkp_set_str(o, j, "regime", bk_scene_type_name(T->type));
     bkp_set_str(o, j, "regime_criterion", T->type_criterion);
     bkp_set_real(o, j, "beta_eff", T->beta_eff);
-    bkp_set_str(o, j, "modes", T->modes);
-    bkp_set_str(o, j, "method", T->method);
+    bkp_set_str(o, j, "modes", bk_scene_modes_name(T->modes));
+    bkp_set_str(o, j, "method", bk_scene_method_name(T->method));
     bkp_set_real(o, j, "lambda_over_L", T->lambda_over_L);
     bkp_set_real_or_null(o, j, "tau_over_tau_f", T->tau_over_tau_f); /* 0: no tau_f */
     bkp_set_real(o, j, "live_modes", T->live_modes);
@@ -519,7 +519,7 @@ static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene
     for (int i = 0; i < T->neff; i++) {
         const bk_scene_effect *e = &T->effects[i];
         json_t *x = json_object();
-        bkp_set_str(o, x, "effect", e->name);
+        bkp_set_str(o, x, "effect", bk_scene_effect_name(e->id));
         bkp_set_real(o, x, "size", e->size);
         bkp_set_str(o, x, "criterion", e->criterion);
         json_array_append_new(e->included ? inc : skip, x);
@@ -568,7 +568,7 @@ static void encode(bkp_out *o, const bk_scene *sc, const bk_scene_result *r)
         json_object_set_new(b, "t_f", json_null());
         bkp_set_str(o, b, "tau_f_detail", r->tau_f_detail);
     }
-    bkp_set_str(o, b, "lambda_def", r->lambda_def);
+    bkp_set_str(o, b, "lambda_def", bk_lambda_def_name(r->lambda_def));
     bkp_set_real(o, b, "stored_length", r->eps_total);
     json_t *ob = json_array();
     for (unsigned bit = 1; bit <= BK_OBS_ALL; bit <<= 1)
@@ -618,7 +618,7 @@ static json_t *verify_time(bkp_out *o, const bk_scene_verify_time *V)
     for (int i = 0; i < V->neff; i++) {
         const bk_scene_effect *e = &V->effects[i];
         json_t *x = json_object();
-        bkp_set_str(o, x, "effect", e->name);
+        bkp_set_str(o, x, "effect", bk_scene_effect_name(e->id));
         bkp_set_real(o, x, "size", e->size);
         bkp_set_str(o, x, "criterion", e->criterion);
         json_array_append_new(e->included ? sim : left, x);

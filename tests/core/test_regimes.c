@@ -61,10 +61,10 @@ static const bk_scene_time *at(const bk_scene_result *r, size_t i)
     return r && i < r->nt && r->times[i].status == BK_OK ? &r->times[i] : NULL;
 }
 
-static const bk_scene_check *check(const bk_scene_time *T, const char *name)
+static const bk_scene_check *check(const bk_scene_time *T, enum bk_scene_check_id id)
 {
     for (int i = 0; T && i < T->nchecks; i++)
-        if (strcmp(T->checks[i].name, name) == 0)
+        if (T->checks[i].id == id)
             return &T->checks[i];
     return NULL;
 }
@@ -73,8 +73,8 @@ static const bk_scene_check *check(const bk_scene_time *T, const char *name)
 
 static int same_labels(const bk_scene_time *a, const bk_scene_time *b)
 {
-    if (a->regime != b->regime || strcmp(a->type, b->type) != 0 ||
-        strcmp(a->modes, b->modes) != 0 || a->nchecks != b->nchecks)
+    if (a->regime != b->regime || a->type != b->type || a->modes != b->modes ||
+        a->nchecks != b->nchecks)
         return 0;
     for (int i = 0; i < a->nchecks; i++)
         if (a->checks[i].holds != b->checks[i].holds)
@@ -117,8 +117,9 @@ static void test_tol_invariance(void)
                 if (!same_labels(a, b)) {
                     differ++;
                     printf("  %s t = %g s: %s/%s/%s at tol 1e-2, %s/%s/%s at %g\n", rows[k].name,
-                           a->t, bk_scene_regime_name(a->regime), a->type, a->modes,
-                           bk_scene_regime_name(b->regime), b->type, b->modes, tols[j]);
+                           a->t, bk_scene_regime_name(a->regime), bk_scene_type_name(a->type),
+                           bk_scene_modes_name(a->modes), bk_scene_regime_name(b->regime),
+                           bk_scene_type_name(b->type), bk_scene_modes_name(b->modes), tols[j]);
                 }
             }
             bk_scene_result_free(r);
@@ -187,14 +188,15 @@ static void test_cutoff_boundary(void)
             bk_scene_result *r = run(&sc, "cutoff boundary");
             const bk_scene_time *T = at(r, 0);
             int want_cut = side == 0;
-            int is_cut = T && strcmp(T->type, "cutoff") == 0;
+            int is_cut = T && T->type == BK_SCENE_TYPE_CUTOFF;
             bkt_ok(T && is_cut == want_cut && (!want_cut || strstr(T->type_criterion, "q_max")),
                    "%s, q_max tau^(1/4) = %.1f: type %s (%s)", k ? "thermal" : "beta = 0.5", c,
-                   T ? T->type : "-", T ? T->type_criterion : "-");
+                   T ? bk_scene_type_name(T->type) : "-", T ? T->type_criterion : "-");
             if (T && !want_cut)
-                bkt_ok(strcmp(T->type,
-                              k ? "II" : (T->alpha_bulk >= T->alpha_c ? "I" : "transient")) == 0,
-                       "beyond the cutoff condition: %s", T->type);
+                bkt_ok(T->type == (k                             ? BK_SCENE_TYPE_II
+                                   : T->alpha_bulk >= T->alpha_c ? BK_SCENE_TYPE_I
+                                                                 : BK_SCENE_TYPE_TRANSIENT),
+                       "beyond the cutoff condition: %s", bk_scene_type_name(T->type));
             bk_scene_result_free(r);
         }
     }
@@ -216,12 +218,12 @@ static void test_alpha_c_boundary(void)
     int n1 = 0, ntr = 0, agree = 0, n = 0;
     for (size_t i = 0; i < nt; i++) {
         const bk_scene_time *T = at(r, i);
-        if (!T || strcmp(T->type, "cutoff") == 0)
+        if (!T || T->type == BK_SCENE_TYPE_CUTOFF)
             continue;
         n++;
-        int is1 = strcmp(T->type, "I") == 0;
+        int is1 = T->type == BK_SCENE_TYPE_I;
         n1 += is1;
-        ntr += strcmp(T->type, "transient") == 0;
+        ntr += T->type == BK_SCENE_TYPE_TRANSIENT;
         agree += is1 == (T->alpha_bulk >= ac.val) && fabs(T->alpha_c - ac.val) < 1e-9;
     }
     bkt_ok(n >= 10 && agree == n && n1 > 0 && ntr > 0,
@@ -245,8 +247,9 @@ static void test_live_modes_boundary(void)
         bk_scene_result *r = run(&sc, "live modes");
         const bk_scene_time *T = at(r, 0);
         bkt_ok(T && fabs(T->live_modes - live) < 1e-6 &&
-                   strcmp(T->modes, side ? "continuum" : "discrete") == 0,
-               "%.3g live modes: %s", T ? T->live_modes : 0.0, T ? T->modes : "-");
+                   T->modes == (side ? BK_SCENE_MODES_CONTINUUM : BK_SCENE_MODES_DISCRETE),
+               "%.3g live modes: %s", T ? T->live_modes : 0.0,
+               T ? bk_scene_modes_name(T->modes) : "-");
         bk_scene_result_free(r);
     }
 }
@@ -259,7 +262,8 @@ static void test_check_boundaries(void)
     times[1] = 11.0 * tv;
     bk_scene sc = scene(L, lp, d, thermal(), 2, 1e-6);
     bk_scene_result *r = run(&sc, "overdamped");
-    const bk_scene_check *a = check(at(r, 0), "overdamped"), *b = check(at(r, 1), "overdamped");
+    const bk_scene_check *a = check(at(r, 0), BK_SCENE_CHECK_OVERDAMPED),
+                         *b = check(at(r, 1), BK_SCENE_CHECK_OVERDAMPED);
     bkt_ok(a && b && a->holds == 0 && b->holds == 1 && fabs(a->value - 9.0) < 1e-9,
            "overdamped: t = 9 and 11 rho d^2/eta (%.3g s): fails, holds", tv);
     bk_scene_result_free(r);
@@ -275,7 +279,7 @@ static void test_check_boundaries(void)
         (void)kappa;
         bk_scene s2 = scene(L, lp, d, thermal(), 1, 1e-6);
         r = run(&s2, "continuum");
-        const bk_scene_check *cc = check(at(r, 0), "continuum");
+        const bk_scene_check *cc = check(at(r, 0), BK_SCENE_CHECK_CONTINUUM);
         /* (the cutoff pi/d moves Q by a few per cent from the cutoff-free bulk) */
         bkt_ok(cc && cc->holds == side && fabs(cc->value - c) < 0.05 * c,
                "continuum: 1/(Q d) = %.4g: holds %d", cc ? cc->value : 0.0, cc ? cc->holds : -2);
@@ -306,10 +310,10 @@ static void test_issue_cases(void)
     sc = scene(1e-4, 1e-4, 0.0, sp, 1, 1e-6);
     r = run(&sc, "beta 0.5 early");
     T = at(r, 0);
-    const bk_scene_check *ls = check(T, "length-scale separation");
-    bkt_ok(T && strcmp(T->type, "cutoff") == 0 && T->alpha_bulk < 0.01 && ls && ls->holds == 0,
+    const bk_scene_check *ls = check(T, BK_SCENE_CHECK_SEPARATION);
+    bkt_ok(T && T->type == BK_SCENE_TYPE_CUTOFF && T->alpha_bulk < 0.01 && ls && ls->holds == 0,
            "beta = 0.5 at q_N tau^(1/4) = 0.5: type %s, alpha_bulk %.2g, Q lambda %.2g fails",
-           T ? T->type : "-", T ? T->alpha_bulk : 0.0, ls ? ls->value : 0.0);
+           T ? bk_scene_type_name(T->type) : "-", T ? T->alpha_bulk : 0.0, ls ? ls->value : 0.0);
     bk_scene_result_free(r);
     /* the microtubule at 1 s has fewer than one live mode: the length-scale
      * check uses min(lambda, L) and fails */
@@ -317,9 +321,9 @@ static void test_issue_cases(void)
     sc = scene(20e-6, 5e-3, 25e-9, thermal(), 1, 1e-6);
     r = run(&sc, "microtubule 1 s");
     T = at(r, 0);
-    ls = check(T, "length-scale separation");
+    ls = check(T, BK_SCENE_CHECK_SEPARATION);
     bkt_ok(T && T->regime == BK_SCENE_TERMINAL && T->live_modes < 1.0 && ls && ls->holds == 0 &&
-               strcmp(T->modes, "discrete") == 0,
+               T->modes == BK_SCENE_MODES_DISCRETE,
            "microtubule, 1 s: %s, %.2g live modes, Q min(lambda, L) = %.2g fails",
            T ? bk_scene_regime_name(T->regime) : "-", T ? T->live_modes : 0.0,
            ls ? ls->value : 0.0);
@@ -328,10 +332,11 @@ static void test_issue_cases(void)
     times[0] = 1e-10;
     r = run(&sc, "microtubule 0.1 ns");
     T = at(r, 0);
-    bkt_ok(T && check(T, "overdamped")->holds == 0 && check(T, "continuum")->holds == 0,
+    bkt_ok(T && check(T, BK_SCENE_CHECK_OVERDAMPED)->holds == 0 &&
+               check(T, BK_SCENE_CHECK_CONTINUUM)->holds == 0,
            "microtubule, 0.1 ns: outside the overdamped continuum model (%s | %s)",
-           T ? check(T, "overdamped")->criterion : "-",
-           T ? check(T, "continuum")->criterion : "-");
+           T ? check(T, BK_SCENE_CHECK_OVERDAMPED)->criterion : "-",
+           T ? check(T, BK_SCENE_CHECK_CONTINUUM)->criterion : "-");
     bk_scene_result_free(r);
     /* no tau_f when lambda > L at every tau: null with a detail, labels by lambda/L */
     sp = bk_eps0_power(3.5, 1.0);
@@ -354,8 +359,9 @@ static void test_quench_friction(void)
     bk_scene sc = scene(10e-6, 17e-6, 0.0, thermal(), 1, 1e-6);
     bk_scene_result *r = run(&sc, "own lp");
     const bk_scene_time *T = at(r, 0);
-    const bk_scene_check *q = check(T, "quench"), *f = check(T, "friction");
-    const bk_scene_check *o = check(T, "overdamped");
+    const bk_scene_check *q = check(T, BK_SCENE_CHECK_QUENCH),
+                         *f = check(T, BK_SCENE_CHECK_FRICTION);
+    const bk_scene_check *o = check(T, BK_SCENE_CHECK_OVERDAMPED);
     bkt_ok(q && q->holds == 0 && fabs(q->value - 1.0) < 1e-9 && f && f->holds == 0 && o &&
                o->holds == -1,
            "rod's own lp: the solvent's noise is as strong (%.3g), free-draining friction "
@@ -366,8 +372,8 @@ static void test_quench_friction(void)
     sc.rod.d = 7e-9;
     r = run(&sc, "hot start");
     T = at(r, 0);
-    q = check(T, "quench");
-    f = check(T, "friction");
+    q = check(T, BK_SCENE_CHECK_QUENCH);
+    f = check(T, BK_SCENE_CHECK_FRICTION);
     bkt_ok(q && q->holds == 1 && fabs(q->value - 0.01) < 1e-9 && f && f->holds == 1,
            "initial lp = lp/100: quench holds (%.3g), slender-body friction (%s)",
            q ? q->value : 0.0, f ? f->criterion : "-");

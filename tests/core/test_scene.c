@@ -19,17 +19,17 @@
 
 #define PI 3.14159265358979323846
 
-static const bk_scene_effect *effect(const bk_scene_time *T, const char *name)
+static const bk_scene_effect *effect(const bk_scene_time *T, enum bk_scene_effect_id id)
 {
     for (int i = 0; i < T->neff; i++)
-        if (strcmp(T->effects[i].name, name) == 0)
+        if (T->effects[i].id == id)
             return &T->effects[i];
     return NULL;
 }
 
-static int included(const bk_scene_time *T, const char *name)
+static int included(const bk_scene_time *T, enum bk_scene_effect_id id)
 {
-    const bk_scene_effect *e = effect(T, name);
+    const bk_scene_effect *e = effect(T, id);
     return e ? e->included : -1;
 }
 
@@ -144,11 +144,13 @@ static void test_bulk(void)
         return;
     const bk_scene_time *T = &r->times[0];
     bkt_ok(T->regime == BK_SCENE_BULK, "bulk: regime %s", bk_scene_regime_name(T->regime));
-    bkt_ok(strstr(T->method, "similarity") != NULL, "bulk: method %s", T->method);
-    bkt_ok(included(T, "free ends") == 0 && included(T, "end interaction") == 0 &&
-               included(T, "discreteness") == 0,
+    bkt_ok(T->method == BK_SCENE_METHOD_SIMILARITY, "bulk: method %s",
+           bk_scene_method_name(T->method));
+    bkt_ok(included(T, BK_SCENE_EFFECT_FREE_ENDS) == 0 &&
+               included(T, BK_SCENE_EFFECT_END_INTERACTION) == 0 &&
+               included(T, BK_SCENE_EFFECT_DISCRETENESS) == 0,
            "bulk: ends, their interaction and discreteness skipped");
-    bkt_ok(strcmp(T->type, "II") == 0 && strcmp(T->modes, "continuum") == 0, "bulk: type II");
+    bkt_ok(T->type == BK_SCENE_TYPE_II && T->modes == BK_SCENE_MODES_CONTINUUM, "bulk: type II");
     /* f_mid = kappa sqrt(alpha_2/tau) */
     double want = r->units.kappa * sqrt(0.1462874573800864 / T->tau);
     bkt_ok(fabs(T->tension_mid.val - want) <= 1e-13 * want,
@@ -156,7 +158,7 @@ static void test_bulk(void)
     full_t F;
     if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
         prove("bulk (finite L + discrete modes)", &sc, T, &F);
-    bkt_ok(T->nchecks == 6 && strcmp(T->checks[0].name, "weakly bending") == 0 &&
+    bkt_ok(T->nchecks == 6 && T->checks[0].id == BK_SCENE_CHECK_WEAKLY_BENDING &&
                T->checks[0].holds == 0,
            "bulk: weakly bending reported as violated (%d checks)", T->nchecks);
     bk_scene_result_free(r);
@@ -176,11 +178,13 @@ static void test_layers(void)
     bkt_ok(T->regime == BK_SCENE_BULK && T->lambda_over_L <= BK_SCENE_BULK_LAMBDA_L,
            "layers: regime %s at lambda/L = %.3g", bk_scene_regime_name(T->regime),
            T->lambda_over_L);
-    bkt_ok(strstr(T->method, "similarity") != NULL, "layers: method %s", T->method);
-    bkt_ok(included(T, "free ends") == 1 && included(T, "end interaction") == 0 &&
-               included(T, "discreteness") == 0,
+    bkt_ok(T->method == BK_SCENE_METHOD_SIMILARITY, "layers: method %s",
+           bk_scene_method_name(T->method));
+    bkt_ok(included(T, BK_SCENE_EFFECT_FREE_ENDS) == 1 &&
+               included(T, BK_SCENE_EFFECT_END_INTERACTION) == 0 &&
+               included(T, BK_SCENE_EFFECT_DISCRETENESS) == 0,
            "layers: ends included, interaction and discreteness skipped");
-    const bk_scene_effect *e = effect(T, "end interaction");
+    const bk_scene_effect *e = effect(T, BK_SCENE_EFFECT_END_INTERACTION);
     bkt_ok(e && strstr(e->criterion, "ends independent") && strstr(e->criterion, "lambda/L = "),
            "layers: criterion names lambda/L: %s", e ? e->criterion : "-");
     full_t F;
@@ -201,8 +205,10 @@ static void test_overlap(void)
         return;
     const bk_scene_time *T = &r->times[0];
     bkt_ok(T->regime == BK_SCENE_OVERLAP, "overlap: regime %s", bk_scene_regime_name(T->regime));
-    bkt_ok(strstr(T->method, "general") != NULL, "overlap: method %s", T->method);
-    bkt_ok(included(T, "end interaction") == 1 && included(T, "discreteness") == 0,
+    bkt_ok(T->method == BK_SCENE_METHOD_GENERAL, "overlap: method %s",
+           bk_scene_method_name(T->method));
+    bkt_ok(included(T, BK_SCENE_EFFECT_END_INTERACTION) == 1 &&
+               included(T, BK_SCENE_EFFECT_DISCRETENESS) == 0,
            "overlap: interaction included, discreteness skipped (continuum)");
     full_t F;
     if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
@@ -225,10 +231,11 @@ static void test_terminal(void)
     bkt_ok(T->regime == BK_SCENE_TERMINAL && T->tau_over_tau_f > 1.0,
            "terminal: regime %s at tau/tau_f = %.3g", bk_scene_regime_name(T->regime),
            T->tau_over_tau_f);
-    bkt_ok(included(T, "discreteness") == 1 &&
-               strcmp(T->modes,
-                      T->live_modes < BK_SCENE_DISCRETE_LIVE ? "discrete" : "continuum") == 0,
-           "terminal: discreteness included, modes %s (%.3g live)", T->modes, T->live_modes);
+    bkt_ok(included(T, BK_SCENE_EFFECT_DISCRETENESS) == 1 &&
+               T->modes == (T->live_modes < BK_SCENE_DISCRETE_LIVE ? BK_SCENE_MODES_DISCRETE
+                                                                   : BK_SCENE_MODES_CONTINUUM),
+           "terminal: discreteness included, modes %s (%.3g live)", bk_scene_modes_name(T->modes),
+           T->live_modes);
     /* the scene's value is the discrete finite-rod solution ... */
     full_t Fd, Fc;
     if (full_answer(&sc, &r->units, T->tau, 1, 1, &Fd) &&
@@ -238,7 +245,7 @@ static void test_terminal(void)
         /* ... and the estimate that included it is conservative: the true
          * effect is below 10 x the estimated size (the safety factor) */
         double eff = fabs(Fc.f_mid - Fd.f_mid) / Fd.f_mid;
-        const bk_scene_effect *d = effect(T, "discreteness");
+        const bk_scene_effect *d = effect(T, BK_SCENE_EFFECT_DISCRETENESS);
         bkt_ok(d && eff <= 10.0 * d->size,
                "terminal: discreteness changes f_mid by %.2g, within 10 x its estimate %.2g", eff,
                d ? d->size : 0.0);
@@ -256,15 +263,15 @@ static void test_type1(void)
     if (!r)
         return;
     const bk_scene_time *T = &r->times[0];
-    bkt_ok(strcmp(T->type, "I") == 0, "type I: type %s", T->type);
-    bkt_ok(included(T, "upper cutoff") == 1, "type I: the cutoff is included");
-    bkt_ok(included(T, "free ends") == 0 && strstr(T->method, "bulk root") != NULL,
-           "type I: mid-rod tension from the bulk root (%s)", T->method);
+    bkt_ok(T->type == BK_SCENE_TYPE_I, "type I: type %s", bk_scene_type_name(T->type));
+    bkt_ok(included(T, BK_SCENE_EFFECT_UPPER_CUTOFF) == 1, "type I: the cutoff is included");
+    bkt_ok(included(T, BK_SCENE_EFFECT_FREE_ENDS) == 0 && T->method == BK_SCENE_METHOD_BULK_ROOT,
+           "type I: mid-rod tension from the bulk root (%s)", bk_scene_method_name(T->method));
     full_t F;
     if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
         prove("type I (finite L + discrete modes)", &sc, T, &F);
-    bkt_ok(strcmp(r->lambda_def, "b-of-t") == 0, "type I: lambda from Eq. b-of-t (%s)",
-           r->lambda_def);
+    bkt_ok(r->lambda_def == BK_LAMBDA_B_OF_T, "type I: lambda from Eq. b-of-t (%s)",
+           bk_lambda_def_name(r->lambda_def));
     bk_scene_result_free(r);
 }
 
@@ -280,11 +287,17 @@ static void test_cutoffs(void)
     if (!r)
         return;
     const bk_scene_time *T = &r->times[0];
-    bkt_ok(included(T, "upper cutoff") == 0 && included(T, "lower cutoff") == 0,
+    bkt_ok(included(T, BK_SCENE_EFFECT_UPPER_CUTOFF) == 0 &&
+               included(T, BK_SCENE_EFFECT_LOWER_CUTOFF) == 0,
            "far cutoffs skipped: upper %s | lower %s",
-           effect(T, "upper cutoff") ? effect(T, "upper cutoff")->criterion : "-",
-           effect(T, "lower cutoff") ? effect(T, "lower cutoff")->criterion : "-");
-    bkt_ok(strstr(T->method, "similarity") != NULL, "far cutoffs: similarity (%s)", T->method);
+           effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF)
+               ? effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF)->criterion
+               : "-",
+           effect(T, BK_SCENE_EFFECT_LOWER_CUTOFF)
+               ? effect(T, BK_SCENE_EFFECT_LOWER_CUTOFF)->criterion
+               : "-");
+    bkt_ok(T->method == BK_SCENE_METHOD_SIMILARITY, "far cutoffs: similarity (%s)",
+           bk_scene_method_name(T->method));
     full_t F;
     if (full_answer(&sc, &r->units, T->tau, 1, 1, &F))
         prove("cutoffs skipped (with qmin, qmax, finite L, discrete)", &sc, T, &F);
@@ -296,8 +309,10 @@ static void test_cutoffs(void)
     if (!r)
         return;
     T = &r->times[0];
-    bkt_ok(included(T, "upper cutoff") == 1, "near qmax included: %s",
-           effect(T, "upper cutoff") ? effect(T, "upper cutoff")->criterion : "-");
+    bkt_ok(included(T, BK_SCENE_EFFECT_UPPER_CUTOFF) == 1, "near qmax included: %s",
+           effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF)
+               ? effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF)->criterion
+               : "-");
     full_t F2, F0;
     if (full_answer(&sc, &r->units, T->tau, 1, 1, &F2) &&
         full_answer(&sc, &r->units, T->tau, 1, 0, &F0)) {
@@ -321,12 +336,12 @@ static void test_table(void)
     if (!r)
         return;
     const bk_scene_time *T = &r->times[0];
-    const bk_scene_effect *d = effect(T, "discreteness");
+    const bk_scene_effect *d = effect(T, BK_SCENE_EFFECT_DISCRETENESS);
     bkt_ok(d && !d->included && strstr(d->criterion, "pi tau^(1/4)/L"),
            "table: discreteness not summed (%s)", d ? d->criterion : "-");
-    bkt_ok(fabs(T->beta_eff - 2.0) < 1e-6 && strcmp(T->type, "II") == 0,
-           "table: local exponent %.6f, type %s", T->beta_eff, T->type);
-    bkt_ok(strstr(T->method, "general") != NULL, "table: %s", T->method);
+    bkt_ok(fabs(T->beta_eff - 2.0) < 1e-6 && T->type == BK_SCENE_TYPE_II,
+           "table: local exponent %.6f, type %s", T->beta_eff, bk_scene_type_name(T->type));
+    bkt_ok(T->method == BK_SCENE_METHOD_GENERAL, "table: %s", bk_scene_method_name(T->method));
     bk_scene_result_free(r);
 }
 
@@ -377,7 +392,7 @@ static void test_estimates(void)
             continue;
         }
         const bk_scene_time *T = &r->times[0];
-        const bk_scene_effect *e = effect(T, "end interaction");
+        const bk_scene_effect *e = effect(T, BK_SCENE_EFFECT_END_INTERACTION);
         bk_eps0 sp = bk_eps0_thermal(1e-4);
         bk_adiabatic *a = bk_adiabatic_alloc();
         bk_value Pb, pb;
@@ -422,7 +437,7 @@ static void test_disc_estimates(void)
                 continue;
             }
             const bk_scene_time *T = &r->times[0];
-            const bk_scene_effect *e = effect(T, "discreteness");
+            const bk_scene_effect *e = effect(T, BK_SCENE_EFFECT_DISCRETENESS);
             bk_eps0 c = sc.initial, d = c;
             d.modes = BK_EPS0_DISCRETE;
             bk_value Pc, pc, Pd, pd;
@@ -648,6 +663,64 @@ static void test_tension_endpoint(void)
     bk_response_clear(&r);
 }
 
+/* ---- the labels' names: what the wire prints ------------------------------- */
+static const char *type_of(int i)
+{
+    return bk_scene_type_name((enum bk_scene_type)i);
+}
+static const char *modes_of(int i)
+{
+    return bk_scene_modes_name((enum bk_scene_modes)i);
+}
+static const char *method_of(int i)
+{
+    return bk_scene_method_name((enum bk_scene_method)i);
+}
+static const char *effect_of(int i)
+{
+    return bk_scene_effect_name((enum bk_scene_effect_id)i);
+}
+static const char *check_of(int i)
+{
+    return bk_scene_check_name((enum bk_scene_check_id)i);
+}
+static void test_names(void)
+{
+    /* every enumerator has its own name, and one past the last is "?" */
+    static const struct {
+        const char *(*name)(int);
+        int n;
+        const char *want[9];
+    } tabs[] = {
+        {.name = type_of, .n = 5, .want = {"II", "I", "transient", "ground", "cutoff"}},
+        {.name = modes_of, .n = 2, .want = {"continuum", "discrete"}},
+        {.name = method_of,
+         .n = 4,
+         .want = {"similarity solutions (alpha_beta, type II boundary layer)",
+                  "bulk root of the continuum constraint",
+                  "general adiabatic solver (energy integral)",
+                  "general adiabatic solver (energy integral) over the free rod's modes"}},
+        {.name = effect_of,
+         .n = 9,
+         .want = {"free ends", "end interaction", "discreteness", "upper cutoff", "lower cutoff",
+                  "anisotropy", "two components", "thermal noise", "longitudinal bending"}},
+        {.name = check_of,
+         .n = 6,
+         .want = {"weakly bending", "length-scale separation", "overdamped", "continuum",
+                  "quench", "friction"}},
+    };
+    int named = 0, total = 0;
+    for (size_t t = 0; t < sizeof tabs / sizeof tabs[0]; t++) {
+        for (int i = 0; i <= tabs[t].n; i++, total++) {
+            const char *got = tabs[t].name(i), *want = i < tabs[t].n ? tabs[t].want[i] : "?";
+            named += strcmp(got, want) == 0;
+            bkt_ok(strcmp(got, want) == 0, "names %zu: %d is \"%s\" (want \"%s\")", t, i, got,
+                   want);
+        }
+    }
+    bkt_ok(named == 31 && total == 31, "names: %d of %d as the wire prints them", named, total);
+}
+
 int main(void)
 {
     bk_library_init();
@@ -665,5 +738,6 @@ int main(void)
     test_invalid();
     test_json();
     test_tension_endpoint();
+    test_names();
     return bkt_done("test_scene");
 }

@@ -43,10 +43,10 @@ static bk_scene make(double Lambda, double tol, const double *t, size_t nt)
     return sc;
 }
 
-static const bk_scene_effect *effect(const bk_scene_verify_time *V, const char *name)
+static const bk_scene_effect *effect(const bk_scene_verify_time *V, enum bk_scene_effect_id id)
 {
     for (int i = 0; i < V->neff; i++)
-        if (strcmp(V->effects[i].name, name) == 0)
+        if (V->effects[i].id == id)
             return &V->effects[i];
     return NULL;
 }
@@ -80,8 +80,9 @@ static void case_a(void)
            "A: one run, M = 512 (%zu), anisotropy, qmax 1e8 (%g)", v->runs[0].M, v->runs[0].qmax);
     for (size_t i = 0; i < 3; i++) {
         const bk_scene_verify_time *V = &v->times[i];
-        const bk_scene_effect *up = effect(V, "upper cutoff"), *an = effect(V, "anisotropy");
-        const bk_scene_effect *noise = effect(V, "thermal noise");
+        const bk_scene_effect *up = effect(V, BK_SCENE_EFFECT_UPPER_CUTOFF),
+                              *an = effect(V, BK_SCENE_EFFECT_ANISOTROPY);
+        const bk_scene_effect *noise = effect(V, BK_SCENE_EFFECT_THERMAL_NOISE);
         bkt_ok(V->status == BK_OK && V->run == 0 && up && up->included && an && an->included &&
                    noise && !noise->included,
                "A t=%g: upper cutoff and anisotropy simulated, thermal noise left out", t[i]);
@@ -112,9 +113,9 @@ static void case_b(void)
     bk_scene_verify *v = verify(&sc, &r, 0.0);
     if (v == NULL)
         return;
-    const bk_scene_effect *u0 = effect(&v->times[0], "upper cutoff");
-    const bk_scene_effect *u1 = effect(&v->times[1], "upper cutoff");
-    const bk_scene_effect *an = effect(&v->times[0], "anisotropy");
+    const bk_scene_effect *u0 = effect(&v->times[0], BK_SCENE_EFFECT_UPPER_CUTOFF);
+    const bk_scene_effect *u1 = effect(&v->times[1], BK_SCENE_EFFECT_UPPER_CUTOFF);
+    const bk_scene_effect *an = effect(&v->times[0], BK_SCENE_EFFECT_ANISOTROPY);
     bkt_ok(u0 && u0->included && u1 && !u1->included, "B: upper cutoff simulated at 0.1 ms only");
     bkt_ok(an && !an->included, "B: anisotropy left out (10 eps = %.3g < 0.1)",
            an ? 10 * an->size : 0);

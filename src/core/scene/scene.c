@@ -79,6 +79,69 @@ const char *bk_scene_regime_name(enum bk_scene_regime r)
     return "?";
 }
 
+const char *bk_scene_type_name(enum bk_scene_type t)
+{
+    switch (t) {
+    case BK_SCENE_TYPE_II: return "II";
+    case BK_SCENE_TYPE_I: return "I";
+    case BK_SCENE_TYPE_TRANSIENT: return "transient";
+    case BK_SCENE_TYPE_GROUND: return "ground";
+    case BK_SCENE_TYPE_CUTOFF: return "cutoff";
+    }
+    return "?";
+}
+
+const char *bk_scene_modes_name(enum bk_scene_modes m)
+{
+    switch (m) {
+    case BK_SCENE_MODES_CONTINUUM: return "continuum";
+    case BK_SCENE_MODES_DISCRETE: return "discrete";
+    }
+    return "?";
+}
+
+const char *bk_scene_method_name(enum bk_scene_method m)
+{
+    switch (m) {
+    case BK_SCENE_METHOD_SIMILARITY:
+        return "similarity solutions (alpha_beta, type II boundary layer)";
+    case BK_SCENE_METHOD_BULK_ROOT: return "bulk root of the continuum constraint";
+    case BK_SCENE_METHOD_GENERAL: return "general adiabatic solver (energy integral)";
+    case BK_SCENE_METHOD_GENERAL_FREE_MODES:
+        return "general adiabatic solver (energy integral) over the free rod's modes";
+    }
+    return "?";
+}
+
+const char *bk_scene_effect_name(enum bk_scene_effect_id e)
+{
+    switch (e) {
+    case BK_SCENE_EFFECT_FREE_ENDS: return "free ends";
+    case BK_SCENE_EFFECT_END_INTERACTION: return "end interaction";
+    case BK_SCENE_EFFECT_DISCRETENESS: return "discreteness";
+    case BK_SCENE_EFFECT_UPPER_CUTOFF: return "upper cutoff";
+    case BK_SCENE_EFFECT_LOWER_CUTOFF: return "lower cutoff";
+    case BK_SCENE_EFFECT_ANISOTROPY: return "anisotropy";
+    case BK_SCENE_EFFECT_TWO_COMPONENTS: return "two components";
+    case BK_SCENE_EFFECT_THERMAL_NOISE: return "thermal noise";
+    case BK_SCENE_EFFECT_LONGITUDINAL_BENDING: return "longitudinal bending";
+    }
+    return "?";
+}
+
+const char *bk_scene_check_name(enum bk_scene_check_id c)
+{
+    switch (c) {
+    case BK_SCENE_CHECK_WEAKLY_BENDING: return "weakly bending";
+    case BK_SCENE_CHECK_SEPARATION: return "length-scale separation";
+    case BK_SCENE_CHECK_OVERDAMPED: return "overdamped";
+    case BK_SCENE_CHECK_CONTINUUM: return "continuum";
+    case BK_SCENE_CHECK_QUENCH: return "quench";
+    case BK_SCENE_CHECK_FRICTION: return "friction";
+    }
+    return "?";
+}
+
 void bk_scene_result_free(bk_scene_result *r)
 {
     if (r == NULL)
@@ -94,49 +157,49 @@ void bk_scene_result_free(bk_scene_result *r)
     free(r);
 }
 
-/* One row of an effect or check list: its name, flag and number (DBL_MAX
- * when not finite) and the criterion text, printf-style. */
+/* One row of an effect or check list: its flag and number (DBL_MAX when
+ * not finite) and the criterion text, printf-style. */
 typedef struct {
-    const char **name;
     int *flag;
     double *num;
     char *text;
     size_t ntext;
 } row_t;
 
-__attribute__((format(printf, 5, 0))) static void
-fill_row(row_t r, const char *name, int flag, double num, const char *fmt, va_list ap)
+__attribute__((format(printf, 4, 0))) static void fill_row(row_t r, int flag, double num,
+                                                           const char *fmt, va_list ap)
 {
-    *r.name = name;
     *r.flag = flag;
     *r.num = isfinite(num) ? num : DBL_MAX;
     vsnprintf(r.text, r.ntext, fmt, ap);
 }
 
 BK_PRINTF(5, 6)
-static void add_effect(bk_scene_time *T, const char *name, int included, double size,
+static void add_effect(bk_scene_time *T, enum bk_scene_effect_id id, int included, double size,
                        const char *fmt, ...)
 {
     if (T->neff >= BK_SCENE_MAX_EFFECTS)
         return;
     bk_scene_effect *e = &T->effects[T->neff++];
+    e->id = id;
     va_list ap;
     va_start(ap, fmt);
-    fill_row((row_t){&e->name, &e->included, &e->size, e->criterion, sizeof e->criterion}, name,
-             included, size, fmt, ap);
+    fill_row((row_t){&e->included, &e->size, e->criterion, sizeof e->criterion}, included, size,
+             fmt, ap);
     va_end(ap);
 }
 
 BK_PRINTF(5, 6)
-static void add_check(bk_scene_time *T, const char *name, int holds, double value,
+static void add_check(bk_scene_time *T, enum bk_scene_check_id id, int holds, double value,
                       const char *fmt, ...)
 {
     if (T->nchecks < BK_SCENE_MAX_CHECKS) {
         bk_scene_check *c = &T->checks[T->nchecks++];
+        c->id = id;
         va_list ap;
         va_start(ap, fmt);
-        fill_row((row_t){&c->name, &c->holds, &c->value, c->criterion, sizeof c->criterion}, name,
-                 holds, value, fmt, ap);
+        fill_row((row_t){&c->holds, &c->value, c->criterion, sizeof c->criterion}, holds, value,
+                 fmt, ap);
         va_end(ap);
     }
 }
@@ -358,17 +421,15 @@ static enum bk_status time_solve(ctx_t *c, bk_scene_time *T, step_t *P, bk_error
 {
     enum bk_status st;
     double tau = T->tau, L = c->u.L;
-    T->method = P->sim_ok ? "similarity solutions (alpha_beta, type II boundary layer)"
-                          : "bulk root of the continuum constraint";
+    T->method = P->sim_ok ? BK_SCENE_METHOD_SIMILARITY : BK_SCENE_METHOD_BULK_ROOT;
     memset(&P->ar, 0, sizeof P->ar);
     if (P->need_gen) {
         if ((st = bk_adiabatic_solve(c->a, &P->se, L, tau, c->tol, err)) != BK_OK)
             return st;
         if ((st = bk_adiabatic_get(c->a, &P->ar, err)) != BK_OK)
             return st;
-        T->method = P->se.modes == BK_EPS0_FREE
-                        ? "general adiabatic solver (energy integral) over the free rod's modes"
-                        : "general adiabatic solver (energy integral)";
+        T->method = P->se.modes == BK_EPS0_FREE ? BK_SCENE_METHOD_GENERAL_FREE_MODES
+                                                : BK_SCENE_METHOD_GENERAL;
     }
     P->Pbse.val = P->Pbse.err = 0.0;
     if (P->sim_ok) {
@@ -567,20 +628,21 @@ static void classify(ctx_t *c, bk_scene_time *T, const step_t *P)
         T->regime = BK_SCENE_LAYERS;
     else
         T->regime = BK_SCENE_OVERLAP;
-    T->modes = T->live_modes < BK_SCENE_DISCRETE_LIVE ? "discrete" : "continuum";
+    T->modes = T->live_modes < BK_SCENE_DISCRETE_LIVE ? BK_SCENE_MODES_DISCRETE
+                                                      : BK_SCENE_MODES_CONTINUUM;
     double qhi = sp->kind == BK_EPS0_TABLE ? sp->q[sp->n - 1] : sp->qmax;
     double qlo = sp->kind == BK_EPS0_TABLE ? sp->q[0] : sp->qmin;
     char *why = T->type_criterion;
     size_t nw = sizeof T->type_criterion;
     T->alpha_c = 0.0;
     if (qhi > 0.0 && qhi * st4 < 1.0) {
-        T->type = "cutoff";
+        T->type = BK_SCENE_TYPE_CUTOFF;
         snprintf(why, nw,
                  "q_max tau^(1/4) = %.3g < 1: the modes at the cutoff have not relaxed yet (Eq. "
                  "cut-off-condition q_N >> Q ~ tau^(-1/4) fails)",
                  qhi * st4);
     } else if (bkp_regime_of(beta) == BK_REGIME_GROUND || (qlo > 0.0 && qlo * st4 > 1.0)) {
-        T->type = "ground";
+        T->type = BK_SCENE_TYPE_GROUND;
         if (bkp_regime_of(beta) == BK_REGIME_GROUND)
             snprintf(why, nw, "beta = %.3g >= 3: the lowest modes dominate (ground state)", beta);
         else
@@ -592,7 +654,7 @@ static void classify(ctx_t *c, bk_scene_time *T, const step_t *P)
         double ac = alpha_c_of(c, beta);
         T->alpha_c = fmax(ac, 0.0);
         int peaked = ac >= 0.0 && T->alpha_bulk >= ac;
-        T->type = peaked ? "I" : "transient";
+        T->type = peaked ? BK_SCENE_TYPE_I : BK_SCENE_TYPE_TRANSIENT;
         snprintf(why, nw,
                  "beta = %.3g <= 1, q_max tau^(1/4) = %.3g >= 1 and alpha_bulk = %.3g %s "
                  "alpha_c = %.3g: %s",
@@ -601,7 +663,7 @@ static void classify(ctx_t *c, bk_scene_time *T, const step_t *P)
                         : "no type I boundary layer exists yet (between the cutoff regime "
                           "and type I)");
     } else {
-        T->type = "II";
+        T->type = BK_SCENE_TYPE_II;
         snprintf(why, nw,
                  "1 < beta = %.3g < 3%s: the self-affine type II relaxation (Sec. "
                  "similarity_solutions)",
@@ -618,7 +680,7 @@ static void report_ends(const ctx_t *c, bk_scene_time *T, const step_t *P)
                     (has(obs, BK_OBS_DELTA_RG) && !P->bulk_rg) ||
                     (has(obs, BK_OBS_TENSION_MID) && !P->ends_far) || (obs & OBS_GENERAL);
     if (ends_used)
-        add_effect(T, "free ends", 1, P->e_bl,
+        add_effect(T, BK_SCENE_EFFECT_FREE_ENDS, 1, P->e_bl,
                    "lambda/L = %.3g: the boundary layers hold a share 2 ell D/(L psi_b) = %.2g "
                    "of int Phi ds%s",
                    lL, P->e_bl,
@@ -626,22 +688,23 @@ static void report_ends(const ctx_t *c, bk_scene_time *T, const step_t *P)
                        ? "; the profile and delta_R are end effects"
                        : "");
     else
-        add_effect(T, "free ends", 0, has(obs, BK_OBS_DELTA_RG) ? P->e_bl : P->e_far,
+        add_effect(T, BK_SCENE_EFFECT_FREE_ENDS, 0,
+                   has(obs, BK_OBS_DELTA_RG) ? P->e_bl : P->e_far,
                    "lambda/L = %.3g: the ends change the requested mid-rod values by ~%.1e "
                    "(x10 < tol %.1e)",
                    lL, has(obs, BK_OBS_DELTA_RG) ? P->e_bl : P->e_far, tol);
     if (!P->ends_far)
-        add_effect(T, "end interaction", 1, P->e_far,
+        add_effect(T, BK_SCENE_EFFECT_END_INTERACTION, 1, P->e_far,
                    "lambda/L = %.3g: the two boundary layers overlap (influence of the far end "
                    "at L/2 ~ %.1e); general solver on the finite rod",
                    lL, P->e_far);
     else if (P->need_gen)
-        add_effect(T, "end interaction", 1, P->e_far,
+        add_effect(T, BK_SCENE_EFFECT_END_INTERACTION, 1, P->e_far,
                    "lambda/L = %.3g: ends independent (influence at L/2 ~ %.1e), finite L "
                    "included at no extra cost by the general solver",
                    lL, P->e_far);
     else
-        add_effect(T, "end interaction", 0, P->e_far,
+        add_effect(T, BK_SCENE_EFFECT_END_INTERACTION, 0, P->e_far,
                    "lambda/L = %.3g: ends independent (influence of the far end at L/2 ~ %.1e, "
                    "x10 < tol %.1e)",
                    lL, P->e_far, tol);
@@ -653,13 +716,13 @@ static void report_spectrum(const ctx_t *c, bk_scene_time *T, const step_t *P)
     const bk_eps0 *sp = &c->sp;
     const double thr = c->tol / SAFETY, st4 = P->st4;
     if (!P->can_disc)
-        add_effect(T, "discreteness", 0, P->e_disc,
+        add_effect(T, BK_SCENE_EFFECT_DISCRETENESS, 0, P->e_disc,
                    "pi tau^(1/4)/L = %.3g: discreteness ~ %.1e%s", P->Dt, P->e_disc,
                    P->e_disc >= thr ? " EXCEEDS tol/10: mode sums need a power or thermal "
                                       "spectrum"
                                     : " (x10 < tol)");
     else if (P->inc_disc && !P->disc_fallback)
-        add_effect(T, "discreteness", 1, P->e_disc,
+        add_effect(T, BK_SCENE_EFFECT_DISCRETENESS, 1, P->e_disc,
                    "pi tau^(1/4)/L = %.3g, %.3g live modes: discreteness ~ %.1e (x10 >= tol); "
                    "summed over the free rod's modes k_n L = 4.730, 7.853, ...%s",
                    P->Dt, T->live_modes, P->e_disc,
@@ -667,30 +730,30 @@ static void report_spectrum(const ctx_t *c, bk_scene_time *T, const step_t *P)
                        ? " (discrete staircase: a few lowest modes carry the tension)"
                        : "");
     else if (P->inc_disc)
-        add_effect(T, "discreteness", 1, P->e_disc,
+        add_effect(T, BK_SCENE_EFFECT_DISCRETENESS, 1, P->e_disc,
                    "pi tau^(1/4)/L = %.3g: discreteness ~ %.1e; %.3g modes are too many to sum, "
                    "included as the lower cutoff k_1 = 4.730/L only",
                    P->Dt, P->e_disc, P->nlive);
     else
-        add_effect(T, "discreteness", 0, P->e_disc,
+        add_effect(T, BK_SCENE_EFFECT_DISCRETENESS, 0, P->e_disc,
                    "pi tau^(1/4)/L = %.3g, %.3g live modes: continuum (discreteness ~ %.1e, x10 "
                    "< tol)",
                    P->Dt, T->live_modes, P->e_disc);
     if (sp->kind != BK_EPS0_TABLE && sp->qmax > 0.0) {
         if (bkp_regime_of(sp->beta) == BK_REGIME_I)
-            add_effect(T, "upper cutoff", 1, 1.0,
+            add_effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF, 1, 1.0,
                        "beta = %.3g <= 1: the stored length sits at the cutoff", sp->beta);
         else
-            add_effect(T, "upper cutoff", P->inc_up, P->e_up,
+            add_effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF, P->inc_up, P->e_up,
                        "qmax tau^(1/4) = %.3g: released length above qmax ~ %.1e (x10 %s tol)",
                        sp->qmax * st4, P->e_up, P->inc_up ? ">=" : "<");
     }
     if (sp->kind != BK_EPS0_TABLE && sp->qmin > 0.0) {
         if (bkp_regime_of(sp->beta) == BK_REGIME_GROUND)
-            add_effect(T, "lower cutoff", 1, 1.0, "beta = %.3g >= 3: the lowest modes dominate",
-                       sp->beta);
+            add_effect(T, BK_SCENE_EFFECT_LOWER_CUTOFF, 1, 1.0,
+                       "beta = %.3g >= 3: the lowest modes dominate", sp->beta);
         else
-            add_effect(T, "lower cutoff", P->inc_lo, P->e_lo,
+            add_effect(T, BK_SCENE_EFFECT_LOWER_CUTOFF, P->inc_lo, P->e_lo,
                        "qmin tau^(1/4) = %.3g: modes missing below qmin ~ %.1e (x10 %s tol)",
                        sp->qmin * st4, P->e_lo, P->inc_lo ? ">=" : "<");
     }
@@ -700,11 +763,11 @@ static void report_spectrum(const ctx_t *c, bk_scene_time *T, const step_t *P)
 static void check_theory(const ctx_t *c, bk_scene_time *T, const step_t *P)
 {
     double eps0 = c->eps_wb, much = BK_SCENE_MUCH;
-    add_check(T, "weakly bending", eps0 > 0.0 && eps0 * much <= 1.0, eps0,
+    add_check(T, BK_SCENE_CHECK_WEAKLY_BENDING, eps0 > 0.0 && eps0 * much <= 1.0, eps0,
               "stored length int_{pi/L} eps0 dq = %.3g %s 1/%g (Eq. wbLambda: eps0 << 1)", eps0,
               eps0 > 0.0 && eps0 * much <= 1.0 ? "<=" : ">", much);
     double len = fmin(P->lam, c->u.L), ql = P->Q * len;
-    add_check(T, "length-scale separation", ql >= much, ql,
+    add_check(T, BK_SCENE_CHECK_SEPARATION, ql >= much, ql,
               "Q min(lambda, L) = %.3g %s %g (Eq. selfconsistency2: the dominant wavelength is "
               "short against the tension's variation)",
               ql, ql >= much ? ">=" : "<", much);
@@ -718,18 +781,19 @@ static void check_scope(const ctx_t *c, bk_scene_time *T, const step_t *P)
     double much = BK_SCENE_MUCH;
     if (u->d > 0.0) {
         double tv = bk_units_viscous_time(u), r = T->t / tv;
-        add_check(T, "overdamped", r >= much, r,
+        add_check(T, BK_SCENE_CHECK_OVERDAMPED, r >= much, r,
                   "t / (rho d^2/eta) = %.3g %s %g: %s (viscous time %.3g s)", r,
                   r >= much ? ">=" : "<", much,
                   r >= much ? "the solvent's inertia has relaxed" : "inertia still matters", tv);
         double cq = 1.0 / (P->Q * u->d);
-        add_check(T, "continuum", cq >= much, cq,
+        add_check(T, BK_SCENE_CHECK_CONTINUUM, cq >= much, cq,
                   "1/(Q d) = %.3g %s %g: the dominant wavelength %s the diameter", cq,
                   cq >= much ? ">=" : "<", much, cq >= much ? "is long against" : "approaches");
     } else {
-        add_check(T, "overdamped", -1, 0.0,
+        add_check(T, BK_SCENE_CHECK_OVERDAMPED, -1, 0.0,
                   "not checked: no rod diameter d (t >> rho d^2/eta is needed)");
-        add_check(T, "continuum", -1, 0.0, "not checked: no rod diameter d (1/Q >> d is needed)");
+        add_check(T, BK_SCENE_CHECK_CONTINUUM, -1, 0.0,
+                  "not checked: no rod diameter d (1/Q >> d is needed)");
     }
     /* the noise-free quench: the solvent's thermal stored length at Q against
      * the initial one */
@@ -742,18 +806,19 @@ static void check_scope(const ctx_t *c, bk_scene_time *T, const step_t *P)
     double e0 = bk_eps0_eval(sp, q);
     double Leq = bk_thermal_Lambda(u->lp, sp->dims == 2 ? 2 : 3);
     double r = e0 > 0.0 ? 1.0 / (Leq * q * q * e0) : INFINITY;
-    add_check(T, "quench", r * much <= 1.0, r,
+    add_check(T, BK_SCENE_CHECK_QUENCH, r * much <= 1.0, r,
               "eps_thermal(Q)/eps0(Q) = %.3g %s 1/%g: the theory relaxes without noise (a quench "
               "to zero temperature); the solvent's own noise at T = %.4g K %s",
               r, r * much <= 1.0 ? "<=" : ">", much, u->T,
               r * much <= 1.0 ? "is small against the initial undulations"
                               : "is not small: the amplitudes (not the exponents) change");
     if (u->friction == BK_FRICTION_FREE_DRAINING)
-        add_check(T, "friction", 0, 1.0,
+        add_check(T, BK_SCENE_CHECK_FRICTION, 0, 1.0,
                   "no rod diameter d: zeta_perp = 4 pi eta leaves out slender-body theory's "
                   "1/(ln(L/d) + 0.84) (a factor ~8 for actin); give rod.d");
     else
-        add_check(T, "friction", 1, u->zeta_hat, "%s: zeta_perp = %.4g Pa s, zeta_hat = %.4g%s",
+        add_check(T, BK_SCENE_CHECK_FRICTION, 1, u->zeta_hat,
+                  "%s: zeta_perp = %.4g Pa s, zeta_hat = %.4g%s",
                   bk_friction_rule_name(u->friction), u->zeta_perp, u->zeta_hat,
                   u->d > 0.0 ? " (L/d from the diameter)" : "");
 }
@@ -852,13 +917,16 @@ static void run_setup(ctx_t *c, bk_scene_result *r)
     }
     c->eps_wb = rod_stored_length(&c->sp, c->u.L);
     r->eps_total = c->eps_wb;
-    r->lambda_def = c->simclass ? "lambda-beta" : NULL;
+    /* lambda-beta for the similarity class; else run_times asks the first
+     * time solved, or it stays general */
+    r->lambda_def = c->simclass ? BK_LAMBDA_BETA : BK_LAMBDA_GENERAL;
 }
 
 /* every time; the run fails only if none can be solved (or memory runs out) */
 static enum bk_status run_times(ctx_t *c, bk_scene_result *r, bk_error *err)
 {
     size_t ok = 0;
+    int lambda_decided = c->simclass;
     enum bk_status first = BK_OK, st;
     bk_error firsterr;
     bk_error_clear(&firsterr);
@@ -872,11 +940,13 @@ static enum bk_status run_times(ctx_t *c, bk_scene_result *r, bk_error *err)
         T->status = st;
         if (st == BK_OK) {
             ok++;
-            if (r->lambda_def == NULL) {
+            if (!lambda_decided) {
                 bk_value lv;
                 enum bk_lambda_def d;
-                if (bk_adiabatic_lambda(&c->sp, c->u.L, T->tau, c->tol, &lv, &d, NULL) == BK_OK)
-                    r->lambda_def = bk_lambda_def_name(d);
+                if (bk_adiabatic_lambda(&c->sp, c->u.L, T->tau, c->tol, &lv, &d, NULL) == BK_OK) {
+                    r->lambda_def = d;
+                    lambda_decided = 1;
+                }
             }
             continue;
         }
@@ -890,8 +960,6 @@ static enum bk_status run_times(ctx_t *c, bk_scene_result *r, bk_error *err)
         if (fatal)
             break;
     }
-    if (r->lambda_def == NULL)
-        r->lambda_def = "general";
     if (ok == 0 || first == BK_ENOMEM || first == BK_ECANCELED)
         return bk_error_set(err, first, firsterr.param, "no time could be solved: %s",
                             firsterr.msg);

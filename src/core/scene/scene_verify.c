@@ -32,31 +32,31 @@ static int wish_eq(const wish *a, const wish *b)
     return a->upper == b->upper && a->lower == b->lower && a->effects == b->effects;
 }
 
-static const bk_scene_effect *find_effect(const bk_scene_time *T, const char *name)
+static const bk_scene_effect *find_effect(const bk_scene_time *T, enum bk_scene_effect_id id)
 {
     for (int i = 0; i < T->neff; i++)
-        if (strcmp(T->effects[i].name, name) == 0)
+        if (T->effects[i].id == id)
             return &T->effects[i];
     return NULL;
 }
 
-static const bk_scene_check *find_check(const bk_scene_time *T, const char *name)
+static const bk_scene_check *find_check(const bk_scene_time *T, enum bk_scene_check_id id)
 {
     for (int i = 0; i < T->nchecks; i++)
-        if (strcmp(T->checks[i].name, name) == 0)
+        if (T->checks[i].id == id)
             return &T->checks[i];
     return NULL;
 }
 
-static void add(bk_scene_verify_time *V, const char *name, int sim, double size, const char *fmt,
-                ...) BK_PRINTF(5, 6);
-static void add(bk_scene_verify_time *V, const char *name, int sim, double size, const char *fmt,
-                ...)
+static void add(bk_scene_verify_time *V, enum bk_scene_effect_id id, int sim, double size,
+                const char *fmt, ...) BK_PRINTF(5, 6);
+static void add(bk_scene_verify_time *V, enum bk_scene_effect_id id, int sim, double size,
+                const char *fmt, ...)
 {
     if (V->neff >= (int)(sizeof V->effects / sizeof V->effects[0]))
         return;
     bk_scene_effect *e = &V->effects[V->neff++];
-    e->name = name;
+    e->id = id;
     e->included = sim;
     e->size = size;
     va_list ap;
@@ -69,39 +69,42 @@ static void add(bk_scene_verify_time *V, const char *name, int sim, double size,
 static wish decide(const bk_scene_result *r, const bk_scene_time *T, double tol,
                    bk_scene_verify_time *V)
 {
-    static const char *const always[] = {"free ends", "end interaction", "discreteness"};
+    static const enum bk_scene_effect_id always[] = {
+        BK_SCENE_EFFECT_FREE_ENDS, BK_SCENE_EFFECT_END_INTERACTION, BK_SCENE_EFFECT_DISCRETENESS};
     wish w = {0, 0, 0u};
     for (int i = 0; i < 3; i++) {
         const bk_scene_effect *e = find_effect(T, always[i]);
         add(V, always[i], 1, e ? e->size : 0.0,
             "always in the simulated finite free rod (scene: %.150s)", e ? e->criterion : "-");
     }
-    const bk_scene_effect *up = find_effect(T, "upper cutoff"),
-                          *lo = find_effect(T, "lower cutoff");
+    const bk_scene_effect *up = find_effect(T, BK_SCENE_EFFECT_UPPER_CUTOFF),
+                          *lo = find_effect(T, BK_SCENE_EFFECT_LOWER_CUTOFF);
     w.upper = up && up->included;
     w.lower = lo && lo->included;
     if (up)
-        add(V, "upper cutoff", w.upper, up->size, "%s as the scene decides (scene: %.150s)",
-            w.upper ? "simulated" : "left out", up->criterion);
+        add(V, BK_SCENE_EFFECT_UPPER_CUTOFF, w.upper, up->size,
+            "%s as the scene decides (scene: %.150s)", w.upper ? "simulated" : "left out",
+            up->criterion);
     if (lo)
-        add(V, "lower cutoff", w.lower, lo->size, "%s as the scene decides (scene: %.150s)",
-            w.lower ? "simulated" : "left out", lo->criterion);
+        add(V, BK_SCENE_EFFECT_LOWER_CUTOFF, w.lower, lo->size,
+            "%s as the scene decides (scene: %.150s)", w.lower ? "simulated" : "left out",
+            lo->criterion);
     double eps = r->eps_total;
     int an = ANISO_SAFETY * eps >= tol;
     w.effects = an ? BK_SIM_ANISOTROPY : 0u;
-    add(V, "anisotropy", an, eps,
+    add(V, BK_SCENE_EFFECT_ANISOTROPY, an, eps,
         "-(1 - zeta) int r'.d_tau r of Eq. tension-integral-eq, relative size eps = %.3g: "
         "%s (x10 %s tol)",
         eps, an ? "simulated" : "left out", an ? ">=" : "<");
     int two = r->spectrum.kind == BK_EPS0_THERMAL && r->spectrum.dims != 2;
-    add(V, "two components", two, 0.0, "%s",
+    add(V, BK_SCENE_EFFECT_TWO_COMPONENTS, two, 0.0, "%s",
         two ? "a thermal rod in 3D fluctuates in two transverse directions: simulated"
             : "one transverse component (a rod in a plane, or a spectrum without dims)");
-    const bk_scene_check *q = find_check(T, "quench");
-    add(V, "thermal noise", 0, q ? q->value : 0.0,
+    const bk_scene_check *q = find_check(T, BK_SCENE_CHECK_QUENCH);
+    add(V, BK_SCENE_EFFECT_THERMAL_NOISE, 0, q ? q->value : 0.0,
         "not simulated by libbuckle (sim.h); the theory leaves it out too (scene: %.140s)",
         q ? q->criterion : "no quench check");
-    add(V, "longitudinal bending", 0, eps,
+    add(V, BK_SCENE_EFFECT_LONGITUDINAL_BENDING, 0, eps,
         "not simulated (sim.h): O(eps Q^2) against the bulk tension, eps = %.3g", eps);
     return w;
 }
