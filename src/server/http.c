@@ -24,6 +24,7 @@
 #include <malloc.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <stdarg.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -147,10 +148,12 @@ static double now(void)
 /* ---- connections ---------------------------------------------------------- */
 
 /* Per connection (libmicrohttpd's socket context): its slow-client record
- * (guard.h) and its address's record (clients.h); either may be NULL. */
+ * (guard.h), its address's record (clients.h) and the relay's record
+ * (gate.h); any may be NULL. */
 typedef struct {
     bks_guarded *guard;
     bks_client *client;
+    bks_gate_link *link;
 } conn_ctx;
 
 static conn_ctx *conn_of(struct MHD_Connection *c)
@@ -424,11 +427,19 @@ static enum MHD_Result serve_metrics(bks_server *s, struct MHD_Connection *c, re
     bks_pool_stats_get(s->pool, &ps);
     bks_gate_stats gs;
     bks_gate_stats_get(s->gate, &gs);
-    bks_load_stats ls = {ps.waiting,      ps.capacity,         ps.share,
-                         ps.running,      ps.threads,          bks_clients_count(s->clients),
-                         gs.waiting,      ps.queue_full,       ps.share_full,
-                         gs.client_limit, gs.connection_limit, gs.header_timeouts,
-                         gs.refused_heads};
+    bks_load_stats ls = {ps.waiting,
+                         ps.capacity,
+                         ps.share,
+                         ps.running,
+                         ps.threads,
+                         bks_clients_count(s->clients),
+                         gs.waiting,
+                         ps.queue_full,
+                         ps.share_full,
+                         gs.client_limit,
+                         gs.connection_limit,
+                         gs.header_timeouts,
+                         gs.refused_heads + gs.relay_refusals};
     size_t len = 0;
     char *text = bks_metrics_render(s->metrics, &cs, &ls, &len);
     if (text == NULL)
@@ -1561,6 +1572,9 @@ static void completed(void *cls, struct MHD_Connection *c, void **req_cls,
     bks_server *s = cls;
     req_state *rs = *req_cls;
     bks_guard_phase(guarded(c), BKS_WAIT_HEADER); /* the next request's header */
+    conn_ctx *x = conn_of(c);
+    if (x)
+        bks_gate_done(x->link); /* the relay may send a refusal queued after it */
     if (rs == NULL)
         return;
     *req_cls = NULL;
@@ -1588,12 +1602,14 @@ static void conn_notify(void *cls, struct MHD_Connection *c, void **socket_ctx,
         const union MHD_ConnectionInfo *sa =
             MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
         x->guard = fd ? bks_guard_open(s->guard, (int)fd->connect_fd) : NULL;
+        x->link = fd ? bks_gate_link_take(s->gate, (int)fd->connect_fd) : NULL;
         /* the gate has checked the limit; here the address is only counted */
         x->client = sa ? bks_clients_acquire(s->clients, sa->client_addr, LONG_MAX) : NULL;
     } else if (*socket_ctx) {
         conn_ctx *x = *socket_ctx;
         bks_guard_close(s->guard, x->guard);
         bks_clients_release(s->clients, x->client);
+        bks_gate_link_release(x->link);
         free(x);
         *socket_ctx = NULL;
     }
@@ -1751,16 +1767,29 @@ static int listen_on(const bks_config *cfg, size_t max_head, char *err, size_t e
     return fd;
 }
 
+/* libmicrohttpd's messages to stderr, but for those about TCP options:
+ * its sockets are the gate's socketpairs (gate.h), where TCP_NODELAY and
+ * TCP_CORK do not exist and nothing is delayed. */
+static void mhd_log(void *cls, const char *fmt, va_list ap)
+{
+    (void)cls;
+    if (strstr(fmt, "option to %s state failed") || strstr(fmt, "push the data"))
+        return;
+    fputs("buckled: libmicrohttpd: ", stderr);
+    vfprintf(stderr, fmt, ap);
+}
+
 static int start_mhd(bks_server *s)
 {
     const bks_config *cfg = &s->cfg;
     unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO | MHD_USE_ITC |
                      MHD_USE_ERROR_LOG | MHD_ALLOW_SUSPEND_RESUME | MHD_USE_NO_LISTEN_SOCKET;
     s->d = MHD_start_daemon(
-        flags, 0, NULL, NULL, handler, s, MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads,
-        MHD_OPTION_CONNECTION_LIMIT, (unsigned)cfg->max_connections,
-        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout, MHD_OPTION_CONNECTION_MEMORY_LIMIT,
-        (size_t)cfg->conn_memory_kb * 1024, MHD_OPTION_STRICT_FOR_CLIENT,
+        flags, 0, NULL, NULL, handler, s, MHD_OPTION_EXTERNAL_LOGGER, mhd_log, s,
+        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)cfg->threads, MHD_OPTION_CONNECTION_LIMIT,
+        (unsigned)cfg->max_connections, MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)cfg->timeout,
+        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)cfg->conn_memory_kb * 1024,
+        MHD_OPTION_STRICT_FOR_CLIENT,
         (int)0, /* Host and framing: checked here, answered as problems */
         MHD_OPTION_URI_LOG_CALLBACK, uri_log, s, MHD_OPTION_NOTIFY_COMPLETED, completed, s,
         MHD_OPTION_NOTIFY_CONNECTION, conn_notify, s, MHD_OPTION_END);
@@ -1848,7 +1877,7 @@ unsigned bks_server_port(const bks_server *s)
 
 void bks_server_quiesce(bks_server *s)
 {
-    bks_gate_stop(s->gate); /* stops accepting, closes the listening socket */
+    bks_gate_quiesce(s->gate); /* closes the listening socket; relays go on */
 }
 
 int bks_server_drain(bks_server *s, double timeout)
@@ -1874,11 +1903,11 @@ void bks_server_stop(bks_server *s)
         return;
     /* cancel what still computes; the workers resume their connections */
     atomic_store(&s->stopping, 1);
-    bks_gate_stop(s->gate); /* no new connections; its counters stay readable */
+    bks_gate_quiesce(s->gate); /* no new connections; its counters stay readable */
     bks_pool_free(s->pool);
     if (s->d)
         MHD_stop_daemon(s->d);
-    bks_gate_free(s->gate); /* after the I/O threads, which read it */
+    bks_gate_free(s->gate); /* after the I/O threads, which read it; lets answers drain */
     bks_guard_free(s->guard);
     bks_clients_free(s->clients);
     static_free(&s->dashboard);

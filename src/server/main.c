@@ -12,6 +12,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/resource.h>
 
 #include <jansson.h>
 
@@ -36,6 +37,13 @@ int main(int argc, char **argv)
     json_object_seed(0);
     bk_library_init();
     signal(SIGPIPE, SIG_IGN);
+    /* a relayed connection holds three descriptors (the client's socket and
+     * both ends of its socketpair, gate.h): the soft limit up to the hard */
+    struct rlimit nofile;
+    if (getrlimit(RLIMIT_NOFILE, &nofile) == 0 && nofile.rlim_cur < nofile.rlim_max) {
+        nofile.rlim_cur = nofile.rlim_max;
+        setrlimit(RLIMIT_NOFILE, &nofile);
+    }
     sigset_t set;
     sigemptyset(&set);
     sigaddset(&set, SIGTERM);

@@ -267,11 +267,13 @@ static void render_load(sbuf *b, const bks_load_stats *ls)
         "buckled_rejections_total{reason=\"connections\"} %lu\n",
         ls->queue_full, ls->share_full, ls->client_limit, ls->connection_limit);
     series(b, "buckled_gate_waiting", "gauge",
-           "Connections whose first request head is not complete yet.",
+           "Connections the gate holds without libmicrohttpd: first head not complete, or "
+           "answered and closing.",
            (unsigned long long)(ls->gate_waiting > 0 ? ls->gate_waiting : 0));
-    series(b, "buckled_gate_refused_total", "counter",
-           "First request heads refused before libmicrohttpd (malformed or too large).",
-           ls->refused_heads);
+    series(
+        b, "buckled_gate_refused_total", "counter",
+        "Request heads and chunk framing refused before libmicrohttpd (malformed or too large).",
+        ls->refused_heads);
     series(b, "buckled_gate_header_timeouts_total", "counter",
            "Connections closed without a complete first head within --header-timeout.",
            ls->header_timeouts);

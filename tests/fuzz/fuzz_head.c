@@ -20,7 +20,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const char *buf = (const char *)data + 1;
     size_t n = size - 1;
     bks_head_refusal why;
-    enum bks_head_verdict v = bks_head_screen(buf, n, limit, &why);
+    enum bks_head_verdict v = bks_head_screen(buf, n, limit, &why, NULL);
     if (v == BKS_HEAD_REFUSE) {
         static const int ok[] = {400, 413, 414, 431, 501, 505};
         int found = 0;
@@ -43,7 +43,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 __builtin_trap();
         /* the verdict depends on the head alone */
         bks_head_refusal w2;
-        if (bks_head_screen(buf, (size_t)(end - buf), limit, &w2) != BKS_HEAD_OK)
+        if (bks_head_screen(buf, (size_t)(end - buf), limit, &w2, NULL) != BKS_HEAD_OK)
             __builtin_trap();
     }
     return 0;

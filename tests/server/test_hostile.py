@@ -530,6 +530,155 @@ def matrix_rows():
     return rows + simulate_rows()
 
 
+# ---- later requests on a connection, and chunk framing --------------------
+# The gate relays every byte (src/server/gate.c): the second and later heads
+# of a kept-alive or pipelined connection and the framing of chunked bodies
+# are screened like a first head, so libmicrohttpd's HTML never answers.
+def keep(target="/healthz", close=False):
+    """A clean request that keeps the connection open (or the last one)."""
+    return (b"GET " + v1(target).encode() + b" HTTP/1.1\r\nHost: 127.0.0.1\r\n" +
+            (b"Connection: close\r\n" if close else b"") + b"\r\n")
+
+
+def chunked(body_framing, extra=()):
+    """POST /scene whose chunked body is body_framing, kept alive."""
+    h = b"".join(x.encode() + b"\r\n" for x in extra)
+    return (b"POST /v1/scene HTTP/1.1\r\nHost: 127.0.0.1\r\n" + JSON.encode() + b"\r\n"
+            b"Transfer-Encoding: chunked\r\n" + h + b"\r\n" + body_framing)
+
+
+def in_chunks(body, ext=b"", trailer=b""):
+    """body as two well-formed chunks, then the last chunk."""
+    a, b = body[:7], body[7:]
+    return (b"%x" % len(a) + ext + b"\r\n" + a + b"\r\n" + b"%x\r\n" % len(b) + b + b"\r\n" +
+            b"0\r\n" + trailer + b"\r\n")
+
+
+def keepalive_rows():
+    """(name, [what to send, in turns], [statuses of every answer], slug of the last)."""
+    sc = scene()
+    bad_heads = [
+        ("Content-Length -1", b"GET /healthz HTTP/1.1\r\nHost: x\r\nContent-Length: -1\r\n\r\n", 400, "bad-request"),
+        ("bare LF", b"GET /healthz HTTP/1.1\nHost: x\n\n", 400, "bad-request"),
+        ("obs-fold", b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-A: 1\r\n folded\r\n\r\n", 400, "bad-request"),
+        ("header without colon", b"GET /healthz HTTP/1.1\r\nHost: x\r\nNoColon\r\n\r\n", 400, "bad-request"),
+        ("HTTP/2.0", b"GET /healthz HTTP/2.0\r\nHost: x\r\n\r\n", 505, "http-version-not-supported"),
+        ("Transfer-Encoding gzip", b"POST /v1/scene HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: gzip\r\n\r\n", 501, "not-implemented"),
+        ("Content-Length and chunked", b"POST /v1/scene HTTP/1.1\r\nHost: x\r\nContent-Length: 5\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n", 400, "bad-request"),
+        ("two Content-Length", b"POST /v1/scene HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\nContent-Length: 2\r\n\r\n{}", 400, "bad-request"),
+        ("head of 200 KiB", b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * 204800 + b"\r\n\r\n", 431, "header-fields-too-large"),
+        ("request line of 200 KiB", b"GET /v1/alpha?beta=" + b"2" * 204800 + b" HTTP/1.1\r\nHost: x\r\n\r\n", 414, "uri-too-long"),
+    ]
+    rows = []
+    for name, bad, st, slug in bad_heads:
+        rows.append((f"keep-alive, 2nd request: {name}", [keep(), bad], [200, st], slug))
+        rows.append((f"pipelined, 3rd request: {name}", [keep() + keep("/alpha?beta=2") + bad], [200, 200, st], slug))
+    bad_chunks = [
+        ("chunk size not hex", b"zz\r\n{}\r\n0\r\n\r\n", 400, "bad-request"),
+        ("space after the chunk size", b"2 \r\n{}\r\n0\r\n\r\n", 400, "bad-request"),
+        ("bare LF after the chunk size", b"2\n{}\r\n0\r\n\r\n", 400, "bad-request"),
+        ("no CRLF after the chunk data", b"2\r\n{}0\r\n\r\n", 400, "bad-request"),
+        ("bare LF after the chunk data", b"2\r\n{}\n0\r\n\r\n", 400, "bad-request"),
+        ("chunk extension of 2000 bytes", b"2;" + b"e" * 2000 + b"\r\n{}\r\n0\r\n\r\n", 400, "bad-request"),
+        ("control byte in a chunk extension", b"2;a\x01b\r\n{}\r\n0\r\n\r\n", 400, "bad-request"),
+        ("chunk size of 17 hex digits", b"1" * 17 + b"\r\n{}\r\n0\r\n\r\n", 413, "payload-too-large"),
+        ("chunk size 2^63", b"8000000000000000\r\n{}\r\n0\r\n\r\n", 413, "payload-too-large"),
+        ("negative chunk size", b"-2\r\n{}\r\n0\r\n\r\n", 400, "bad-request"),
+        ("bad framing after a good chunk", b"7\r\n" + sc[:7] + b"\r\nxyz\r\n", 400, "bad-request"),
+        ("trailer with bare LF", b"2\r\n{}\r\n0\r\nX-T: 1\n\r\n", 400, "bad-request"),
+        ("trailer obs-fold", b"2\r\n{}\r\n0\r\nX-T: 1\r\n more\r\n\r\n", 400, "bad-request"),
+        ("Content-Length in the trailer", b"2\r\n{}\r\n0\r\nContent-Length: 9\r\n\r\n", 400, "bad-request"),
+        ("trailer of 5 KiB", b"2\r\n{}\r\n0\r\nX-T: " + b"t" * 5000 + b"\r\n\r\n", 431, "header-fields-too-large"),
+    ]
+    for name, framing, st, slug in bad_chunks:
+        rows.append((f"chunked body: {name}", [chunked(framing)], [st], slug))
+        rows.append((f"keep-alive, 2nd request's chunked body: {name}", [keep(), chunked(framing)], [200, st], slug))
+    good = [
+        ("two chunks", in_chunks(sc)),
+        ("a chunk extension", in_chunks(sc, ext=b";name=value;flag")),
+        ("a trailer field", in_chunks(sc, trailer=b"X-Trailer: 1\r\n")),
+        ("hex size in capitals with leading zeros", b"%04X\r\n" % len(sc) + sc + b"\r\n000\r\n\r\n"),
+    ]
+    for name, framing in good:
+        rows.append((f"chunked body: {name} (accepted)", [chunked(framing), keep(close=True)], [200, 200], None))
+    rows.append(("keep-alive: three good requests, chunked between",
+                 [keep(), chunked(in_chunks(sc)), keep("/alpha?beta=2", close=True)], [200, 200, 200], None))
+    rows.append(("pipelined: five good requests, chunked among them",
+                 [keep() + chunked(in_chunks(sc)) + keep("/alpha?beta=2") + chunked(in_chunks(sc, ext=b";x")) +
+                  keep(close=True)], [200] * 5, None))
+    rows.append(("pipelined: good, bad, good (the third is not answered)",
+                 [keep() + b"GET /healthz HTTP/1.1\nHost: x\n\n" + keep()], [200, 400], "bad-request"))
+    return rows
+
+
+def parse_all(data):
+    """Every response in data: [(status, headers, body)], 100 Continue skipped."""
+    out = []
+    while data.startswith(b"HTTP/"):
+        head, sep, rest = data.partition(b"\r\n\r\n")
+        st, h, _ = parse(head + sep)
+        if st == 100:
+            data = rest
+            continue
+        n = int(h.get("content-length", "0"))
+        out.append((st, h, rest[:n]))
+        data = rest[n:]
+    return out, data
+
+
+def converse(port, turns, timeout=10.0):
+    """Send each turn on one connection; after each but the last, read one
+    answer; then read until the server closes.  (answers, leftover bytes)."""
+    s = socket.create_connection(("127.0.0.1", port))
+    s.settimeout(timeout)
+    data = b""
+    try:
+        for i, t in enumerate(turns):
+            s.sendall(t)
+            while i < len(turns) - 1 and len(parse_all(data)[0]) <= i:
+                d = s.recv(1 << 20)
+                if not d:
+                    break
+                data += d
+        while True:
+            d = s.recv(1 << 20)
+            if not d:
+                break
+            data += d
+    except (socket.timeout, ConnectionResetError, BrokenPipeError):
+        pass
+    s.close()
+    return parse_all(data)
+
+
+def check_keepalive(d):
+    rows = keepalive_rows()
+    for name, turns, want, slug in rows:
+        t0 = time.monotonic()
+        answers, rest = converse(d.port, turns, timeout=5.0 * SLACK)
+        dt = time.monotonic() - t0
+        got = [a[0] for a in answers]
+        ok(got == want, f"{name}: statuses {want} (got {got}, left {rest[:120]!r})")
+        ok(rest == b"", f"{name}: nothing but whole answers (left {rest[:120]!r})")
+        ok(all(b"<html" not in a[2].lower() for a in answers), f"{name}: no HTML page")
+        ok(dt <= 3.0 * SLACK, f"{name}: answered in {dt:.2f} s")
+        if answers and slug:
+            st, h, b = answers[-1]
+            ok(h.get("content-type") == "application/problem+json",
+               f"{name}: problem+json (got {h.get('content-type')})")
+            try:
+                j = json.loads(b)
+            except ValueError:
+                j = {}
+            ok(j.get("type") == "/problems/" + slug and j.get("status") == want[-1],
+               f"{name}: type /problems/{slug} (got {j.get('type')})")
+            ok(h.get("access-control-allow-origin") == "*" and h.get("cache-control") == "no-store",
+               f"{name}: CORS and no-store on the problem")
+        hs, _, _, hdt = get(d.port, "/healthz")
+        ok(hs == 200 and hdt < 1.0 * SLACK, f"{name}: /healthz right after: {hs} in {hdt:.3f} s")
+    return len(rows)
+
+
 def group_matrix(exe):
     d = Daemon(exe, "--deadline", "2")
     try:
@@ -575,6 +724,7 @@ def group_matrix(exe):
             hs, _, hb, hdt = get(d.port, "/healthz")
             ok(hs == 200 and hdt < 1.0 * SLACK, f"{name}: /healthz right after: {hs} in {hdt:.3f} s")
         print(f"matrix: {len(rows)} requests, slowest answer {worst:.2f} s")
+        print(f"matrix: {check_keepalive(d)} kept-alive, pipelined and chunked conversations")
         fit = most_expensive_simulation(d.port)
         if fit:
             simulation_cancelled(d, *fit)
