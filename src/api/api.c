@@ -110,7 +110,8 @@ json_t *bkp_meta(const char *request)
 typedef struct {
     char *s;
     size_t len, cap;
-    int oom;
+    int oom;        /* out of memory, or stopped by the interrupt hook */
+    unsigned count; /* values written: the hook is polled every 4096 */
 } wbuf;
 
 static void w_put(wbuf *w, const char *p, size_t n)
@@ -182,6 +183,10 @@ static void w_value(wbuf *w, json_t *j, int depth)
         w->oom = 1; /* our bodies are a few levels deep: a guard, not a path */
         return;
     }
+    /* encoding a large body takes as long as computing it: it counts in the
+     * compute deadline (the daemon's hook; the CLI has none) */
+    if ((++w->count & 4095) == 0 && !w->oom && bk_interrupted())
+        w->oom = 1;
     switch (json_typeof(j)) {
     case JSON_OBJECT: {
         const char *k;
@@ -226,7 +231,7 @@ static void w_value(wbuf *w, json_t *j, int depth)
 
 char *bkp_json_dump(json_t *j)
 {
-    wbuf w = {NULL, 0, 0, 0};
+    wbuf w = {NULL, 0, 0, 0, 0};
     w_value(&w, j, 0);
     w_put(&w, "\n", 1);
     if (w.oom) {
@@ -235,6 +240,18 @@ char *bkp_json_dump(json_t *j)
     }
     w.s[w.len] = '\0';
     return w.s;
+}
+
+void bkp_dump_failed(bk_response *out, const char *endpoint)
+{
+    if (bk_interrupted())
+        bk_response_problem(out, 422, "deadline-exceeded", "Compute deadline exceeded",
+                            bkp_cost_param(endpoint),
+                            "the answer was not encoded by the compute deadline (encoding "
+                            "counts in it); ask for fewer values, or run it with the CLI, "
+                            "which has no deadline");
+    else
+        bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
 }
 
 json_t *bkp_json_body(const char *body, size_t len, bk_response *out)
@@ -514,7 +531,7 @@ static char *encode_csv(json_t *body, const bkp_column *cols, const char *reques
 {
     csv_col c[32];
     size_t nrow, ncol = csv_pick(body, cols, c, 32, &nrow);
-    wbuf w = {NULL, 0, 0, 0};
+    wbuf w = {NULL, 0, 0, 0, 0};
     char line[512];
     snprintf(line, sizeof line, "# buckle %s, API %s: ", BK_VERSION, BK_API_VERSION);
     w_put(&w, line, strlen(line));
@@ -586,7 +603,7 @@ void bk_api_execute(const bk_request *req, bk_response *out)
         req->csv ? encode_csv(o.body, req->ep->csv_columns, request) : bkp_json_dump(o.body);
     json_decref(o.body);
     if (s == NULL) {
-        bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
+        bkp_dump_failed(out, req->ep->path);
         return;
     }
     out->status = 200;

@@ -77,8 +77,12 @@ void bkp_set_value_array(bkp_out *o, json_t *obj, const char *key, const double 
 void bkp_set_real_or_null(bkp_out *o, json_t *obj, const char *key, double v);
 
 /* The wire form of a body: json_dumps (compact, 17 significant digits) plus
- * a trailing newline.  malloc'd; NULL on allocation failure. */
+ * a trailing newline.  malloc'd; NULL on allocation failure or when the
+ * calling thread's interrupt hook (polled every 4096 values) stops it;
+ * then bkp_dump_failed(out, endpoint) answers 422 deadline-exceeded
+ * (param: bkp_cost_param(endpoint)) or 503. */
 char *bkp_json_dump(json_t *j);
+void bkp_dump_failed(bk_response *out, const char *endpoint);
 
 /* Monotonic clock, seconds. */
 double bkp_now(void);

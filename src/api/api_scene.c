@@ -787,7 +787,7 @@ void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_
     } else {
         char *s = bkp_json_dump(o.body);
         if (s == NULL) {
-            bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
+            bkp_dump_failed(out, "scene");
         } else {
             out->status = 200;
             out->content_type = "application/json";

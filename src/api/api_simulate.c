@@ -634,7 +634,7 @@ static void respond(bk_response *out, bkp_out *o)
     }
     char *s = bkp_json_dump(o->body);
     if (s == NULL) {
-        bk_response_problem(out, 503, "overloaded", "Out of memory", NULL, "out of memory");
+        bkp_dump_failed(out, "simulate");
         return;
     }
     out->status = 200;

@@ -171,6 +171,26 @@ static void test_interrupt(void)
     check_cut("alpha/curve, n = 1000, cut after 5", j, hs, "n");
     json_decref(j);
 
+    /* the encoding of the body counts in the deadline: count every poll of
+     * a 20000-tau /bulk, then stop at the last, which is the encoder's */
+    const char *const big[] = {"spectrum=flat", "n_max=1e20", "tau_min=1e-9",
+                               "tau_max=1",     "n=20000",    NULL};
+    k = (counter){0, 1 << 30};
+    bk_interrupt_set(count_hook, &k);
+    j = handle("bulk", big, &hs);
+    bk_interrupt_set(NULL, NULL);
+    json_decref(j);
+    int total = k.calls;
+    k = (counter){0, total - 1};
+    bk_interrupt_set(count_hook, &k);
+    j = handle("bulk", big, &hs);
+    bk_interrupt_set(NULL, NULL);
+    check_cut("bulk, 20000 taus, cut at the encoder's last poll", j, hs, "tau");
+    const char *detail = json_string_value(json_object_get(j, "detail"));
+    bkt_ok(detail && strstr(detail, "encoded"), "... the encoding was cut (%d polls): %s", total,
+           detail ? detail : "-");
+    json_decref(j);
+
     k = (counter){0, 1};
     bk_interrupt_set(count_hook, &k);
     bk_response r;

@@ -698,12 +698,10 @@ def group_matrix(exe):
                 pick = [w for w in want if w[0] == st and (w[1] is None or "/problems/" + w[1] == jt)]
                 want, slug, param = pick[0] if pick else want[0]
             ok(st == want, f"{name}: status {want} (got {st}: {b[:160]!r})")
-            # the deadline bounds the computation; a result body over 1 MB
-            # (the 100 000-point grids: 15 MB) is also encoded and sent,
-            # allowed at 10 MB/s on top
-            extra = max(0, len(b) - 1_000_000) / 1e7 if st == 200 else 0.0
-            ok(dt <= (3.0 + extra) * SLACK,
-               f"{name}: answered in {dt:.2f} s (deadline 2 s + 1 s + {extra:.2f} s for the body)")
+            # the deadline bounds the computation and the encoding of its
+            # body (src/api/api.c bkp_json_dump polls the hook): every
+            # answer, the 15 MB bodies of the 100 000-point grids included
+            ok(dt <= 3.0 * SLACK, f"{name}: answered in {dt:.2f} s (deadline 2 s + 1 s)")
             if slug is None:
                 ok(st != 200 or h.get("content-type", "").startswith(("application/json", "text/", "application/yaml")),
                    f"{name}: a result ({h.get('content-type')})")
