@@ -1631,7 +1631,7 @@ static int make_static(bks_server *s, char *err, size_t errlen)
     } else if ((page = malloc(len + 1)) != NULL) {
         memcpy(page, bks_dashboard_html, len);
     }
-    char *health = malloc(128);
+    char *health = malloc(256);
     char *icon = malloc(bks_favicon_svg_len + 1);
     if (page == NULL || health == NULL || icon == NULL) {
         free(page);
@@ -1640,7 +1640,11 @@ static int make_static(bks_server *s, char *err, size_t errlen)
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    snprintf(health, 128, "{\"status\":\"ok\",\"version\":\"%s\"}\n", BK_VERSION);
+    /* meta as on every body (docs/API.md "Versions") */
+    snprintf(health, 256,
+             "{\"status\":\"ok\",\"version\":\"%s\",\"meta\":{\"software\":\"buckle\","
+             "\"version\":\"%s\",\"api\":\"%s\",\"request\":\"GET /healthz\"}}\n",
+             BK_VERSION, BK_VERSION, BK_API_VERSION);
     if (static_init(&s->dashboard, page, len, "text/html; charset=utf-8", CC_REVALIDATE) ||
         static_init(&s->healthz, health, strlen(health), CT_JSON, CC_NONE) ||
         static_init(&s->favicon, memcpy(icon, bks_favicon_svg, bks_favicon_svg_len),

@@ -69,7 +69,7 @@ get() { # PATH -> body (HTTP/1.0 over bash's /dev/tcp: minbase has no curl)
   printf 'GET %s HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n' "$1" >&3
   sed '1,/^\r$/d' <&3; exec 3<&-
 }
-[ "$(get /healthz)" = '{"status":"ok","version":"'"$ver"'"}' ] || fail "/healthz: $(get /healthz)"
+[ "$(get /healthz)" = '{"status":"ok","version":"'"$ver"'","meta":{"software":"buckle","version":"'"$ver"'","api":"v1","request":"GET /healthz"}}' ] || fail "/healthz: $(get /healthz)"
 [ "$(get '/v1/alpha?beta=2')" = "$cli" ] || fail "/alpha body differs from the CLI's"
 get /openapi.yaml | cmp -s - /usr/share/buckle/openapi.yaml || fail "/openapi.yaml is not /usr/share/buckle/openapi.yaml"
 echo "debian: buckled on port $port: /healthz, /alpha == CLI, /openapi.yaml from /usr/share/buckle"

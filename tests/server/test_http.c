@@ -691,8 +691,10 @@ static void group_basic(void)
     /* service resources */
     r = get("/healthz");
     bkt_ok(r.status == 200 && strncmp(r.ctype, "application/json", 16) == 0 &&
-               strstr(r.body.data, "\"status\":\"ok\"") && has(&r, "ETag", NULL),
-           "/healthz");
+               strstr(r.body.data, "\"status\":\"ok\"") && has(&r, "ETag", NULL) &&
+               strstr(r.body.data, "\"meta\":{\"software\":\"buckle\",\"version\":\"" BK_VERSION
+                                   "\",\"api\":\"v1\",\"request\":\"GET /healthz\"}"),
+           "/healthz (with meta)");
     resp_free(&r);
     r = get("/openapi.yaml");
     bkt_ok(r.status == 200 && strncmp(r.body.data, "openapi: 3.1", 12) == 0 &&
