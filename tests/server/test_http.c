@@ -1439,7 +1439,11 @@ int main(int argc, char **argv)
     const char *evict[] = {"--cache-mb", "1", NULL};
     const char *conc[] = {"--threads", "4", NULL};
     const char *over[] = {"--max-connections", "8", "--threads", "2", NULL};
-    const char *two[] = {"--threads", "2", "--shutdown-timeout", "120", NULL};
+    /* the slow request of the shutdown group (a 15 MB body, computed and
+     * encoded under the deadline) must not become a deadline problem on a
+     * loaded machine: the group is about SIGTERM */
+    const char *two[] = {"--threads", "2", "--shutdown-timeout", "120", "--deadline",
+                         "120",       NULL};
     /* the CLI has no deadline: a loaded machine must not turn a daemon body
      * into a deadline problem the CLI never gives */
     const char *same[] = {"--deadline", "60", NULL};
