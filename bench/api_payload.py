@@ -12,7 +12,9 @@ daemon) it also starts that daemon on 127.0.0.1 (port 0, no access log),
 fills its cache with three answers, reads the bytes it sends for each
 without and with `Accept-Encoding: gzip`, and runs wrk against each,
 identity and gzip alternating, REPS times (env: REPS=3, DURATION=5 s,
-CONNS=4, THREADS=1): the median requests/s of each.  Prints Markdown
+CONNS=4, THREADS=1): the median requests/s of each, and the daemon's
+CPU time per request (/proc/PID/stat over the run: less sensitive to what
+else the machine runs than requests/s).  Prints Markdown
 tables and the load average (uptime) before and after; not a test."""
 import gzip
 import os
@@ -64,10 +66,25 @@ def wrk(url, headers, duration, conns, threads):
         args += ["-H", "%s: %s" % (k, v)]
     out = subprocess.run(args + [url], capture_output=True, text=True, check=True).stdout
     m = re.search(r"^Requests/sec:\s+([0-9.]+)", out, re.M)
+    n = re.search(r"^\s*(\d+) requests in", out, re.M)
     bad = re.search(r"Non-2xx or 3xx responses: (\d+)", out)
-    if m is None or bad:
+    if m is None or n is None or bad:
         raise SystemExit("api_payload: wrk failed on %s:\n%s" % (url, out))
-    return float(m.group(1))
+    return float(m.group(1)), int(n.group(1))
+
+
+def cpu_seconds(pid):
+    """user + system CPU time of a process so far (/proc/PID/stat)"""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def measured(d, url, headers, duration, conns, threads):
+    """(requests/s, the daemon's CPU microseconds per request) of one wrk run"""
+    c0 = cpu_seconds(d.pid)
+    rps, n = wrk(url, headers, duration, conns, threads)
+    return rps, 1e6 * (cpu_seconds(d.pid) - c0) / n
 
 
 def uptime():
@@ -98,8 +115,8 @@ def wrk_table(buckled):
               (threads, conns, duration, reps, os.cpu_count()))
         print("before: " + uptime())
         print()
-        print("| cached answer | identity bytes | gzip bytes | identity req/s, median (min–max) | gzip req/s | gzip/identity (medians) |")
-        print("|---|---:|---:|---:|---:|---:|")
+        print("| cached answer | identity bytes | gzip bytes | identity req/s, median (min–max) | gzip req/s | gzip/identity (medians) | daemon CPU µs/request, identity | gzip |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
         for label, target in WRK_TARGETS:
             fetch(base, target, {})  # computes and stores
             st, hi, bi = fetch(base, target, {})
@@ -110,11 +127,12 @@ def wrk_table(buckled):
                 raise SystemExit("api_payload: %s is not a cached answer in both encodings" % target)
             ri, rg = [], []
             for _ in range(reps):
-                ri.append(wrk(base + target, {}, duration, conns, threads))
-                rg.append(wrk(base + target, GZIP, duration, conns, threads))
-            mi, mg = statistics.median(ri), statistics.median(rg)
-            span = lambda r: "%.0f (%.0f–%.0f)" % (statistics.median(r), min(r), max(r))
-            print("| %s | %d | %d | %s | %s | %.2f |" % (label, len(bi), len(bg), span(ri), span(rg), mg / mi))
+                ri.append(measured(d, base + target, {}, duration, conns, threads))
+                rg.append(measured(d, base + target, GZIP, duration, conns, threads))
+            med = lambda r, k: statistics.median(x[k] for x in r)
+            span = lambda r: "%.0f (%.0f–%.0f)" % (med(r, 0), min(x[0] for x in r), max(x[0] for x in r))
+            print("| %s | %d | %d | %s | %s | %.2f | %.0f | %.0f |" %
+                  (label, len(bi), len(bg), span(ri), span(rg), med(rg, 0) / med(ri, 0), med(ri, 1), med(rg, 1)))
         print()
         print("after: " + uptime())
     finally:
