@@ -60,7 +60,7 @@ const scBody: components["schemas"]["SceneRequest"] = {
   times: [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 1, 10], observables: ["tension_mid", "lambda", "delta_R", "delta_RG"], tol: 1e-6 };
 ok(isDeepStrictEqual(scBody, json("scene-actin.json")), "docs/scene-actin.json is the typed request");
 const sc = await client.POST("/v1/scene", { body: scBody });
-ok(sc.data !== undefined && sc.data.spectrum.kind === "thermal" && sc.data.times.length > 0, "POST /v1/scene");
+ok(sc.data !== undefined && sc.data.spectrum.kind === "thermal" && sc.data.times.length > 0, `POST /v1/scene (${sc.response.status} ${sc.error && sc.error.type})`);
 
 // the request typed by the spec (a renamed member fails the compile), and the
 // very body of docs/simulate-hinged.json
@@ -73,7 +73,7 @@ const st = sim.data && sim.data.times[1];
 ok(sim.data !== undefined && sim.data.times.length === 2 && sim.data.meta.request === "POST /v1/simulate" &&
    st !== undefined && st.tension_mean !== undefined && st.Phi_mid !== undefined && st.tension_mid === undefined &&
    st.tension_mean.theory !== null && Math.abs(st.tension_mean.value / st.tension_mean.theory.value - 1) < 1e-3,
-   "POST /v1/simulate: tension_mean and Phi_mid, typed, against the theory");
+   `POST /v1/simulate: tension_mean and Phi_mid, typed, against the theory (${sim.response.status} ${sim.error && sim.error.type}: ${sim.error && sim.error.detail})`);
 
 // the service resources: /healthz typed, the text ones as text
 const hz = await client.GET("/healthz");

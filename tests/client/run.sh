@@ -20,7 +20,9 @@ ln -sfn "$here/node_modules" "$out/node_modules"
 (cd "$out" && node "$here/node_modules/typescript/bin/tsc" -p tsconfig.json)
 echo "client: tsc --strict: no errors"
 log=$out/buckled.log
-"$buckled" --bind 127.0.0.1 --port 0 --no-access-log > "$out/port" 2> "$log" &
+# a long compute deadline: the answers are typed, whatever the machine's load
+# (a loaded machine can take more than the default 2 s for POST /v1/simulate)
+"$buckled" --bind 127.0.0.1 --port 0 --no-access-log --deadline 120 > "$out/port" 2> "$log" &
 pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null || true' EXIT
 for _ in $(seq 100); do grep -q listening "$out/port" 2>/dev/null && break; sleep 0.1; done

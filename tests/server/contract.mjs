@@ -175,7 +175,8 @@ ok(missing.status === 2 && /No such file or directory/.test(missing.stdout + mis
    "buckle scene missing.json names the reason (errno text)");
 
 // ---- 4. against the daemon -------------------------------------------------
-const d = spawn(buckled, ["--bind", "127.0.0.1", "--port", "0", "--no-access-log"], { stdio: ["ignore", "pipe", "inherit"] });
+// a long compute deadline: the rows' answers must not depend on the machine's load
+const d = spawn(buckled, ["--bind", "127.0.0.1", "--port", "0", "--no-access-log", "--deadline", "120"], { stdio: ["ignore", "pipe", "inherit"] });
 const port = await new Promise((res, rej) => {
   let out = "";
   const t = setTimeout(() => rej(new Error("buckled did not start")), 10000);
