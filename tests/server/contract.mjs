@@ -322,7 +322,12 @@ ok(gz.status === 200 && gz.headers.get("content-encoding") === "gzip" && /accept
 const enc = await call("POST", "/v1/scene", JSON.stringify(SCENE), { "Content-Encoding": "gzip" });
 ok(enc.status === 415 && enc.json && enc.json.type === "/problems/unsupported-media-type",
    `POST /v1/scene with Content-Encoding: gzip: 415 (got ${enc.status} ${enc.json && enc.json.type})`);
-// on a new connection (fetch would reuse one: see the report of issue 13)
+// on a new connection, and on one that has served a request before (before
+// the gate screened every head, libmicrohttpd's HTML page answered that one)
+const reused = await call("GET", "/v1/alpha?beta=" + "2".repeat(200000), undefined, { Origin: "http://example.org" });
+ok(reused.status === 414 && (reused.headers.get("content-type") || "").startsWith("application/problem+json") &&
+   reused.headers.get("access-control-allow-origin") === "*",
+   `a 200 kB request line on a reused connection: 414 problem+json with CORS (got ${reused.status} ${reused.headers.get("content-type")})`);
 const long = await new Promise((res, rej) => {
   const target = "/v1/alpha?beta=" + "2".repeat(200000);
   const q = http.get({ host: "127.0.0.1", port, path: target, agent: false, headers: { Origin: "http://example.org" } }, (r) => {
@@ -355,6 +360,6 @@ const old = await call("GET", "/profile?type=II&beta=2&xi=0.5&xi=1");
 ok(old.status === 308 && old.headers.get("location") === "/v1/profile?type=II&beta=2&xi=0.5&xi=1", `the old path redirects (${old.status} ${old.headers.get("location")})`);
 d.kill("SIGTERM");
 await new Promise((res) => d.on("exit", res));
-ok(validated >= rows.length + 2 * lists.length + every.length + 15, `${validated} answers validated against openapi.yaml`);
+ok(validated >= rows.length + 2 * lists.length + every.length + 16, `${validated} answers validated against openapi.yaml`);
 console.log(`contract: ${passed} passed, ${failed} failed; ${validated} answers validated against openapi.yaml`);
 process.exit(failed || passed < 100 ? 1 : 0);
