@@ -73,6 +73,12 @@ BK_API const char *bk_strerror(enum bk_status status);
  * status-returning function without BK_WUR: it returns its own argument. */
 BK_API enum bk_status bk_error_set(bk_error *err, enum bk_status status, const char *param,
                                    const char *fmt, ...) BK_PRINTF(4, 5);
+#ifdef __clang_analyzer__
+/* For clang's static analyzer only (it cannot see status.c from another
+ * file): the call returns its status, so a failed path is not taken for a
+ * successful one (.clang-tidy). */
+#define bk_error_set(err, status, ...) ((void)(bk_error_set)(err, status, __VA_ARGS__), (status))
+#endif
 
 /* Reset *err (if not NULL) to BK_OK with empty strings. */
 BK_API void bk_error_clear(bk_error *err);

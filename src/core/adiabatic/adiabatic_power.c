@@ -147,7 +147,8 @@ static double ln_lower(double s, double x, double *rel)
     return x < s + 1.0 ? ln_lower_series(s, x) : lg.val + log1p(-exp(ln_upper_cf(s, x) - lg.val));
 }
 
-/* ln Gamma(s, x), any real s, x > 0 (s > 0 or x > 0), with relative error */
+/* ln Gamma(s, x), any real s, x > 0 (s > 0 or x > 0), with relative error;
+ * NaN if it cannot be computed */
 static double ln_upper(double s, double x, double *rel)
 {
     gsl_sf_result r;
@@ -158,8 +159,12 @@ static double ln_upper(double s, double x, double *rel)
          * Gauss-Legendre in ln t (t^s e^-t is smooth there), no cancellation. */
         gpar g = {s};
         double r1, lI = gl_log_integral(glog, &g, log(x), 0.0, 32, &r1);
-        if (gsl_sf_gamma_inc_e(s, 1.0, &r) != GSL_SUCCESS || !isfinite(lI))
-            return -INFINITY;
+        if (gsl_sf_gamma_inc_e(s, 1.0, &r) != GSL_SUCCESS || !isfinite(lI)) {
+            /* not computable: NaN (the caller refuses it), not -inf, which
+             * would say Gamma(s, x) = 0; and *rel written on every path */
+            *rel = 0.0;
+            return NAN;
+        }
         double I = exp(lI), tot = r.val + I;
         *rel = (r.err + r1 * I) / tot + 4.0 * DBL_EPSILON;
         return log(tot);

@@ -8,6 +8,8 @@
 
 #include <gsl/gsl_errno.h>
 
+#undef bk_error_set /* the analyzer's macro (status.h); here is the function */
+
 const char *bk_strerror(enum bk_status status)
 {
     switch (status) {
