@@ -544,8 +544,8 @@ enum bk_status bk_adiabatic_spectrum(bk_adiabatic *a, double s, const double *q,
                                                     : 0.0)
                                              : bk_eps0_eval(&sp, q[i]);
         double ex = 2.0 * q2 * (Phi - q2 * tau);
-        double v = ex < -745.0 ? 0.0 : e0 * exp(fmin(ex, 700.0));
-        if (!(ex <= 700.0) || !isfinite(v))
+        double v = ex < -BKP_EXP_UNDERFLOW ? 0.0 : e0 * exp(fmin(ex, BKP_EXP_CAP));
+        if (!(ex <= BKP_EXP_CAP) || !isfinite(v))
             return bk_error_set(err, BK_ERANGE, "q",
                                 "eps(q) = eps0(q) A(q) is not representable at q = %g", q[i]);
         eps[i] = v;

@@ -297,7 +297,7 @@ static enum bk_status rod_w2(const bkp_adia_model *m, const bkp_adia_half *h, co
     } else {
         bkp_mode_range(&fs, L, &nlo, &nhi);
     }
-    double amax = exp(fmin(0.5 * m->psi_b * m->psi_b, 700.0));
+    double amax = exp(fmin(0.5 * m->psi_b * m->psi_b, BKP_EXP_CAP));
     double sum = 0.0, esum = 0.0, tailb = 0.0;
     double pref = (BKP_PI / L) * (2.0 * m->ell / L) * 2.0;
     size_t count = 0;
@@ -315,7 +315,7 @@ static enum bk_status rod_w2(const bkp_adia_model *m, const bkp_adia_half *h, co
                         ? (k >= m->sp_q0 ? bkp_adia_table_eval(m->tab, k) : 0.0)
                         : bk_eps0_eval(sp, k);
         double qt = k * st4, q2 = qt * qt, c = pref * e0 / (k * k);
-        if (q2 > m->psi_b && 2.0 * q2 * (q2 - m->psi_b) > 745.0) {
+        if (q2 > m->psi_b && 2.0 * q2 * (q2 - m->psi_b) > BKP_EXP_UNDERFLOW) {
             tailb = 0.0; /* A has underflowed here and for every later mode */
             break;
         }

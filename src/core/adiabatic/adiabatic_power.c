@@ -331,7 +331,7 @@ static enum bk_status scaled_cutoffs(const bkp_adia_model *m, double lt, cutoffs
     c->qb = INFINITY;
     if (sp->qmin > 0.0) {
         double l = log(2.0) + 4.0 * log(sp->qmin) + lt;
-        c->xa = l < -690.0 ? 0.0 : (l > 700.0 ? INFINITY : exp(l));
+        c->xa = l < -690.0 ? 0.0 : (l > BKP_EXP_CAP ? INFINITY : exp(l));
         c->qa = exp(log(sp->qmin) + 0.25 * lt);
         if (c->xa == 0.0 && beta >= 3.0)
             return bk_error_set(err, BK_ERANGE, "qmin",
@@ -343,7 +343,7 @@ static enum bk_status scaled_cutoffs(const bkp_adia_model *m, double lt, cutoffs
     }
     if (sp->qmax > 0.0) {
         double l = log(2.0) + 4.0 * log(sp->qmax) + lt;
-        c->xb = l > 700.0 ? INFINITY : exp(l);
+        c->xb = l > BKP_EXP_CAP ? INFINITY : exp(l);
         c->qb = isfinite(c->xb) ? exp(log(sp->qmax) + 0.25 * lt) : INFINITY;
         if (!isfinite(c->xb) && beta <= 1.0)
             return bk_error_set(err, BK_ERANGE, "qmax",
@@ -417,7 +417,7 @@ static enum bk_status cutoff_Ck(bkp_adia_model *m, int K, const cutoffs *c, bk_e
         gsl_sf_result lk;
         gsl_sf_lnfact_e((unsigned)k, &lk);
         lf = log(0.25) + (k - s) * LN2 + lnD - lk.val + k * log(m->rho);
-        m->C[k] = lnD == -INFINITY || lf < -745.0 ? 0.0 : exp(lf);
+        m->C[k] = lnD == -INFINITY || lf < -BKP_EXP_UNDERFLOW ? 0.0 : exp(lf);
         if (!isfinite(m->C[k]))
             return bk_error_set(err, BK_ERANGE, "tau",
                                 "the moment C_%d overflows; ask a time nearer the relaxation "

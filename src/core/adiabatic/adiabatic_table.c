@@ -112,10 +112,10 @@ static int table_sums(const bkp_adia_model *m, const table *t, size_t order, int
                     v = t->v[i];
                 double we = w * exp(u + v); /* w eps0 dq/du */
                 double lx = log(2.0) + 4.0 * u + lt;
-                double x = lx > 700.0 ? INFINITY : exp(lx);
+                double x = lx > BKP_EXP_CAP ? INFINITY : exp(lx);
                 et += we;
                 es += -we * expm1(-x);
-                if (x > 745.0)
+                if (x > BKP_EXP_UNDERFLOW)
                     continue;
                 double z = 2.0 * exp(2.0 * u + 0.5 * lt) * m->rho; /* 2 q~^2 rho */
                 double pr = we * exp(-x);

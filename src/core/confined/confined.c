@@ -127,7 +127,7 @@ static double jensen_bound(const bk_confined *c)
         bkp_log_power_sum(4.0 - c->s.beta, 1.0, M, &l4, &e4);
         bkp_log_power_sum(2.0 - c->s.beta, 1.0, M, &l2, &e2);
         double lJ = log(BKP_PI2) + l4 - l2 + e4 + e2 + 8.0 * EPS * (1.0 + fabs(l4) + fabs(l2));
-        return lJ < 700.0 ? exp(lJ) : INFINITY;
+        return lJ < BKP_EXP_CAP ? exp(lJ) : INFINITY;
     } else {
         double nc = fmin(fmax(floor(spec->n0 + 0.5), 1.0), M), d = nc - spec->n0;
         double xh = fmin(M, fmax(1.0, spec->n0 + sqrt(d * d + 1600.0 * spec->w * spec->w)));

@@ -244,7 +244,7 @@ static double panel_fac_h(const bkp_expo *e, double l, double r, int p)
     double s = fmax(fabs(expm1(amin)), fabs(expm1(amx))) * Yw[J], t = 0.0;
     for (int i = 1; i <= J; i++)
         t += binom[J][i] * Yw[J - i] * Ya[i];
-    double f = fabs(bkp_em_coef[p]) * (s + exp(fmin(amx, 700.0)) * t);
+    double f = fabs(bkp_em_coef[p]) * (s + exp(fmin(amx, BKP_EXP_CAP)) * t);
     return isfinite(f) ? f : DBL_MAX;
 }
 
@@ -522,7 +522,7 @@ static void em_ends(const bkp_expo *e, const bkp_em_range *r, int full, double *
             if (!full && k != 0 && k != 1)
                 continue;
             double lf = g + (double)k * lr;
-            if (lf < -745.0)
+            if (lf < -BKP_EXP_UNDERFLOW)
                 continue;
             double f = exp(lf);
             log_derivs(2.0 * k, x, J, dm);

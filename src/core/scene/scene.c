@@ -334,7 +334,7 @@ static void time_estimates(const ctx_t *c, const bk_scene_time *T, step_t *P)
     double L = c->u.L, st4 = P->st4, psi_b = sm->psi_b, Fp = sm->dF_b;
     double Xh = 0.5 * L / P->ell;
     double lfar = sm->lnY - sm->k * Xh + log(2.0 * (1.0 + sm->k * Xh) / psi_b);
-    P->e_far = lfar < -700.0 ? 0.0 : exp(fmin(lfar, 700.0));
+    P->e_far = lfar < -700.0 ? 0.0 : exp(fmin(lfar, BKP_EXP_CAP));
     P->e_bl = 2.0 * P->ell * sm->D.val / (L * psi_b);
     P->Dt = BKP_PI * st4 / L; /* scaled mode spacing */
     double be = T->beta_eff, Dt = P->Dt, e;
