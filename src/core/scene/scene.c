@@ -79,67 +79,51 @@ const char *bk_scene_regime_name(enum bk_scene_regime r)
     return "?";
 }
 
+/* The wire's words for the labels of a time: one row per enum, in the
+ * enum's order (test_scene checks every entry, and "?" past the last). */
+enum { LABEL_TYPE, LABEL_MODES, LABEL_METHOD, LABEL_EFFECT, LABEL_CHECK };
+static const char *const label_names[][BK_SCENE_EFFECT_LONGITUDINAL_BENDING + 1] = {
+    [LABEL_TYPE] = {"II", "I", "transient", "ground", "cutoff"},
+    [LABEL_MODES] = {"continuum", "discrete"},
+    [LABEL_METHOD] = {"similarity solutions (alpha_beta, type II boundary layer)",
+                      "bulk root of the continuum constraint",
+                      "general adiabatic solver (energy integral)",
+                      "general adiabatic solver (energy integral) over the free rod's modes"},
+    [LABEL_EFFECT] = {"free ends", "end interaction", "discreteness", "upper cutoff",
+                      "lower cutoff", "anisotropy", "two components", "thermal noise",
+                      "longitudinal bending"},
+    [LABEL_CHECK] = {"weakly bending", "length-scale separation", "overdamped", "continuum",
+                     "quench", "friction"}};
+
+static const char *label(int row, int i)
+{
+    const size_t n = sizeof label_names[0] / sizeof label_names[0][0];
+    return i >= 0 && (size_t)i < n && label_names[row][i] ? label_names[row][i] : "?";
+}
+
 const char *bk_scene_type_name(enum bk_scene_type t)
 {
-    switch (t) {
-    case BK_SCENE_TYPE_II: return "II";
-    case BK_SCENE_TYPE_I: return "I";
-    case BK_SCENE_TYPE_TRANSIENT: return "transient";
-    case BK_SCENE_TYPE_GROUND: return "ground";
-    case BK_SCENE_TYPE_CUTOFF: return "cutoff";
-    }
-    return "?";
+    return label(LABEL_TYPE, (int)t);
 }
 
 const char *bk_scene_modes_name(enum bk_scene_modes m)
 {
-    switch (m) {
-    case BK_SCENE_MODES_CONTINUUM: return "continuum";
-    case BK_SCENE_MODES_DISCRETE: return "discrete";
-    }
-    return "?";
+    return label(LABEL_MODES, (int)m);
 }
 
 const char *bk_scene_method_name(enum bk_scene_method m)
 {
-    switch (m) {
-    case BK_SCENE_METHOD_SIMILARITY:
-        return "similarity solutions (alpha_beta, type II boundary layer)";
-    case BK_SCENE_METHOD_BULK_ROOT: return "bulk root of the continuum constraint";
-    case BK_SCENE_METHOD_GENERAL: return "general adiabatic solver (energy integral)";
-    case BK_SCENE_METHOD_GENERAL_FREE_MODES:
-        return "general adiabatic solver (energy integral) over the free rod's modes";
-    }
-    return "?";
+    return label(LABEL_METHOD, (int)m);
 }
 
 const char *bk_scene_effect_name(enum bk_scene_effect_id e)
 {
-    switch (e) {
-    case BK_SCENE_EFFECT_FREE_ENDS: return "free ends";
-    case BK_SCENE_EFFECT_END_INTERACTION: return "end interaction";
-    case BK_SCENE_EFFECT_DISCRETENESS: return "discreteness";
-    case BK_SCENE_EFFECT_UPPER_CUTOFF: return "upper cutoff";
-    case BK_SCENE_EFFECT_LOWER_CUTOFF: return "lower cutoff";
-    case BK_SCENE_EFFECT_ANISOTROPY: return "anisotropy";
-    case BK_SCENE_EFFECT_TWO_COMPONENTS: return "two components";
-    case BK_SCENE_EFFECT_THERMAL_NOISE: return "thermal noise";
-    case BK_SCENE_EFFECT_LONGITUDINAL_BENDING: return "longitudinal bending";
-    }
-    return "?";
+    return label(LABEL_EFFECT, (int)e);
 }
 
 const char *bk_scene_check_name(enum bk_scene_check_id c)
 {
-    switch (c) {
-    case BK_SCENE_CHECK_WEAKLY_BENDING: return "weakly bending";
-    case BK_SCENE_CHECK_SEPARATION: return "length-scale separation";
-    case BK_SCENE_CHECK_OVERDAMPED: return "overdamped";
-    case BK_SCENE_CHECK_CONTINUUM: return "continuum";
-    case BK_SCENE_CHECK_QUENCH: return "quench";
-    case BK_SCENE_CHECK_FRICTION: return "friction";
-    }
-    return "?";
+    return label(LABEL_CHECK, (int)c);
 }
 
 void bk_scene_result_free(bk_scene_result *r)
