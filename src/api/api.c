@@ -586,11 +586,11 @@ void bk_api_execute(const bk_request *req, bk_response *out)
     double t0 = bkp_now();
     req->ep->compute(req->params, &o);
     out->compute_seconds = bkp_now() - t0;
-    for (const char *const *w = req->ep->wire_names; o.status != 200 && w && w[0]; w += 2)
-        if (strcmp(o.param, w[0]) == 0) {
-            snprintf(o.param, sizeof o.param, "%s", w[1]);
-            break;
-        }
+    if (o.status != 200) { /* the request's name of the library's parameter */
+        const char *w = bkp_wire_name(req->ep->wire_names, o.param);
+        if (w != o.param)
+            snprintf(o.param, sizeof o.param, "%s", w);
+    }
     if (o.status != 200 && o.param[0] == '\0' && strcmp(o.slug, "deadline-exceeded") == 0)
         snprintf(o.param, sizeof o.param, "%s", bkp_cost_param(req->ep->path));
     if (o.status != 200) {

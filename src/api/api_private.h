@@ -171,11 +171,26 @@ typedef struct bkp_endpoint {
 /* ... and its CSV columns x_cols. */
 #define BKP_ENDPOINT_CSV(path_, x) BKP_ENDPOINT_CODE(path_, x), .csv_columns = x##_cols
 
+/* A refused POST body (api_scene.c, api_simulate.c): the member it names
+ * and why.  bkp_refuse sets param to path.name (name alone for path "") and
+ * the detail printf-style, and returns -1. */
+typedef struct bkp_refusal {
+    char param[BK_ERROR_PARAM_LEN];
+    char detail[BK_ERROR_MSG_LEN + 64];
+} bkp_refusal;
+int bkp_refuse(bkp_refusal *r, const char *path, const char *name, const char *fmt, ...)
+    BK_PRINTF(4, 5);
+
 /* POST /scene with options (api_scene.c; bk_api_handle_json_ex dispatches). */
 void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_response *out);
 /* A POST body parsed as JSON (duplicate members refused), or NULL with a 400
  * malformed-body problem in out naming the line and column. */
 json_t *bkp_json_body(const char *body, size_t len, bk_response *out);
+
+/* The wire's name of a library parameter lib in pairs {library name, wire
+ * name, ..., NULL} (an endpoint's wire_names, a body's members), or lib
+ * itself if the pairs do not rename it (args.c; NULL-safe). */
+const char *bkp_wire_name(const char *const *pairs, const char *lib);
 
 /* The row of name in a parameter table, or NULL (args.c). */
 const bkp_param *bkp_param_find(const bkp_param *t, const char *name);

@@ -53,22 +53,13 @@ typedef struct {
     bk_scene sc;
     double *t, *q, *e;
     const char *slug, *title; /* NULL: invalid-parameter */
-    char param[BK_ERROR_PARAM_LEN];
-    char detail[BK_ERROR_MSG_LEN + 64];
+    bkp_refusal why;
     json_t *verify; /* "verify": null when absent (scene_verify.c) */
     bk_scene_verify_opts vopt;
 } scene_in;
 
-static int bad(scene_in *in, const char *param, const char *fmt, ...) BK_PRINTF(3, 4);
-static int bad(scene_in *in, const char *param, const char *fmt, ...)
-{
-    snprintf(in->param, sizeof in->param, "%s", param);
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(in->detail, sizeof in->detail, fmt, ap);
-    va_end(ap);
-    return -1;
-}
+/* refuse the body: an invalid-parameter about param (returns -1) */
+#define bad(in, param, ...) bkp_refuse(&(in)->why, "", param, __VA_ARGS__)
 
 static int num_array(scene_in *in, json_t *a, const char *param, double **out, size_t *n,
                      size_t maxn)
@@ -112,20 +103,10 @@ typedef struct {
     void *out;
 } member;
 
-static int problem(scene_in *in, const char *slug, const char *title, const char *path,
-                   const char *name, const char *fmt, ...) BK_PRINTF(6, 7);
-static int problem(scene_in *in, const char *slug, const char *title, const char *path,
-                   const char *name, const char *fmt, ...)
-{
-    in->slug = slug;
-    in->title = title;
-    snprintf(in->param, sizeof in->param, "%s%s%s", path, *path ? "." : "", name);
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(in->detail, sizeof in->detail, fmt, ap);
-    va_end(ap);
-    return -1;
-}
+/* refuse the body with this problem type about the member path.name */
+#define problem(in, slug_, title_, path, name, ...)                                              \
+    ((in)->slug = (slug_), (in)->title = (title_),                                               \
+     bkp_refuse(&(in)->why, path, name, __VA_ARGS__))
 
 /* the nearest member name within two edits (case counts half), or NULL */
 static const char *nearest(const char *key, const member *m, size_t k)
@@ -681,36 +662,33 @@ static enum bk_status encode_all(bkp_out *o, scene_in *in, const bk_scene_result
  * a scene names the member of the body instead ("rod.L", "times"). */
 static const char *scene_param(const bk_scene *sc, const char *p)
 {
-    static const struct {
-        const char *lib, *body;
-    } map[] = {{"L", "rod.L"},
-               {"lp", "rod.lp"},
-               {"kappa", "rod.kappa"},
-               {"rod", "rod"},
-               {"eta", "solvent.eta"},
-               {"T", "solvent.T"},
-               {"zeta_perp", "solvent.zeta_perp"},
-               {"zeta_hat", "solvent.zeta_hat"},
-               {"rho", "solvent.rho"},
-               {"d", "rod.d"},
-               {"dims", "initial.dims"},
-               {"beta", "initial.beta"},
-               {"qmin", "initial.qmin"},
-               {"qmax", "initial.qmax"},
-               {"q", "initial.q"},
-               {"eps", "initial.eps"},
-               {"spectrum", "initial.spectrum"},
-               {"modes", "initial"},
-               {"tau", "times"},
-               {"s", "n"}};
+    /* {library name, body member, ...} */
+    static const char *const map[] = {"L",         "rod.L",
+                                      "lp",        "rod.lp",
+                                      "kappa",     "rod.kappa",
+                                      "rod",       "rod",
+                                      "eta",       "solvent.eta",
+                                      "T",         "solvent.T",
+                                      "zeta_perp", "solvent.zeta_perp",
+                                      "zeta_hat",  "solvent.zeta_hat",
+                                      "rho",       "solvent.rho",
+                                      "d",         "rod.d",
+                                      "dims",      "initial.dims",
+                                      "beta",      "initial.beta",
+                                      "qmin",      "initial.qmin",
+                                      "qmax",      "initial.qmax",
+                                      "q",         "initial.q",
+                                      "eps",       "initial.eps",
+                                      "spectrum",  "initial.spectrum",
+                                      "modes",     "initial",
+                                      "tau",       "times",
+                                      "s",         "n",
+                                      NULL};
     if (p == NULL || p[0] == '\0')
         return p;
     if (strcmp(p, "Lambda") == 0)
         return sc->initial.kind == BK_EPS0_THERMAL ? "initial.lp" : "initial.Lambda";
-    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
-        if (strcmp(p, map[i].lib) == 0)
-            return map[i].body;
-    return p; /* tol, n, times, observables: already the body's names */
+    return bkp_wire_name(map, p); /* tol, n, times, observables: the body's already */
 }
 
 void bk_api_handle_json(const char *endpoint, const char *body, size_t len, bk_response *out)
@@ -744,7 +722,8 @@ void bkp_scene_json(const char *body, size_t len, const bk_api_options *opt, bk_
     memset(&in, 0, sizeof in);
     if (parse(&in, root) != 0) {
         bk_response_problem(out, 400, in.slug ? in.slug : "invalid-parameter",
-                            in.title ? in.title : "Invalid parameter", in.param, in.detail);
+                            in.title ? in.title : "Invalid parameter", in.why.param,
+                            in.why.detail);
         json_decref(root);
         free(in.t);
         free(in.q);

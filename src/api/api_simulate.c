@@ -84,20 +84,11 @@ typedef struct {
     int theory;
     double theory_tol;
     const char *slug; /* of a refused body: NULL is invalid-parameter */
-    char param[BK_ERROR_PARAM_LEN];
-    char detail[BK_ERROR_MSG_LEN + 64];
+    bkp_refusal why;
 } sim_in;
 
-static int bad(sim_in *in, const char *param, const char *fmt, ...) BK_PRINTF(3, 4);
-static int bad(sim_in *in, const char *param, const char *fmt, ...)
-{
-    snprintf(in->param, sizeof in->param, "%s", param);
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(in->detail, sizeof in->detail, fmt, ap);
-    va_end(ap);
-    return -1;
-}
+/* refuse the body: a problem about param (returns -1) */
+#define bad(in, param, ...) bkp_refuse(&(in)->why, "", param, __VA_ARGS__)
 
 static int unpack(sim_in *in, json_t *obj, const char *param, const char *fmt, ...)
 {
@@ -518,34 +509,21 @@ static enum bk_status encode(bkp_out *o, const sim_in *in, const bk_sim *s,
 /* The library names its own parameters; a problem names the body's member. */
 static const char *body_param(const char *p)
 {
-    static const struct {
-        const char *lib, *body;
-    } map[] = {{"L", "rod.L"},
-               {"M", "rod.M"},
-               {"zeta", "rod.zeta"},
-               {"ends", "rod.ends"},
-               {"components", "effects"},
-               {"effects", "effects"},
-               {"modes.N", "initial.n_max"},
-               {"modes.beta", "initial.beta"},
-               {"modes.w", "initial.w"},
-               {"modes.kind", "initial.modes"},
-               {"eps0", "initial.eps0"},
-               {"random", "initial.random"},
-               {"spectrum", "initial"},
-               {"contour", "initial.contour"},
-               {"beta", "initial.beta"},
-               {"Lambda", "initial.Lambda"},
-               {"qmin", "initial.qmin"},
-               {"qmax", "initial.qmax"},
-               {"q", "initial.q"},
-               {"eps", "initial.eps"},
-               {"tau", "times"},
-               {"h_fixed", "tol"}};
-    for (size_t i = 0; p && i < sizeof map / sizeof map[0]; i++)
-        if (strcmp(p, map[i].lib) == 0)
-            return map[i].body;
-    return p;
+    /* {library name, body member, ...} */
+    static const char *const map[] = {
+        "L",          "rod.L",         "M",          "rod.M",
+        "zeta",       "rod.zeta",      "ends",       "rod.ends",
+        "components", "effects",       "effects",    "effects",
+        "modes.N",    "initial.n_max", "modes.beta", "initial.beta",
+        "modes.w",    "initial.w",     "modes.kind", "initial.modes",
+        "eps0",       "initial.eps0",  "random",     "initial.random",
+        "spectrum",   "initial",       "contour",    "initial.contour",
+        "beta",       "initial.beta",  "Lambda",     "initial.Lambda",
+        "qmin",       "initial.qmin",  "qmax",       "initial.qmax",
+        "q",          "initial.q",     "eps",        "initial.eps",
+        "tau",        "times",         "h_fixed",    "tol",
+        NULL};
+    return bkp_wire_name(map, p);
 }
 
 static int progress_cb(void *ctx, double fraction)
@@ -653,8 +631,8 @@ static void simulate(const char *body, size_t len, const bk_api_options *opt, bk
     if (parse(&in, root) != 0) {
         int unknown = in.slug != NULL;
         bk_response_problem(out, 400, unknown ? in.slug : "invalid-parameter",
-                            unknown ? "Unknown parameter" : "Invalid parameter", in.param,
-                            in.detail);
+                            unknown ? "Unknown parameter" : "Invalid parameter", in.why.param,
+                            in.why.detail);
     } else {
         bkp_out o;
         memset(&o, 0, sizeof o);

@@ -67,6 +67,24 @@ int bkp_arg_fail(bkp_args *a, const char *key, const char *fmt, ...)
     return r;
 }
 
+const char *bkp_wire_name(const char *const *pairs, const char *lib)
+{
+    for (const char *const *w = pairs; lib && w && w[0]; w += 2)
+        if (strcmp(lib, w[0]) == 0)
+            return w[1];
+    return lib;
+}
+
+int bkp_refuse(bkp_refusal *r, const char *path, const char *name, const char *fmt, ...)
+{
+    snprintf(r->param, sizeof r->param, "%s%s%s", path, *path ? "." : "", name);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->detail, sizeof r->detail, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
 /* The shortest of "%.15g", "%.16g", "%.17g" that reads back as v (every
  * double has a 17-digit one; a double whose shortest form has fewer digits
  * gets it from %.15g, which drops trailing zeros), with the exponent
