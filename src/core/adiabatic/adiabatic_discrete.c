@@ -162,7 +162,7 @@ enum bk_status bkp_adia_discrete_coeffs(bkp_adia_model *m, int K, bk_error *err)
     if (nmom - nlo > BK_ADIABATIC_MODES_MAX)
         return bk_error_set(err, BK_EDOM, "modes",
                             "%.3g live modes: the sum over discrete modes would be too long and "
-                            "the discreteness is negligible there; ask modes=continuum",
+                            "the discreteness is negligible there; ask the continuum of modes",
                             nmom - nlo);
     for (int k = 0; k <= K + 2; k++)
         m->C[k] = 0.0;

@@ -77,8 +77,8 @@ enum bk_status bk_eps0_check(const bk_eps0 *sp, double L, bk_error *err)
     if (sp->kind == BK_EPS0_TABLE) {
         if (discrete)
             return bk_error_set(err, BK_EINVAL, "modes",
-                                "a tabulated spectrum is continuous; discrete modes need "
-                                "spectrum=power or thermal");
+                                "a tabulated spectrum is continuous; discrete modes need a "
+                                "power-law or thermal spectrum");
         if (sp->q == NULL || sp->eps == NULL || sp->n < 2)
             return bk_error_set(err, BK_EINVAL, "q", "a table needs at least two points");
         for (size_t i = 0; i < sp->n; i++) {
