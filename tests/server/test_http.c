@@ -1436,7 +1436,11 @@ int main(int argc, char **argv)
     curl_global_init(CURL_GLOBAL_DEFAULT);
 
     const char *none[] = {NULL};
-    const char *evict[] = {"--cache-mb", "1", NULL};
+    /* the eviction group's largest answer (/amplification n=60000) is
+     * computed and encoded under the deadline: on a loaded machine under
+     * ASan it must not become a deadline problem; the group is about the
+     * cache's byte cap */
+    const char *evict[] = {"--cache-mb", "1", "--deadline", "120", NULL};
     const char *conc[] = {"--threads", "4", NULL};
     const char *over[] = {"--max-connections", "8", "--threads", "2", NULL};
     /* the slow request of the shutdown group (a 15 MB body, computed and
