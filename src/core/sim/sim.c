@@ -289,6 +289,7 @@ static enum bk_status one_realisation(bk_sim *s, size_t i, gsl_rng *rng, size_t 
     if (bkp_sim_tension(m, st->y, st->phi0) != BK_OK)
         return bk_error_set(err, BK_ETOL, "", "the initial state's tension is not finite");
     st->evals++;
+    st->rate_ok = 0;
     double tau = 0.0, tmax = s->tau[s->nt - 1];
     st->h = bkp_sim_first_step(m->ds, s->tau[0]);
     size_t left = s->p.max_steps;

@@ -60,19 +60,111 @@ static const double BH[NS] = {4586570599.0 / 29645900160.0, 0.0,
                               178811875.0 / 945068544.0,    814220225.0 / 1159782912.0,
                               -3700637.0 / 11593932.0,      61727.0 / 225920.0};
 
-/* W^-1 [-K + B(phi)] r per node (0 at fixed nodes) for state r, into f */
-static void full_rate(bkp_sim_model *m, const double *r, const double *phi, double *f)
+/* The bending weights kap of the implicit part at the step's start (slopes
+ * m->t of y_n): the tension's instantaneous response to a short mode on a
+ * locally uniform slope t scales its rate by (1 + zeta' t t^T)^-1 (zeta' =
+ * zeta, minus 1 - zeta with the anisotropy term: the coefficient of
+ * t.(u_{e+1} - u_e) in the constraint's row), a stiff rate ~ eps q^4 that
+ * the explicit part cannot carry at large steps.  The implicit bending gets
+ * that factor's diagonal, kap_c = 1 - zeta' t_c^2/(1 + zeta' |t|^2) with t
+ * the mean slope at the curvature's node, and the explicit part the
+ * difference (K_kap - K) r: the split stays exact, the explicit part keeps
+ * only what varies along the rod.
+ *
+ * Measured: on the free beta = 2 rod of the checks (L = 600, eps 0.02,
+ * tol 1e-4) 33 steps per realisation instead of about 400, but on the
+ * hinged rod at eps0 = 1e-8 (test_sim's exactness, M = 1024, tol 1e-10)
+ * 12082 steps instead of 1531: there the explicit part's response, a
+ * fraction ~ zeta' t^2 of the implicit bending rate, is small enough for
+ * the L-stable implicit part to carry, and the weighted split does worse.
+ * So the weights are used only where the largest zeta' t^2 reaches
+ * KAP_MIN. */
+#define KAP_MIN 1e-4
+static void bending_weights(bkp_sim_stepper *st)
 {
-    size_t nr = (m->M + 1) * m->d;
-    bkp_sim_slopes(m, r, m->t);
-    bkp_sim_curvatures(m);
-    bkp_sim_bend(m, r, m->Kr);
-    bkp_sim_tension_force(m, phi, m->force);
+    bkp_sim_model *m = st->m;
+    size_t d = m->d, M = m->M, nr = (M + 1) * d;
+    double zp = m->zeta - (m->aniso ? 1.0 - m->zeta : 0.0), amax = 0.0;
     for (size_t i = 0; i < nr; i++)
-        f[i] = m->iw[i / m->d] * (m->force[i] - m->Kr[i]);
+        st->kap[i] = 1.0;
+    for (size_t j = 1; j < M; j++) {
+        double a[2] = {0.0, 0.0}, tot = 0.0;
+        for (size_t c = 0; c < d; c++) {
+            double tl = m->t[(j - 1) * d + c], tr = m->t[j * d + c];
+            a[c] = zp * 0.5 * (tl * tl + tr * tr);
+            tot += a[c];
+        }
+        amax = fmax(amax, fabs(tot));
+        for (size_t c = 0; c < d; c++)
+            st->kap[j * d + c] = 1.0 - a[c] / (1.0 + tot);
+    }
+    if (amax < KAP_MIN) /* a weak response: the plain split is better (see above) */
+        for (size_t i = 0; i < nr; i++)
+            st->kap[i] = 1.0;
 }
 
-/* Stage i's implicit solve: r part of Y = (W + gamma h (K - B))^-1 W Z,
+/* K_kap r per node (0 at fixed nodes) from the curvatures m->c, into out */
+static void bend_kappa(bkp_sim_stepper *st, double *out)
+{
+    bkp_sim_model *m = st->m;
+    size_t d = m->d, M = m->M, nr = (M + 1) * d;
+    double k = 1.0 / (m->ds * m->ds), *kc = st->kc;
+    for (size_t i = 0; i < nr; i++)
+        kc[i] = st->kap[i] * m->c[i];
+    for (size_t j = 0; j <= M; j++)
+        for (size_t c = 0; c < d; c++) {
+            double cm = j > 0 ? kc[(j - 1) * d + c] : 0.0;
+            double cp = j < M ? kc[(j + 1) * d + c] : 0.0;
+            out[j * d + c] = m->iw[j] == 0.0 ? 0.0 : (cm - 2.0 * kc[j * d + c] + cp) * k;
+        }
+}
+
+/* The rates at y_n (stage 1): F_I = W^-1 [-K_kap + B(phi_n)] y_n and
+ * F_E = (W^-1 (K_kap - K) y_n, phi_n). */
+static void first_rates(bkp_sim_stepper *st)
+{
+    bkp_sim_model *m = st->m;
+    size_t d = m->d, nr = (m->M + 1) * d;
+    double *fi = st->FI[0], *fe = st->FE[0];
+    bkp_sim_slopes(m, st->y, m->t);
+    bkp_sim_curvatures(m);
+    bkp_sim_bend(m, st->y, m->Kr);
+    bend_kappa(st, fe);
+    bkp_sim_tension_force(m, st->phi0, m->force);
+    for (size_t j = 0; j <= m->M; j++)
+        for (size_t c = 0; c < d; c++) {
+            size_t i = j * d + c;
+            fi[i] = m->iw[j] * (m->force[i] - fe[i]);
+            fe[i] = m->iw[j] * (fe[i] - m->Kr[i]);
+        }
+    memcpy(fe + nr, st->phi0, m->M * sizeof(double));
+    memset(fi + nr, 0, m->M * sizeof(double));
+}
+
+/* The reference tension of stage i, phi_ref = phi_n + c_i h dphi/dtau (the
+ * rate from the last accepted step; 0 on a realisation's first step), into
+ * st->phiref, and the factorised W + gamma h (K_kap - B(phi_ref)) of each
+ * component.  The tension's change within a step, B(phi - phi_n) on the
+ * grid modes, is a rate ~ h (dphi/dtau) q^2 that limits the explicit part
+ * on fine grids (steps ~ M); with the tension's drift in the implicit part
+ * only its curvature in tau is left explicit.  F_I depends on tau through
+ * phi_ref only, at the stage times c_i shared by both tableaus, which the
+ * ARK order conditions allow. */
+static enum bk_status stage_matrix(bkp_sim_stepper *st, double h, int i)
+{
+    bkp_sim_model *m = st->m;
+    double ch = 0.0;
+    for (int j = 0; j <= i; j++)
+        ch += h * AI[i][j]; /* c_i h */
+    for (size_t e = 0; e < m->M; e++)
+        st->phiref[e] = st->phi0[e] + (st->rate_ok ? ch * st->phidot[e] : 0.0);
+    enum bk_status s = BK_OK;
+    for (size_t c = 0; c < m->d && s == BK_OK; c++)
+        s = bkp_sim_factor_kappa(m, GAM * h, st->phiref, st->kap, c, st->band[c]);
+    return s;
+}
+
+/* Stage i's implicit solve: r part of Y = (W + gamma h (K_kap - B))^-1 W Z,
  * Phi part Y = Z; F_I = (Y - Z)/(gamma h) for r, 0 for Phi. */
 static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, double *Y, double *FI)
 {
@@ -82,8 +174,7 @@ static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, double *Y, d
     for (size_t c = 0; c < d; c++) {
         for (size_t i = 0; i < m->nmov; i++)
             bv[i] = m->w[i + m->j0] * st->z[(i + m->j0) * d + c];
-        if (gsl_linalg_cholesky_band_svx(st->band[0], st->b) != GSL_SUCCESS)
-            return BK_ETOL;
+        bkp_penta_solve(st->band[c], bv);
         for (size_t j = 0; j <= M; j++)
             Y[j * d + c] = m->iw[j] == 0.0 ? 0.0 : bv[j - m->j0];
     }
@@ -94,21 +185,26 @@ static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, double *Y, d
     return BK_OK;
 }
 
-/* The explicit rate at stage state Y: W^-1 B(phi(Y) - phi_n) r and phi(Y). */
+/* The explicit rate at stage state Y: W^-1 [B(phi(Y) - phi_n) + K_kap - K] r
+ * and phi(Y). */
 static enum bk_status explicit_stage(bkp_sim_stepper *st, const double *Y, double *FE)
 {
     bkp_sim_model *m = st->m;
-    size_t M = m->M, nr = (M + 1) * m->d;
+    size_t M = m->M, d = m->d, nr = (M + 1) * d;
     double *dphi = st->phi1;
-    enum bk_status s = bkp_sim_tension(m, Y, FE + nr);
+    enum bk_status s = bkp_sim_tension(m, Y, FE + nr); /* leaves m->t, m->c, m->Kr of Y */
     st->evals++;
     if (s != BK_OK)
         return s;
     for (size_t e = 0; e < M; e++)
-        dphi[e] = FE[nr + e] - st->phi0[e];
-    bkp_sim_tension_force(m, dphi, m->force); /* m->t is Y's, from the tension solve */
-    for (size_t i = 0; i < nr; i++)
-        FE[i] = m->iw[i / m->d] * m->force[i];
+        dphi[e] = FE[nr + e] - st->phiref[e];
+    bkp_sim_tension_force(m, dphi, m->force);
+    bend_kappa(st, FE); /* K_kap r, then the rate */
+    for (size_t j = 0; j <= M; j++)
+        for (size_t c = 0; c < d; c++) {
+            size_t i = j * d + c;
+            FE[i] = m->iw[j] * (m->force[i] + FE[i] - m->Kr[i]);
+        }
     return BK_OK;
 }
 
@@ -130,14 +226,12 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
 {
     bkp_sim_model *m = st->m;
     size_t ny = st->ny, nr = (m->M + 1) * m->d;
-    enum bk_status s = bkp_sim_factor(m, GAM * h, st->phi0, st->band[0]);
-    if (s != BK_OK)
-        return s;
-    full_rate(m, st->y, st->phi0, st->FI[0]); /* stage 1 = y_n: F_E = (0, phi_n) */
-    memset(st->FE[0], 0, nr * sizeof(double));
-    memcpy(st->FE[0] + nr, st->phi0, m->M * sizeof(double));
-    memset(st->FI[0] + nr, 0, m->M * sizeof(double));
+    bkp_sim_slopes(m, st->y, m->t);
+    bending_weights(st);
+    enum bk_status s = BK_OK;
+    first_rates(st);
     for (int i = 1; i < NS && s == BK_OK; i++) {
+        s = stage_matrix(st, h, i);
         memcpy(st->z, st->y, ny * sizeof(double));
         for (int j = 0; j < i; j++) {
             double ae = h * AE[i][j], ai = h * AI[i][j];
@@ -145,7 +239,8 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
             for (size_t k = 0; k < ny; k++)
                 st->z[k] += ae * fe[k] + ai * fi[k];
         }
-        s = implicit_stage(st, h, st->ynew, st->FI[i]);
+        if (s == BK_OK)
+            s = implicit_stage(st, h, st->ynew, st->FI[i]);
         if (s == BK_OK)
             s = explicit_stage(st, st->ynew, st->FE[i]);
     }

@@ -8,7 +8,7 @@
  * sequence of Deuflhard's linearly implicit Euler extrapolation): T_44 is
  * the order-4 result, T_44 - T_43 the error estimate of the order-3 one.
  * The bending matrix W + (H/n) K is symmetric positive definite and
- * pentadiagonal; GSL's banded Cholesky factorises it once per substep size
+ * pentadiagonal; its LDL^T (sim_banded.c) is factored once per substep size
  * (O(M)).  An IMEX Euler substep damps every mode whose explicit rate is
  * below its bending rate, so the tension's fast response to the short grid
  * modes never limits the step (it does limit BK_SIM_ARK's).  The error
@@ -49,8 +49,7 @@ static enum bk_status substep(bkp_sim_stepper *st, const double *yin, const doub
             size_t j = i + m->j0;
             gsl_vector_set(st->b, i, m->w[j] * yin[j * d + c] + h * m->force[j * d + c]);
         }
-        if (gsl_linalg_cholesky_band_svx(AB, st->b) != GSL_SUCCESS)
-            return BK_ETOL;
+        bkp_penta_solve(AB, st->b->data);
         for (size_t j = 0; j <= M; j++)
             yout[j * d + c] = m->iw[j] == 0.0 ? 0.0 : gsl_vector_get(st->b, j - m->j0);
     }

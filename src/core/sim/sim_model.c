@@ -61,9 +61,11 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->brhs = gsl_vector_alloc(M - 1);
     m->by = gsl_vector_alloc(M - 1);
     m->bz = gsl_vector_alloc(M - 1);
-    if (!m->w || !m->iw || !m->t || !m->c || !m->Kr || !m->u0 || !m->force || !m->dg || !m->up ||
-        !m->lo || !m->rhs || !m->x || !m->bdg || !m->bup || !m->blo || !m->brhs || !m->by ||
-        !m->bz)
+    m->tl = calloc(M, sizeof *m->tl);
+    m->tia = calloc(M, sizeof *m->tia);
+    if (!m->tl || !m->tia || !m->w || !m->iw || !m->t || !m->c || !m->Kr || !m->u0 || !m->force ||
+        !m->dg || !m->up || !m->lo || !m->rhs || !m->x || !m->bdg || !m->bup || !m->blo ||
+        !m->brhs || !m->by || !m->bz)
         return BK_ENOMEM;
     for (size_t j = 0; j <= M; j++) {
         m->w[j] = (j == 0 || j == M) ? 0.5 : 1.0;
@@ -87,6 +89,8 @@ void bkp_sim_model_free(bkp_sim_model *m)
     free(m->c);
     free(m->u0);
     free(m->force);
+    free(m->tl);
+    free(m->tia);
     gsl_vector *v[] = {m->dg,  m->up,  m->lo,   m->rhs, m->x, m->bdg,
                        m->bup, m->blo, m->brhs, m->by,  m->bz};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
@@ -187,28 +191,18 @@ static void assemble(bkp_sim_model *m)
     }
 }
 
-static int finite_vec(const gsl_vector *v)
-{
-    for (size_t i = 0; i < v->size; i++)
-        if (!isfinite(gsl_vector_get(v, i)))
-            return 0;
-    return 1;
-}
-
 /* Hinged ends: rows 1..M-1 for phi_1.. given phi_0, and the sum row. */
 static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
 {
     size_t M = m->M, d = m->d;
-    memcpy(m->bdg->data, m->dg->data + 1, (M - 1) * sizeof(double));
-    memcpy(m->brhs->data, m->rhs->data + 1, (M - 1) * sizeof(double));
-    memcpy(m->bup->data, m->up->data + 1, (M - 2) * sizeof(double));
-    memcpy(m->blo->data, m->lo->data + 1, (M - 2) * sizeof(double));
-    if (gsl_linalg_solve_tridiag(m->bdg, m->bup, m->blo, m->brhs, m->by) != GSL_SUCCESS)
+    /* rows 1..M-1 (one factorisation): y for phi_0 = 0, z per unit phi_0 */
+    bkp_tridiag f = {0, m->tl, m->tia, NULL};
+    if (bkp_tridiag_factor(&f, M - 1, m->dg->data + 1, m->up->data + 1, m->lo->data + 1) != BK_OK)
         return BK_ETOL;
+    bkp_tridiag_solve(&f, m->rhs->data + 1, m->by->data);
     gsl_vector_set_zero(m->brhs);
     gsl_vector_set(m->brhs, 0, gsl_vector_get(m->lo, 0)); /* A[1][0] */
-    if (gsl_linalg_solve_tridiag(m->bdg, m->bup, m->blo, m->brhs, m->bz) != GSL_SUCCESS)
-        return BK_ETOL;
+    bkp_tridiag_solve(&f, m->brhs->data, m->bz->data);
     /* the sum row: S_k = -zeta ds t_k.(iw_{k+1} c_{k+1} - iw_k c_k), and
      * sum rhs = zeta ds^2 sum_j c_j.u0_j */
     const double *by = m->by->data, *bz = m->bz->data, *c = m->c, *t = m->t;
@@ -240,18 +234,19 @@ enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
     bkp_sim_slopes(m, r, m->t);
     bkp_sim_curvatures(m);
     bkp_sim_bend(m, r, m->Kr);
-    for (size_t i = 0; i < nn; i++)
-        m->u0[i] = -m->iw[i / m->d] * m->Kr[i];
+    for (size_t j = 0, i = 0; i < nn; j++)
+        for (size_t c = 0; c < m->d; c++, i++)
+            m->u0[i] = -m->iw[j] * m->Kr[i];
     assemble(m);
     if (m->hinged) {
         enum bk_status st = solve_hinged(m, phi);
         if (st != BK_OK)
             return st;
     } else {
-        if (gsl_linalg_solve_tridiag(m->dg, m->up, m->lo, m->rhs, m->x) != GSL_SUCCESS ||
-            !finite_vec(m->x))
+        bkp_tridiag f = {0, m->tl, m->tia, NULL};
+        if (bkp_tridiag_factor(&f, m->M, m->dg->data, m->up->data, m->lo->data) != BK_OK)
             return BK_ETOL;
-        memcpy(phi, m->x->data, m->M * sizeof *phi);
+        bkp_tridiag_solve(&f, m->rhs->data, phi);
     }
     for (size_t e = 0; e < m->M; e++)
         if (!isfinite(phi[e]))

@@ -13,6 +13,26 @@
 
 #include "buckle/sim.h"
 
+/* A tridiagonal matrix factored without pivoting (sim_banded.c): the
+ * multipliers l[1..n-1], the reciprocal pivots ia[0..n-1] (arrays of n, the
+ * caller's), the super-diagonal up (borrowed, n - 1 values). */
+typedef struct bkp_tridiag {
+    size_t n;
+    double *l, *ia;
+    const double *up;
+} bkp_tridiag;
+/* Factor diagonal dg[n], super-diagonal up[n-1], sub-diagonal lo[n-1];
+ * BK_ETOL on a zero or non-finite pivot. */
+enum bk_status bkp_tridiag_factor(bkp_tridiag *f, size_t n, const double *dg, const double *up,
+                                  const double *lo);
+/* x = A^-1 b (x may be b). */
+void bkp_tridiag_solve(const bkp_tridiag *f, const double *b, double *x);
+/* A symmetric positive definite pentadiagonal matrix in GSL's symmetric
+ * band storage (n x 3, AB(i, k) = A(i, i + k)) factored in place, LDL^T;
+ * BK_ETOL if a pivot is not positive.  Then x <- A^-1 x. */
+enum bk_status bkp_penta_factor(gsl_matrix *AB);
+void bkp_penta_solve(const gsl_matrix *LD, double *x);
+
 /* The discrete rod and the work arrays of one right-hand side. */
 typedef struct bkp_sim_model {
     size_t M, d; /* intervals (= edges), components               */
@@ -25,6 +45,7 @@ typedef struct bkp_sim_model {
     double *t, *c, *Kr, *u0, *force;              /* slopes, curvatures, K r, -W^-1 K r, force */
     gsl_vector *dg, *up, *lo, *rhs, *x;           /* tridiagonal system, size M   */
     gsl_vector *bdg, *bup, *blo, *brhs, *by, *bz; /* hinged: rows 1..M-1   */
+    double *tl, *tia;                             /* bkp_tridiag work, M each */
 } bkp_sim_model;
 
 enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p);
@@ -57,8 +78,11 @@ typedef struct bkp_sim_stepper {
     double *y, *z, *ynew;              /* state, scratch, the attempt's end             */
     double *phi0, *phin, *phi1, *phi2; /* tension of y, of ynew; scratch  */
     gsl_matrix *band[BKP_SIM_ORDER];   /* implicit matrices, Cholesky factors */
-    gsl_vector *b;                     /* one component's right-hand side, nmov        */
-    double h;                          /* next step to try                              */
+    double *kap, *kc;        /* ARK: bending weight per curvature (sim_ark.c), kap c; (M+1) d */
+    double *phidot, *phiref; /* ARK: d phi/d tau of the last step, a stage's phi_ref; M */
+    int rate_ok;             /* ARK: phidot is set (0 at a realisation's start)      */
+    gsl_vector *b;           /* one component's right-hand side, nmov        */
+    double h;                /* next step to try                              */
     size_t steps, rejected, evals;
     double h_min, h_max;
 } bkp_sim_stepper;
@@ -68,6 +92,10 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st);
 /* W + g (K - B(phi)) (phi NULL: W + g K) in band storage, factorised. */
 enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi,
                               gsl_matrix *AB);
+/* The same with the bending weighted per curvature, K_kap = D^T diag(kap) D
+ * / ds^4 (kap[j d + comp], j the interior node; NULL: K), component comp. */
+enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
+                                    const double *kap, size_t comp, gsl_matrix *AB);
 /* One attempt of step h from st->y (tension st->phi0): the end into
  * st->ynew, its tension into st->phin, the error estimate over tol into *e. */
 enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e);

@@ -42,9 +42,14 @@ enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m, int a
     if (!st->work || !st->y || !st->z || !st->ynew || !st->phi0 || !st->phin || !st->phi1 ||
         !st->phi2 || !st->b)
         return BK_ENOMEM;
-    for (int k = 0; k < (ark ? 1 : BKP_SIM_ORDER); k++)
+    for (size_t k = 0; k < (ark ? m->d : BKP_SIM_ORDER); k++)
         if ((st->band[k] = gsl_matrix_alloc(m->nmov, 3)) == NULL)
             return BK_ENOMEM;
+    if (ark && (!(st->kap = calloc((m->M + 1) * m->d, sizeof(double))) ||
+                !(st->kc = calloc((m->M + 1) * m->d, sizeof(double))) ||
+                !(st->phidot = calloc(m->M, sizeof(double))) ||
+                !(st->phiref = calloc(m->M, sizeof(double)))))
+        return BK_ENOMEM;
     st->T = st->work;
     for (int i = 0; ark && i < BKP_SIM_STAGES; i++) {
         st->FE[i] = st->work + (size_t)i * ny;
@@ -58,7 +63,8 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st)
 {
     if (st == NULL)
         return;
-    double *v[] = {st->work, st->y, st->z, st->ynew, st->phi0, st->phin, st->phi1, st->phi2};
+    double *v[] = {st->work, st->y,    st->z,   st->ynew, st->phi0,   st->phin,
+                   st->phi1, st->phi2, st->kap, st->kc,   st->phidot, st->phiref};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         free(v[i]);
     if (st->b)
@@ -69,25 +75,30 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st)
     memset(st, 0, sizeof *st);
 }
 
-/* W + g (K - B(phi)) (phi NULL: W + g K) over the movable nodes, K = D^T D / ds^4 (D: second
- * differences at the interior nodes), B(phi) the tension force's matrix
- * ((phi_{j-1} + phi_j)/ds^2 on the diagonal, -phi_j/ds^2 beside it), in
- * GSL's symmetric band storage AB(i, k) = A(i, i + k), and its Cholesky
- * factor.  BK_ETOL if it is not positive definite. */
-enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB)
+/* W + g (K_kap - B(phi)) (phi NULL: no tension term; kap NULL: K) over the
+ * movable nodes, K_kap = D^T diag(kap) D / ds^4 (D: second differences at
+ * the interior nodes, kap[j d + comp] a weight per curvature, 1 for K),
+ * B(phi) the tension force's matrix ((phi_{j-1} + phi_j)/ds^2 on the
+ * diagonal, -phi_j/ds^2 beside it), in GSL's symmetric band storage
+ * AB(i, k) = A(i, i + k), and its LDL^T factors (bkp_penta_factor).  BK_ETOL if it is not
+ * positive definite. */
+enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
+                                    const double *kap, size_t comp, gsl_matrix *AB)
 {
     size_t M = m->M, j0 = m->j0, n = m->nmov;
     double k = g / (m->ds * m->ds * m->ds * m->ds), kb = g / (m->ds * m->ds);
     gsl_matrix_set_zero(AB);
     static const double D[3] = {1.0, -2.0, 1.0};
-    for (size_t j = 1; j < M; j++) /* curvature at node j couples nodes j-1, j, j+1 */
+    for (size_t j = 1; j < M; j++) { /* curvature at node j couples nodes j-1, j, j+1 */
+        double kj = kap ? k * kap[j * m->d + comp] : k;
         for (int a = 0; a < 3; a++)
             for (int b = 0; b <= a; b++) {
                 size_t na = j - 1 + (size_t)a, nb = j - 1 + (size_t)b;
                 if (m->iw[na] == 0.0 || m->iw[nb] == 0.0)
                     continue;
-                AB->data[(nb - j0) * 3 + (na - nb)] += k * D[a] * D[b];
+                AB->data[(nb - j0) * 3 + (na - nb)] += kj * D[a] * D[b];
             }
+    }
     for (size_t e = 0; phi != NULL && e < M; e++) { /* edge e couples nodes e, e+1 */
         int ma = m->iw[e] != 0.0, mb = m->iw[e + 1] != 0.0;
         if (ma)
@@ -99,7 +110,12 @@ enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *ph
     }
     for (size_t i = 0; i < n; i++)
         AB->data[i * 3] += m->w[i + j0];
-    return gsl_linalg_cholesky_band_decomp(AB) == GSL_SUCCESS ? BK_OK : BK_ETOL;
+    return bkp_penta_factor(AB);
+}
+
+enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB)
+{
+    return bkp_sim_factor_kappa(m, g, phi, NULL, 0, AB);
 }
 
 /* the next step after an accepted one with error ratio e */
@@ -148,6 +164,9 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
                 H * (s != BK_OK ? 0.25 : fmax(SHRINK_MIN, SAFETY * pow(e, -1.0 / BKP_SIM_ORDER)));
             continue;
         }
+        for (size_t k = 0; st->ark && k < st->m->M; k++) /* the tension's rate, for ARK */
+            st->phidot[k] = (st->phin[k] - st->phi0[k]) / H;
+        st->rate_ok = st->ark;
         memcpy(st->y, st->ynew, st->ny * sizeof *st->y);
         memcpy(st->phi0, st->phin, st->m->M * sizeof *st->phi0);
         *tau = last ? tau_end : *tau + H;
