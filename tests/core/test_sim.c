@@ -157,6 +157,39 @@ static void test_statuses(void)
     bk_sim_free(s);
 }
 
+/* A fixed step that fails (505fb8d): h_fixed cannot shrink, so the run
+ * must stop at the first failed attempt with BK_ETOL naming h_fixed, not
+ * retry the same step until max_steps (BK_EMAXITER).  ARK's implicit
+ * matrix W + gamma h (K - B(phi)) is not positive definite where
+ * gamma h q^2 (phi - q^2) > 1: hinged flat N = 8 starts at phi ~ (8 pi)^2, so
+ * its lowest mode breaks it from h ~ 1e-3 on; h_fixed = 1e-2 fails at once. */
+static void test_fixed_step_fails(void)
+{
+    bk_sim_params p = hinged(8, 64, 1e-6, 1e-6);
+    p.method = BK_SIM_ARK;
+    p.h_fixed = 1e-2;
+    p.max_steps = 50;
+    bk_error e;
+    bk_error_clear(&e);
+    bk_sim *s = bk_sim_alloc(&p, &e);
+    double tau[1] = {1.0};
+    enum bk_status st = bk_sim_run(s, tau, 1, 1, &e);
+    bk_sim_stats stats;
+    bk_sim_stats_get(s, &stats);
+    bkt_ok(st == BK_ETOL, "failed fixed step: BK_ETOL, not a retry to max_steps (got %d: %s)", st,
+           e.msg);
+    bkt_ok(strcmp(e.param, "h_fixed") == 0, "failed fixed step names h_fixed (%s)", e.param);
+    bkt_ok(stats.steps == 0 && stats.rejected == 0,
+           "failed fixed step: stopped at the first attempt (%zu accepted, %zu rejected)",
+           stats.steps, stats.rejected);
+    p.h_fixed = 1e-5; /* the same rod at a step that works: the failure is the step's */
+    bk_sim_free(s);
+    s = bk_sim_alloc(&p, &e);
+    tau[0] = 1e-4;
+    bkt_ok(bk_sim_run(s, tau, 1, 1, &e) == BK_OK, "fixed h = 1e-5 runs (%s)", e.msg);
+    bk_sim_free(s);
+}
+
 static void test_reproducible(void)
 {
     bk_sim_params p = bk_sim_params_default();
@@ -505,6 +538,7 @@ int main(void)
     for (int i = 0; i < NTAU; i++)
         taus[i] = pow(10.0, -6.0 + 0.5 * i);
     test_statuses();
+    test_fixed_step_fails();
     test_reproducible();
     test_conservation();
     test_cancel();
