@@ -10,7 +10,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "bkt_sim_rods.h"
 #include "buckle/adiabatic.h"
 #include "buckle/confined.h"
 #include "buckle/sim.h"
@@ -19,17 +21,6 @@
 #ifndef BK_SOURCE_DIR
 #define BK_SOURCE_DIR "."
 #endif
-
-static bk_sim_params hinged(double N, size_t M, double eps0, double tol)
-{
-    bk_sim_params p = bk_sim_params_default();
-    p.ends = BK_SIM_HINGED;
-    p.M = M;
-    p.modes.N = N;
-    p.eps0 = eps0;
-    p.tol = tol;
-    return p;
-}
 
 /* CPU seconds of this process (the peer reports its own, time.process_time):
  * on a machine shared with other jobs it is steadier than the wall clock */
@@ -91,7 +82,7 @@ static void cost_per_step(int quick)
     size_t Ms[4] = {256, 1024, 4096, 16384};
     for (int k = 0; k < (quick ? 3 : 4); k++) {
         for (int mth = 0; mth < 2; mth++) {
-            bk_sim_params p = hinged(8, Ms[k], 1e-6, 1e-6);
+            bk_sim_params p = bkt_sim_hinged(8, Ms[k], 1e-6, 1e-6);
             p.h_fixed = 1e-7;
             p.method = mth ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
             double tau[1] = {4e-6}, ts[3];
@@ -189,7 +180,7 @@ static void versus_peer(void)
     const double rtols[2] = {1e-6, 1e-8};
     for (int g = 0; g < 2; g++) {
         double ref[NT];
-        bk_sim_params p = hinged(N, (size_t)Ms[g], eps0, 1e-11);
+        bk_sim_params p = bkt_sim_hinged(N, (size_t)Ms[g], eps0, 1e-11);
         run(&p, tau, NT, 1, ref, NULL, NULL);
         for (int k = 0; k < 2; k++) {
             double pd[NT], pb[NT], sd = NAN, sb = NAN;
@@ -250,7 +241,7 @@ static void checks(int quick)
     for (int n = 0; n < 2; n++) {
         double t = 0, c = 0, ci;
         for (int k = 0; k < 3; k++) { /* the grids of test_sim's exactness check */
-            bk_sim_params p = hinged(n ? 32 : 8, 256 << k, 1e-8, 1e-10);
+            bk_sim_params p = bkt_sim_hinged(n ? 32 : 8, 256 << k, 1e-8, 1e-10);
             p.method = BK_SIM_ARK;
             t += run_cpu(&p, tau, NT, 1, NULL, NULL, NULL, &ci);
             c += ci;
@@ -259,16 +250,10 @@ static void checks(int quick)
                t, c);
     }
     const double tt[5] = {1.0, 3.1622776601683795, 10.0, 31.622776601683793, 100.0};
-    size_t Rs[2] = {48, quick ? 96 : 256};
-    for (int k = 0; k < 2; k++) {
-        bk_sim_params p = bk_sim_params_default();
-        p.L = 600;
-        p.M = 1200;
-        p.init = BK_SIM_INIT_EPS0;
-        p.spectrum = bk_eps0_power(2.0, 2000.0);
-        p.spectrum.qmin = 0.02;
-        p.tol = 1e-4;
-        p.seed = 11;
+    size_t Rs[3] = {48, 130, 130}; /* 130: the +-0.01 exponent */
+    for (int k = 0; k < (quick ? 2 : 3); k++) {
+        bk_sim_params p = bkt_sim_free_beta2(600.0, 1200, 0.02, 11);
+        p.method = k == 2 ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
         bk_sim *s;
         double cs, ts = run_cpu(&p, tt, 5, Rs[k], NULL, NULL, &s, &cs);
         double v = jack_slope(s, Rs[k], tt, 5, (size_t)-1), m = 0, var = 0,
@@ -278,9 +263,9 @@ static void checks(int quick)
         for (size_t r = 0; r < Rs[k]; r++)
             var += (jk[r] - m) * (jk[r] - m);
         double se = sqrt(var * (double)(Rs[k] - 1) / (double)Rs[k]);
-        printf("| beta = 2 ensemble, lambda exponent over 2 decades: %.4f +- %.4f | %zu | %.2f | "
-               "%.2f |\n",
-               v, se, Rs[k], ts, cs);
+        printf("| beta = 2 ensemble (%s), lambda exponent over 2 decades: %.4f +- %.4f | %zu | "
+               "%.2f | %.2f |\n",
+               k == 2 ? "ARK" : "extrapolation", v, se, Rs[k], ts, cs);
         free(jk);
         bk_sim_free(s);
     }
@@ -310,7 +295,7 @@ static void dump_exactness(const char *dir)
             ref[i] = pt.phi.val;
         }
         bk_confined_free(c);
-        bk_sim_params p = hinged(N, 512, 1e-8, 1e-9);
+        bk_sim_params p = bkt_sim_hinged(N, 512, 1e-8, 1e-9);
         run(&p, tau, NT, 1, a, NULL, NULL);
         p.M = 1024;
         run(&p, tau, NT, 1, b, NULL, NULL);
@@ -328,14 +313,7 @@ static void dump_free(const char *dir)
     enum { NT = 5 };
     const double tt[NT] = {1.0, 3.1622776601683795, 10.0, 31.622776601683793, 100.0};
     const double L = 600.0;
-    bk_sim_params p = bk_sim_params_default();
-    p.L = L;
-    p.M = 1200;
-    p.init = BK_SIM_INIT_EPS0;
-    p.spectrum = bk_eps0_power(2.0, 2000.0);
-    p.spectrum.qmin = 0.02;
-    p.tol = 1e-4;
-    p.seed = 11;
+    bk_sim_params p = bkt_sim_free_beta2(L, 1200, 0.02, 11);
     bk_sim *s;
     run(&p, tt, NT, 48, NULL, NULL, &s);
     bk_eps0 sp = p.spectrum;
@@ -397,7 +375,16 @@ int main(int argc, char **argv)
         dump_free(dump);
         return 0;
     }
-    printf("# bench_simulate\n\n");
+    double load[3] = {NAN, NAN, NAN};
+    FILE *la = fopen("/proc/loadavg", "r");
+    if (la) {
+        if (fscanf(la, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3)
+            load[0] = load[1] = load[2] = NAN;
+        fclose(la);
+    }
+    printf("# bench_simulate\n\nLoad average at the start (1, 5, 15 min): %.2f %.2f %.2f on %ld "
+           "cores.\n\n",
+           load[0], load[1], load[2], sysconf(_SC_NPROCESSORS_ONLN));
     cost_per_step(quick);
     if (use_peer)
         versus_peer();

@@ -16,24 +16,13 @@
 
 #include "bk_test.h"
 #include "bkt_sanitized.h"
+#include "bkt_sim_rods.h"
 #include "buckle/confined.h"
 #include "buckle/sim.h"
 
 #define NTAU 13 /* tau = 1e-6 .. 1, half decades */
 
 static double taus[NTAU];
-
-static bk_sim_params hinged(double N, size_t M, double eps0, double tol)
-{
-    bk_sim_params p = bk_sim_params_default();
-    p.ends = BK_SIM_HINGED;
-    p.M = M;
-    p.modes.kind = BK_SPECTRUM_FLAT;
-    p.modes.N = N;
-    p.eps0 = eps0;
-    p.tol = tol;
-    return p;
-}
 
 /* mean tension phi(tau_i) of one run; returns the status */
 static enum bk_status run_phi(const bk_sim_params *p, const double *tau, size_t n, double *phi,
@@ -165,7 +154,7 @@ static void test_statuses(void)
  * its lowest mode breaks it from h ~ 1e-3 on; h_fixed = 1e-2 fails at once. */
 static void test_fixed_step_fails(void)
 {
-    bk_sim_params p = hinged(8, 64, 1e-6, 1e-6);
+    bk_sim_params p = bkt_sim_hinged(8, 64, 1e-6, 1e-6);
     p.method = BK_SIM_ARK;
     p.h_fixed = 1e-2;
     p.max_steps = 50;
@@ -211,7 +200,7 @@ static void test_reproducible(void)
 /* walls: the stored length is conserved (its drift is the time error) */
 static void test_conservation(void)
 {
-    bk_sim_params p = hinged(16, 128, 1e-3, 1e-8);
+    bk_sim_params p = bkt_sim_hinged(16, 128, 1e-3, 1e-8);
     p.random = 1;
     p.components = 2;
     p.effects = BK_SIM_ANISOTROPY;
@@ -246,7 +235,7 @@ static void test_exactness(double N, size_t M0)
     size_t steps[3];
     for (int k = 0; k < 3; k++) {
         bk_sim_stats st;
-        bk_sim_params p = hinged(N, M0 << k, 1e-8, 1e-10);
+        bk_sim_params p = bkt_sim_hinged(N, M0 << k, 1e-8, 1e-10);
         p.method = BK_SIM_ARK;
         bkt_ok(run_phi(&p, tq, NQ, v[k], &st) == BK_OK, "N=%g M=%zu runs", N, M0 << k);
         err[k] = worst_rel(v[k], ref, NQ);
@@ -282,7 +271,7 @@ static void test_eps0(void)
 {
     double ref[NTAU], v[3][NTAU];
     double eps[3] = {1e-4, 1e-5, 1e-6};
-    bk_sim_params p = hinged(8, BKT_SANITIZED ? 64 : 256, 1e-8, 1e-9);
+    bk_sim_params p = bkt_sim_hinged(8, BKT_SANITIZED ? 64 : 256, 1e-8, 1e-9);
     bkt_ok(run_phi(&p, taus, NTAU, ref, NULL) == BK_OK, "eps0 = 1e-8 reference");
     printf("  eps0 convergence (N=8, M=256, tol 1e-9; against eps0 = 1e-8 on the same grid):\n");
     double d[3];
@@ -308,7 +297,8 @@ static const char *method_name(enum bk_sim_method k)
 static void test_tol(enum bk_sim_method method)
 {
     double ref[NTAU], v[NTAU];
-    bk_sim_params p = hinged(8, BKT_SANITIZED ? 64 : 128, 1e-8, BKT_SANITIZED ? 1e-9 : 1e-11);
+    bk_sim_params p =
+        bkt_sim_hinged(8, BKT_SANITIZED ? 64 : 128, 1e-8, BKT_SANITIZED ? 1e-9 : 1e-11);
     p.method = BK_SIM_EXTRAPOLATION; /* the reference is the other method's for ARK */
     bkt_ok(run_phi(&p, taus, NTAU, ref, NULL) == BK_OK, "tol 1e-11 reference");
     p.method = method;
@@ -332,7 +322,7 @@ static void test_tol(enum bk_sim_method method)
 static void test_time_order(enum bk_sim_method method)
 {
     double tau[1] = {2e-3}, ref, v[3];
-    bk_sim_params p = hinged(4, 64, 1e-8, 1e-12);
+    bk_sim_params p = bkt_sim_hinged(4, 64, 1e-8, 1e-12);
     bkt_ok(run_phi(&p, tau, 1, &ref, NULL) == BK_OK, "tol 1e-12 reference");
     p.method = method;
     double h[3] = {1e-5, 5e-6, 2.5e-6};
@@ -368,7 +358,7 @@ static int progress_stop(void *ctx, double f)
  * BK_ECANCELED and leave no results; a hook that never fires changes nothing */
 static void test_cancel(void)
 {
-    bk_sim_params p = hinged(8, 64, 1e-6, 1e-6);
+    bk_sim_params p = bkt_sim_hinged(8, 64, 1e-6, 1e-6);
     double tau[2] = {1e-4, 1e-2};
     struct {
         int after;
@@ -432,7 +422,7 @@ static void test_cost(void)
         {8, 128, 1e-9, 0, 0, 1},   {32, 512, 1e-7, 0, 0, 1},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
-        bk_sim_params p = hinged(rows[i].N, rows[i].M, 1e-6, rows[i].tol);
+        bk_sim_params p = bkt_sim_hinged(rows[i].N, rows[i].M, 1e-6, rows[i].tol);
         p.h_fixed = rows[i].h;
         p.method = rows[i].ark ? BK_SIM_ARK : BK_SIM_EXTRAPOLATION;
         if (rows[i].free_rod) {
@@ -458,7 +448,7 @@ static void test_cost(void)
         bkt_ok(c.point_steps == c.steps * (double)(p.M + 1) * 2.0 && c.seconds > 0.0,
                "row %zu: point-steps = steps x grid x realisations", i);
     }
-    bk_sim_params p = hinged(8, 512, 1e-6, 1e-8);
+    bk_sim_params p = bkt_sim_hinged(8, 512, 1e-6, 1e-8);
     bk_sim_cost c, c1, c2;
     const double B = 30.0; /* seconds */
     bkt_ok(bk_sim_cost_estimate(&p, taus, NTAU, 100, B, &c, NULL) == BK_OK, "with a budget");
@@ -499,14 +489,8 @@ static void test_cost(void)
  * and width within a few tol (their step sequences differ) */
 static void test_methods_agree(void)
 {
-    bk_sim_params p = bk_sim_params_default();
-    p.L = 60.0;
-    p.M = 120;
-    p.init = BK_SIM_INIT_EPS0;
-    p.spectrum = bk_eps0_power(2.0, 2000.0);
-    p.spectrum.qmin = 0.2;
+    bk_sim_params p = bkt_sim_free_beta2(60.0, 120, 0.2, 11);
     p.tol = 1e-7;
-    p.seed = 11;
     double tau[3] = {1e-2, 1.0, 10.0};
     enum bk_sim_scalar ks[3] = {BK_SIM_PHI_MEAN, BK_SIM_PHI_INT_MID, BK_SIM_WIDTH};
     double v[2][3][3];

@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "bk_test.h"
+#include "bkt_sim_rods.h"
 #include "buckle/confined.h"
 #include "buckle/sim.h"
 
@@ -93,14 +94,7 @@ static void free_ensemble(void)
     static const double tau[2] = {1.0, 10.0};
     static const enum bk_sim_scalar ks[] = {BK_SIM_PHI_MID, BK_SIM_PHI_INT_MID, BK_SIM_WIDTH,
                                             BK_SIM_DELTA_R, BK_SIM_STORED,      BK_SIM_PHI_MEAN};
-    bk_sim_params p = bk_sim_params_default();
-    p.L = 200.0;
-    p.M = 400;
-    p.init = BK_SIM_INIT_EPS0;
-    p.spectrum = bk_eps0_power(2.0, 2000.0);
-    p.spectrum.qmin = 0.02;
-    p.tol = 1e-4;
-    p.seed = 5;
+    bk_sim_params p = bkt_sim_free_beta2(200.0, 400, 0.02, 5);
     bk_sim *s = run(&p, tau, 2, 24);
     if (s == NULL)
         return;
