@@ -233,11 +233,13 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
     for (int i = 1; i < NS && s == BK_OK; i++) {
         s = stage_matrix(st, h, i);
         memcpy(st->z, st->y, ny * sizeof(double));
-        for (int j = 0; j < i; j++) {
+        for (int j = 0; j < i; j++) { /* F_I has no Phi part */
             double ae = h * AE[i][j], ai = h * AI[i][j];
             const double *fe = st->FE[j], *fi = st->FI[j];
-            for (size_t k = 0; k < ny; k++)
+            for (size_t k = 0; k < nr; k++)
                 st->z[k] += ae * fe[k] + ai * fi[k];
+            for (size_t k = nr; k < ny; k++)
+                st->z[k] += ae * fe[k];
         }
         if (s == BK_OK)
             s = implicit_stage(st, h, st->ynew, st->FI[i]);

@@ -79,13 +79,18 @@ void bkp_penta_solve(const gsl_matrix *LD, double *x)
 {
     size_t n = LD->size1;
     const double *a = LD->data;
-    for (size_t i = 1; i < n; i++) /* L z = b */
-        x[i] -= a[3 * (i - 1) + 1] * x[i - 1] + (i >= 2 ? a[3 * (i - 2) + 2] * x[i - 2] : 0.0);
-    for (size_t i = n; i-- > 0;) { /* D L^T x = z */
+    if (n >= 2) /* L z = b */
+        x[1] -= a[1] * x[0] + 0.0;
+    for (size_t i = 2; i < n; i++)
+        x[i] -= a[3 * (i - 1) + 1] * x[i - 1] + a[3 * (i - 2) + 2] * x[i - 2];
+    x[n - 1] *= a[3 * (n - 1)]; /* D L^T x = z */
+    if (n >= 2) {
+        x[n - 2] *= a[3 * (n - 2)];
+        x[n - 2] -= a[3 * (n - 2) + 1] * x[n - 1];
+    }
+    for (size_t i = n - 2; i-- > 0;) {
         x[i] *= a[3 * i];
-        if (i + 1 < n)
-            x[i] -= a[3 * i + 1] * x[i + 1];
-        if (i + 2 < n)
-            x[i] -= a[3 * i + 2] * x[i + 2];
+        x[i] -= a[3 * i + 1] * x[i + 1];
+        x[i] -= a[3 * i + 2] * x[i + 2];
     }
 }

@@ -87,18 +87,25 @@ enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const doub
 {
     size_t M = m->M, j0 = m->j0, n = m->nmov;
     double k = g / (m->ds * m->ds * m->ds * m->ds), kb = g / (m->ds * m->ds);
-    gsl_matrix_set_zero(AB);
-    static const double D[3] = {1.0, -2.0, 1.0};
-    for (size_t j = 1; j < M; j++) { /* curvature at node j couples nodes j-1, j, j+1 */
-        double kj = kap ? k * kap[j * m->d + comp] : k;
-        for (int a = 0; a < 3; a++)
-            for (int b = 0; b <= a; b++) {
-                size_t na = j - 1 + (size_t)a, nb = j - 1 + (size_t)b;
-                if (m->iw[na] == 0.0 || m->iw[nb] == 0.0)
-                    continue;
-                AB->data[(nb - j0) * 3 + (na - nb)] += kj * D[a] * D[b];
-            }
+    double *A = AB->data;
+    /* K_kap = D^T diag(kap) D: the curvature at node j (1 .. M-1) adds
+     * kap_j (1, -2, 1)^T (1, -2, 1) on nodes j-1, j, j+1; entries summed in
+     * the order of j.  kj(n): the weight of node n's curvature (0 at the ends). */
+#define KJ(n) ((n) >= 1 && (n) < M ? (kap ? k * kap[(n)*m->d + comp] : k) : 0.0)
+    for (size_t i = 0; i < n; i++) {
+        size_t a = i + j0; /* node */
+        double km = a >= 1 ? KJ(a - 1) : 0.0, k0 = KJ(a), kp = KJ(a + 1), v = 0.0;
+        v += km;
+        v += 4.0 * k0;
+        v += kp;
+        A[3 * i] = v;
+        v = 0.0;
+        v += -2.0 * k0;
+        v += -2.0 * kp;
+        A[3 * i + 1] = i + 1 < n ? v : 0.0;
+        A[3 * i + 2] = i + 2 < n ? kp : 0.0;
     }
+#undef KJ
     for (size_t e = 0; phi != NULL && e < M; e++) { /* edge e couples nodes e, e+1 */
         int ma = m->iw[e] != 0.0, mb = m->iw[e + 1] != 0.0;
         if (ma)
