@@ -45,7 +45,7 @@
  * with uniform phi the model is the mode model of bk_confined with q_n = n pi/L
  * replaced by (2/ds) sin(q_n ds/2) (an O(ds^2) error).  Eq. (2) at the nodes
  * and eps_e ds = r_par,j+1 - r_par,j turn the constraint into a tridiagonal
- * system for phi_e, solved each evaluation by GSL (gsl_linalg_solve_tridiag;
+ * system for phi_e, solved each evaluation (factored once, sim_banded.c;
  * for hinged ends the conservation law replaces one row, see sim_model.c),
  * O(M) per evaluation.
  *
@@ -111,12 +111,13 @@ enum bk_sim_ends { BK_SIM_FREE = 0, BK_SIM_HINGED = 1 };
  *                         whatever the tension's response to the grid modes
  *                         (the default; every check of the paper uses it);
  *   BK_SIM_ARK            the additive Runge-Kutta pair ARK4(3)6L[2]SA
- *                         (Kennedy & Carpenter 2003), bending and the
- *                         tension force at the step's tension implicit:
- *                         about a third of the steps on a few smooth modes
- *                         (the confined rod's spectra), but its explicit
- *                         part limits the step on rods whose stored length
- *                         sits in many short modes (see docs/SIMULATION.md). */
+ *                         (Kennedy & Carpenter 2003), bending, the tension
+ *                         force, the tension's drift within the step and
+ *                         its instant response to short modes implicit:
+ *                         a third to a half of the steps (the confined
+ *                         rod's spectra; the free beta = 2 rod), but what
+ *                         its explicit part keeps limits the step on fine
+ *                         grids (M >~ 1024; docs/SIMULATION.md). */
 enum bk_sim_method { BK_SIM_EXTRAPOLATION = 0, BK_SIM_ARK = 1 };
 enum bk_sim_init { BK_SIM_INIT_MODES = 0, BK_SIM_INIT_EPS0, BK_SIM_INIT_CONTOUR };
 

@@ -5,23 +5,23 @@
  * ships them, ARK436L2SA_ERK_6_3_4 / ARK436L2SA_DIRK_6_3_4), order 4 with an
  * embedded order-3 solution, on the split
  *
- *     W r' = [-K + B(phi_n)] r  +  B(phi(r) - phi_n) r,     Phi' = phi(r),
- *             implicit (F_I)       explicit (F_E)
+ *     W r' = [-K_kap + B(phi_ref(tau))] r  +  [B(phi(r) - phi_ref(tau)) + K_kap - K] r,
+ *             implicit (F_I)                  explicit (F_E)
  *
- * K the bending matrix, B(phi) r the tension force (linear in r for a given
- * phi) and phi_n the tension at the step's start: the bending and the
- * tension's phi q^2 on the grid modes are implicit and linear (one banded
- * Cholesky factorisation of W + gamma h (K - B(phi_n)) per attempt), the
- * explicit remainder is the change of the tension within the step.  The
- * split is fixed within a step, which is all the ARK order conditions need.
- * An attempt costs seven tension solves (stages 2..6, the end and the
- * embedded end, whose difference is the error estimate of phi) and five
- * banded solves per component.  The implicit part is L-stable and stiffly
- * accurate; the explicit part is not unconditionally stable: the tension's
- * instantaneous response to the short grid modes (a rate ~ eps q^4) limits
- * the step on rods that store much length in many modes (free rod, beta = 2,
- * L = 600: ten times the steps of BK_SIM_EXTRAPOLATION), while on a few
- * smooth modes it takes a third of the steps (docs/SIMULATION.md). */
+ * and Phi' = phi(r) (explicit).  K is the bending matrix, K_kap the bending
+ * weighted by the tension's instant response to short modes (bending_weights),
+ * B(phi) r the tension force (linear in r for a given phi) and phi_ref the
+ * tension's linear drift from the step's start (stage_matrix): the bending
+ * and the tension force on the grid modes are implicit and linear (one
+ * pentadiagonal LDL^T of W + gamma h (K_kap - B(phi_ref)) per stage), the
+ * explicit remainder is what those leave of the tension's response.  The
+ * split is exact, fixed within a step but for phi_ref's time dependence at
+ * the stage times, which the ARK order conditions allow.  An attempt costs
+ * seven tension solves (stages 2..6, the end and the embedded end, whose
+ * difference is the error estimate of phi) and five banded solves per
+ * component.  The implicit part is L-stable and stiffly accurate; the
+ * explicit part is not unconditionally stable, and on fine grids (M >~ 1024)
+ * what it keeps limits the step (docs/SIMULATION.md). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
