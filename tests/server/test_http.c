@@ -1060,9 +1060,23 @@ typedef struct {
     char url[256];
 } slot;
 
+/* 32 concurrent identical cold requests, each on a fresh connection: one
+ * computes (the single-flight owner), the others wait for it or hit. */
+static void single_flight_round(const char *t);
+
 static void group_concurrency(void)
 {
-    const char *t = "/profile?type=II&beta=2.3&xi_max=12&n=10000";
+    /* a bounded stress of the suspend/resume path: an owner whose resume
+     * were lost would leave its client without an answer (curl's 60 s) */
+    for (int round = 0; round < 6; round++) {
+        char t[128];
+        snprintf(t, sizeof t, "/profile?type=II&beta=%.7f&xi_max=12&n=10000", 2.3 + 1e-6 * round);
+        single_flight_round(t);
+    }
+}
+
+static void single_flight_round(const char *t)
+{
     double s0 = metric("buckled_solver_calls_total");
     double c0 = metric("buckled_cache_collapsed_total"), h0 = metric("buckled_cache_hits_total");
     enum { N = 32 };
