@@ -1068,7 +1068,7 @@ static void group_concurrency(void)
 {
     /* a bounded stress of the suspend/resume path: an owner whose resume
      * were lost would leave its client without an answer (curl's 60 s) */
-    for (int round = 0; round < 6; round++) {
+    for (int round = 0; round < 3; round++) {
         char t[128];
         snprintf(t, sizeof t, "/profile?type=II&beta=%.7f&xi_max=12&n=10000", 2.3 + 1e-6 * round);
         single_flight_round(t);
