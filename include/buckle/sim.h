@@ -66,13 +66,15 @@
  *                        component, positive) or Gaussian ones with that mean.
  *   BK_SIM_INIT_EPS0     a stored-length density eps0(q) as the adiabatic
  *                        solver takes it (adiabatic.h: power law with cutoffs,
- *                        thermal, table), Gaussian random modes q_k = k pi/L:
- *                        a statistically uniform field (cos and sin modes of
- *                        the 2L-periodic extension) for free ends, sine modes
- *                        for hinged ends.  <eps> = int eps0 dq over the modes
- *                        the grid holds (k < M).
+ *                        thermal, table), Gaussian random modes: for free ends
+ *                        a statistically uniform field (cos and sin modes
+ *                        q_k = k pi/L of the 2L-periodic extension, k < M) or
+ *                        the free rod's bending modes (bk_sim_params.free_field),
+ *                        sine modes q_k = k pi/L for hinged ends.  <eps> = the
+ *                        sum of eps0(q_k) pi/L over the modes the grid holds.
  *   BK_SIM_INIT_CONTOUR  an explicit contour r_j, (M+1) x components values.
- * Modes are evaluated on the grid with GSL's FFT (gsl_fft_halfcomplex_*).
+ * Modes are evaluated on the grid with GSL's FFT (gsl_fft_halfcomplex_*; the
+ * bending modes' end exponentials directly where they exceed 1e-18).
  *
  * Observables per requested time: profiles on the edges (phi, Phi and eps;
  * ensemble mean and standard error) and scalars (enum bk_sim_scalar) per
@@ -120,6 +122,26 @@ enum bk_sim_ends { BK_SIM_FREE = 0, BK_SIM_HINGED = 1 };
  *                         grids (M >~ 1024; docs/SIMULATION.md). */
 enum bk_sim_method { BK_SIM_EXTRAPOLATION = 0, BK_SIM_ARK = 1 };
 enum bk_sim_init { BK_SIM_INIT_MODES = 0, BK_SIM_INIT_EPS0, BK_SIM_INIT_CONTOUR };
+/* BK_SIM_INIT_EPS0 with free ends: the random field that carries eps0(q).
+ *   BK_SIM_UNIFORM_FIELD  the cos and sin modes q_k = k pi/L, k = 1 .. M-1,
+ *                         of the 2L-periodic extension: a statistically
+ *                         uniform field, the theory's local spectrum (its
+ *                         stored length is eps0 everywhere, ends included);
+ *                         the default;
+ *   BK_SIM_BENDING_MODES  the free rod's own bending modes W_n(s), the
+ *                         eigenfunctions of r'''' with r'' = r''' = 0 at both
+ *                         ends, k_n from cos(k_n L) cosh(k_n L) = 1 (GSL's
+ *                         root finder, bk_free_mode_x), n = 1 .. M-2, each of
+ *                         weight pi/L as adiabatic.h's BK_EPS0_FREE sums
+ *                         them; eps_n = eps0(k_n) pi/L is the mode's stored
+ *                         length in the bulk, <a_n^2> = 2 eps_n/(d q~_n^2):
+ *                         for the thermal spectrum this is equipartition,
+ *                         <a_n^2> = kB T/(kappa k_n^4 L), the thermal state of
+ *                         a free rod.  A free mode stores more near its ends:
+ *                         int W_n'^2 ds = k_n^2 L (1 + 6/(k_n L)) (2.21 k_1^2 L
+ *                         for n = 1), which the theory leaves out
+ *                         (docs/SIMULATION.md, "What disagrees"). */
+enum bk_sim_free_field { BK_SIM_UNIFORM_FIELD = 0, BK_SIM_BENDING_MODES = 1 };
 
 /* Called after every accepted step with the fraction of the run done
  * (realisations and time, 0..1); a nonzero return cancels the run
@@ -147,7 +169,8 @@ typedef struct bk_sim_params {
                               tol is then not used), 0: adaptive              */
     bk_sim_progress_fn progress;
     void *progress_ctx;
-    enum bk_sim_method method; /* time integrator, default BK_SIM_EXTRAPOLATION */
+    enum bk_sim_method method;         /* time integrator, default BK_SIM_EXTRAPOLATION */
+    enum bk_sim_free_field free_field; /* INIT_EPS0, free ends: default BK_SIM_UNIFORM_FIELD */
 } bk_sim_params;
 
 /* Free rod, L = 1, M = 256, one component, zeta = BK_ZETA_HAT, flat N = 8
@@ -169,8 +192,20 @@ enum bk_sim_scalar {
 };
 BK_API const char *bk_sim_scalar_name(enum bk_sim_scalar k); /* "tension_mean", ... */
 
-/* Edge profiles. */
-enum bk_sim_field { BK_SIM_PHI = 0, BK_SIM_PHI_INT, BK_SIM_EPS, BK_SIM_NFIELD };
+/* Edge profiles, and the mode spectrum:
+ *   BK_SIM_MODES  value i (i < bk_sim_modes()) is mode n = i + 1's stored
+ *                 length per length, eps_n = u_n sum_c a_{n,c}^2, with a_n the
+ *                 least-squares amplitudes of the contour on the rod's own
+ *                 modes -- the free rod's bending modes W_n (mean square 1,
+ *                 u_n = q~_n^2/2) for free ends, whatever the initial field,
+ *                 the sines (u_n = q~_n^2/4) for hinged ends -- and q~_n =
+ *                 (2/ds) sin(k_n ds/2): the theory's eps(k_n, tau) = eps_n
+ *                 A(k_n, tau) (Eq. amplific-fac) in the bulk sense of
+ *                 BK_SIM_BENDING_MODES.  Free ends: modes n <= M/2 (k_n ds
+ *                 <= pi/2, where the sampled modes are near orthogonal: the
+ *                 fit leaks 1e-3 of the modes above into them for a thermal
+ *                 spectrum at M = 256), hinged n <= M-1 (exact); 0 beyond. */
+enum bk_sim_field { BK_SIM_PHI = 0, BK_SIM_PHI_INT, BK_SIM_EPS, BK_SIM_MODES, BK_SIM_NFIELD };
 
 typedef struct bk_sim bk_sim;
 
@@ -196,6 +231,11 @@ BK_API enum bk_status bk_sim_run(bk_sim *s, const double *tau, size_t n, size_t 
 /* Grid: edges (M), the arc length of edge e's midpoint (e + 1/2) ds. */
 BK_API size_t bk_sim_edges(const bk_sim *s);
 BK_API double bk_sim_edge_s(const bk_sim *s, size_t e);
+
+/* The mode spectrum's modes (BK_SIM_MODES): how many, and the wave number k_n
+ * of mode n = i + 1 (NAN for i out of range). */
+BK_API size_t bk_sim_modes(const bk_sim *s);
+BK_API double bk_sim_mode_k(const bk_sim *s, size_t i);
 
 /* Ensemble mean and standard error (sem may be NULL; 0 for one realisation)
  * of a profile at time index it; arrays of bk_sim_edges() values.

@@ -106,6 +106,9 @@ static enum bk_status check_grid(const bk_sim_params *p, bk_error *err)
                             BK_TOL_MAX);
     if (p->method != BK_SIM_EXTRAPOLATION && p->method != BK_SIM_ARK)
         return bk_error_set(err, BK_EINVAL, "method", "method must be extrapolation or ark");
+    if (p->free_field != BK_SIM_UNIFORM_FIELD && p->free_field != BK_SIM_BENDING_MODES)
+        return bk_error_set(err, BK_EINVAL, "free_field",
+                            "free_field must be the uniform field or the bending modes");
     if (!(p->h_fixed >= 0.0) || !isfinite(p->h_fixed))
         return bk_error_set(err, BK_EINVAL, "h_fixed", "h_fixed must be 0 (adaptive) or > 0");
     return BK_OK;
@@ -300,7 +303,7 @@ static enum bk_status one_realisation(bk_sim *s, size_t i, gsl_rng *rng, size_t 
             return rc;
         double *out = s->samples + (i * s->nt + it) * BK_SIM_NSCALAR;
         bkp_sim_observe(m, st->y, st->y + nr, st->phi0, s->eps_init, out, s->eps_now);
-        const double *f[BK_SIM_NFIELD] = {st->phi0, st->y + nr, s->eps_now};
+        const double *f[BK_SIM_NFIELD] = {st->phi0, st->y + nr, s->eps_now, m->spec};
         accumulate(s, it, i + 1, f);
     }
     return BK_OK;
@@ -390,6 +393,16 @@ size_t bk_sim_edges(const bk_sim *s)
 double bk_sim_edge_s(const bk_sim *s, size_t e)
 {
     return s && e < s->p.M ? ((double)e + 0.5) * s->m.ds : NAN;
+}
+
+size_t bk_sim_modes(const bk_sim *s)
+{
+    return s ? s->m.modes->nspec : 0;
+}
+
+double bk_sim_mode_k(const bk_sim *s, size_t i)
+{
+    return s && i < s->m.modes->nspec ? s->m.modes->k[i] : NAN;
 }
 
 enum bk_status bk_sim_profile(const bk_sim *s, size_t it, enum bk_sim_field f, double *mean,

@@ -63,9 +63,14 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->bz = gsl_vector_alloc(M - 1);
     m->tl = calloc(M, sizeof *m->tl);
     m->tia = calloc(M, sizeof *m->tia);
+    m->modes = calloc(1, sizeof *m->modes);
+    m->amp = calloc(M, sizeof *m->amp);
+    m->amp2 = calloc(M, sizeof *m->amp2);
+    m->spec = calloc(M, sizeof *m->spec);
     if (!m->tl || !m->tia || !m->w || !m->iw || !m->t || !m->c || !m->Kr || !m->u0 || !m->force ||
         !m->dg || !m->up || !m->lo || !m->rhs || !m->x || !m->bdg || !m->bup || !m->blo ||
-        !m->brhs || !m->by || !m->bz)
+        !m->brhs || !m->by || !m->bz || !m->modes || !m->amp || !m->amp2 || !m->spec ||
+        bkp_sim_modes_init(m->modes, M, m->L, !m->hinged) != BK_OK)
         return BK_ENOMEM;
     for (size_t j = 0; j <= M; j++) {
         m->w[j] = (j == 0 || j == M) ? 0.5 : 1.0;
@@ -91,6 +96,11 @@ void bkp_sim_model_free(bkp_sim_model *m)
     free(m->force);
     free(m->tl);
     free(m->tia);
+    bkp_sim_modes_free(m->modes);
+    free(m->modes);
+    free(m->amp);
+    free(m->amp2);
+    free(m->spec);
     gsl_vector *v[] = {m->dg,  m->up,  m->lo,   m->rhs, m->x, m->bdg,
                        m->bup, m->blo, m->brhs, m->by,  m->bz};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)

@@ -71,6 +71,23 @@ static double w2(const bkp_sim_model *m, const double *r)
     return fmax(tot, 0.0);
 }
 
+/* the mode spectrum into m->spec: eps_n = u_n sum_c a_{n,c}^2, the least-squares
+ * amplitudes on the rod's modes (sim_modes.c) and u_n the bulk stored length
+ * of amplitude 1, q~_n^2/2 (bending modes, mean square 1) or q~_n^2/4 (sines) */
+static void spectrum(const bkp_sim_model *m, const double *r)
+{
+    bkp_sim_modes *md = m->modes;
+    double u = md->free ? 0.5 : 0.25;
+    for (size_t i = 0; i < m->M; i++)
+        m->spec[i] = 0.0;
+    for (size_t c = 0; c < m->d; c++) {
+        if (bkp_sim_modes_fit(md, r + c, m->d, m->w, m->amp) != BK_OK)
+            continue; /* cannot happen: the FFTs' tables are allocated */
+        for (size_t i = 0; i < md->nspec; i++)
+            m->spec[i] += u * md->qt[i] * md->qt[i] * m->amp[i] * m->amp[i];
+    }
+}
+
 void bkp_sim_observe(const bkp_sim_model *m, const double *r, const double *Phi,
                      const double *phi, const double *eps_init, double *sc, double *eps)
 {
@@ -100,4 +117,5 @@ void bkp_sim_observe(const bkp_sim_model *m, const double *r, const double *Phi,
     sc[BK_SIM_DELTA_RG] = delta_RG(m, eps, eps_init);
     sc[BK_SIM_W2] = w2(m, r);
     sc[BK_SIM_STORED] = stored / m->L;
+    spectrum(m, r);
 }

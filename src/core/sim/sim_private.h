@@ -7,6 +7,8 @@
 
 #include <stddef.h>
 
+#include <gsl/gsl_fft_halfcomplex.h>
+#include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_vector.h>
@@ -32,6 +34,40 @@ void bkp_tridiag_solve(const bkp_tridiag *f, const double *b, double *x);
  * BK_ETOL if a pivot is not positive.  Then x <- A^-1 x. */
 enum bk_status bkp_penta_factor(gsl_matrix *AB);
 void bkp_penta_solve(const gsl_matrix *LD, double *x);
+/* The rod's own modes on the grid (sim_modes.c): the free rod's bending
+ * modes W_n (free ends, n = 1 .. M-2) or the sines (hinged, n = 1 .. M-1). */
+typedef struct bkp_sim_modes {
+    size_t M, n; /* grid intervals, modes                           */
+    double L, ds;
+    int free;                          /* 1: bending modes, 0: sines   */
+    double *k, *qt;                    /* k_n and (2/ds) sin(k_n ds/2), index n - 1 */
+    double *sigma, *rho;               /* free: the coefficients of W_n */
+    double *stored;                    /* the grid's stored length per length of mode n
+                                        at amplitude 1 (sines: q~^2/4) */
+    double *buf, *buf2;                /* 2M each                       */
+    double *res, *da;                  /* the fit's residual (M+1) and update (M) */
+    size_t nspec;                      /* modes in the mode spectrum: M/2 (free), M-1 */
+    gsl_fft_halfcomplex_wavetable *hc; /* GSL FFTs of length 2M */
+    gsl_fft_real_wavetable *rw;
+    gsl_fft_real_workspace *ws;
+} bkp_sim_modes;
+
+enum bk_status bkp_sim_modes_init(bkp_sim_modes *md, size_t M, double L, int free_ends);
+void bkp_sim_modes_free(bkp_sim_modes *md);
+/* r[j stride] = sum_n a[n-1] W_n(s_j), j = 0 .. M */
+enum bk_status bkp_sim_modes_synth(bkp_sim_modes *md, const double *a, double *r, size_t stride);
+/* r[j stride] = sum_k A[k-1] cos(k pi j/M) + B[k-1] sin(k pi j/M), k = 1 .. M-1
+ * (the 2L-periodic extension's modes; md only lends its FFT) */
+enum bk_status bkp_sim_waves_synth(bkp_sim_modes *md, const double *A, const double *B, double *r,
+                                   size_t stride);
+/* a[n-1] = sum_j w_j ds r[j stride] W_n(s_j) / norm_n (w: friction weights) */
+enum bk_status bkp_sim_modes_project(bkp_sim_modes *md, const double *r, size_t stride,
+                                     const double *w, double *a);
+
+/* a[n-1], n <= nspec, the least-squares amplitudes of r on the modes n <=
+ * nspec with the weights w (0 beyond): the mode spectrum's projection */
+enum bk_status bkp_sim_modes_fit(bkp_sim_modes *md, const double *r, size_t stride,
+                                 const double *w, double *a);
 
 /* The discrete rod and the work arrays of one right-hand side. */
 typedef struct bkp_sim_model {
@@ -46,6 +82,9 @@ typedef struct bkp_sim_model {
     gsl_vector *dg, *up, *lo, *rhs, *x;           /* tridiagonal system, size M   */
     gsl_vector *bdg, *bup, *blo, *brhs, *by, *bz; /* hinged: rows 1..M-1   */
     double *tl, *tia;                             /* bkp_tridiag work, M each */
+    bkp_sim_modes *modes;                         /* the rod's own modes (sim_modes.c) */
+    double *amp, *amp2;                           /* work: one component's mode amplitudes, M */
+    double *spec; /* the mode spectrum of the last observation, M */
 } bkp_sim_model;
 
 enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p);

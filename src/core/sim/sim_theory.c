@@ -20,8 +20,15 @@
 #define MID_HI 0.625
 
 static const char WHY_W2[] =
-    "the theory's w2 sums the free rod's bending modes (Eq. golubo1); the simulated contour "
-    "is built from other modes, and w2 is dominated by the lowest ones, where they differ";
+    "the theory's w2 (Eq. golubo1) sums sines without their mean, the simulated w2 takes the "
+    "contour's mean out: no like-for-like prediction between walls";
+static const char WHY_W2_UNIFORM[] =
+    "the theory's w2 sums the free rod's bending modes (Eq. golubo1); the uniform field's "
+    "contour is built from other modes, and w2 is dominated by the lowest ones, where they "
+    "differ (free_field = bending modes has a prediction)";
+static const char WHY_W2_FREE[] =
+    "the adiabatic solver's w2 (Eq. golubo1, a sum over the free rod's modes) is not "
+    "available to the tolerance asked";
 static const char WHY_RG_HINGED[] =
     "the confined-rod theory has no longitudinal profile, so no delta_RG between walls";
 static const char WHY_NONE[] = "no theory for this initial state (see the solver's why)";
@@ -42,21 +49,46 @@ static void no_prediction(bk_sim_theory *o, enum bk_sim_scalar k, const char *wh
     o->scalar[k].why = why;
 }
 
+/* the free rod's bending modes (sim.h, BK_SIM_BENDING_MODES) */
+static int bending(const bk_sim_params *p)
+{
+    return p->ends == BK_SIM_FREE && p->free_field == BK_SIM_BENDING_MODES;
+}
+
+/* the modes the simulation draws: the bending modes n = 1 .. M-2 (sim_modes.c),
+ * else k pi/L, k = 1 .. M-1 */
+static size_t grid_modes(const bk_sim_params *p)
+{
+    return bending(p) ? p->M - 2 : p->M - 1;
+}
+
+static double grid_k(const bk_sim_params *p, size_t n)
+{
+    double x = bending(p) ? bk_free_mode_x((double)n) : BKP_PI * (double)n;
+    return x / p->L;
+}
+
 /* the expected stored length per length of the grid's initial modes:
- * the sum the simulation draws from (sim_init.c), k = 1 .. M-1 */
+ * the sum the simulation draws from (sim_init.c) */
 static double grid_stored(const bk_sim_params *p)
 {
     double dq = BKP_PI / p->L, tot = 0.0;
-    for (size_t k = 1; k < p->M; k++)
-        tot += bk_eps0_eval(&p->spectrum, dq * (double)k) * dq;
+    for (size_t n = 1; n <= grid_modes(p); n++)
+        tot += bk_eps0_eval(&p->spectrum, grid_k(p, n)) * dq;
     return tot;
 }
 
-/* the spectrum restricted to the modes the grid holds (sim.h) */
+/* the spectrum restricted to the modes the grid holds (sim.h): modes
+ * summed as `modes` says (BK_EPS0_FREE: the free rod's k_n, n <= M-2, below
+ * (M-1) pi/L), or the continuum over the modes' midpoint cells:
+ * [pi/(2L), (M - 1/2) pi/L] for k pi/L, [pi/L, (M - 1) pi/L] for the
+ * bending modes */
 static bk_eps0 grid_spectrum(const bk_sim_params *p, enum bk_eps0_modes modes)
 {
     bk_eps0 sp = p->spectrum;
-    double lo = 0.5 * BKP_PI / p->L, hi = ((double)p->M - 0.5) * BKP_PI / p->L;
+    int b = bending(p);
+    double lo = (b ? 1.0 : 0.5) * BKP_PI / p->L;
+    double hi = ((double)p->M - (b ? 1.0 : 0.5)) * BKP_PI / p->L;
     sp.qmin = fmax(sp.qmin, lo);
     sp.qmax = sp.qmax > 0.0 ? fmin(sp.qmax, hi) : hi;
     sp.modes = modes;
@@ -128,17 +160,37 @@ static enum bk_status profile_alloc(profile *g, const bk_sim *s, const bk_sim_pa
 
 /* free ends: the general adiabatic solver; BK_OK also when it has no
  * solution (solver "none", why) */
+/* the adiabatic solver over the free rod's modes, as the simulation holds
+ * them; the continuum where the sum over modes is not available (tables,
+ * more than BK_ADIABATIC_MODES_MAX modes) */
+static enum bk_status free_solve(bk_adiabatic *a, const bk_sim_params *p, double tau, double tol,
+                                 bk_sim_theory *o, bk_error *e)
+{
+    enum bk_status st = BK_EDOM;
+    if (bending(p) && p->spectrum.kind != BK_EPS0_TABLE &&
+        grid_modes(p) <= BK_ADIABATIC_MODES_MAX) {
+        bk_eps0 sp = grid_spectrum(p, BK_EPS0_FREE);
+        st = bk_adiabatic_solve(a, &sp, p->L, tau, tol, e);
+        o->solver = "adiabatic (free modes)";
+    }
+    if (st == BK_EDOM || st == BK_EINVAL) {
+        bk_eps0 sp = grid_spectrum(p, BK_EPS0_CONTINUUM);
+        st = bk_adiabatic_solve(a, &sp, p->L, tau, tol, e);
+        o->solver = "adiabatic";
+    }
+    return st;
+}
+
 static enum bk_status free_rod(const bk_sim *s, const bk_sim_params *p, double tau, double tol,
                                bk_sim_theory *o, bk_error *err)
 {
-    bk_eps0 sp = grid_spectrum(p, BK_EPS0_CONTINUUM);
     bk_adiabatic *a = bk_adiabatic_alloc();
     profile g = {0};
     enum bk_status st = a ? profile_alloc(&g, s, p) : BK_ENOMEM;
     bk_error e;
     bk_error_clear(&e);
     if (st == BK_OK)
-        st = bk_adiabatic_solve(a, &sp, p->L, tau, tol, &e);
+        st = free_solve(a, p, tau, tol, o, &e);
     if (st == BK_OK)
         st = bk_adiabatic_profile(a, g.s, g.n, g.Phi, g.phi, g.Pe, g.pe, &e);
     bk_adiabatic_result r;
@@ -147,13 +199,19 @@ static enum bk_status free_rod(const bk_sim *s, const bk_sim_params *p, double t
         st = bk_adiabatic_get(a, &r, &e);
     if (st == BK_OK)
         st = bk_adiabatic_delta_RG(a, &rg, &e);
+    bk_adiabatic_energetics en;
+    int have_w2 = st == BK_OK && bending(p) && bk_adiabatic_energetics_get(a, &en, NULL) == BK_OK;
     if (st == BK_OK) {
-        o->solver = "adiabatic";
         adiabatic_scalars(o, &g, p->L);
+        if (have_w2)
+            predict(o, BK_SIM_W2, en.w2.val, en.w2.err);
+        else
+            no_prediction(o, BK_SIM_W2, bending(p) ? WHY_W2_FREE : WHY_W2_UNIFORM);
         predict(o, BK_SIM_DELTA_R, r.delta_R.val, r.delta_R.err);
         predict(o, BK_SIM_DELTA_RG, rg.val, rg.err);
         predict(o, BK_SIM_STORED, o->dropped - r.delta_R.val / p->L, r.delta_R.err / p->L);
     } else if (st != BK_ENOMEM && st != BK_ECANCELED) {
+        o->solver = "none";
         snprintf(o->why, sizeof o->why, "the adiabatic solver: %.280s", e.msg);
         st = BK_OK;
     }
@@ -265,9 +323,10 @@ enum bk_status bk_sim_theory_get(const bk_sim *s, const bk_sim_params *p, const 
         st = hinged ? hinged_rod(p, out->tau, tol, out, err)
                     : free_rod(s, p, out->tau, tol, out, err);
     }
-    no_prediction(out, BK_SIM_W2, WHY_W2);
-    if (hinged)
+    if (hinged) {
+        no_prediction(out, BK_SIM_W2, WHY_W2);
         no_prediction(out, BK_SIM_DELTA_RG, WHY_RG_HINGED);
+    }
     differences(s, it, out);
     return st;
 }
