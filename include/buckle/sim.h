@@ -17,9 +17,17 @@
  *
  *     zeta d_tau r_par - (1 - zeta) r'.d_tau r = phi'                     (2)
  *
- * (the anisotropy term only with BK_SIM_ANISOTROPY; the longitudinal bending
- * terms -r_par'''' - (phi r_par')' are O(eps Q^2) against the bulk tension,
- * Eq. tension-integral-eq, and are not simulated).  Differentiating (2) in s
+ * (the anisotropy term only with BK_SIM_ANISOTROPY).  With BK_SIM_LONG_BENDING
+ * the right-hand side is Eq. parallel-eq-motion's in full,
+ *
+ *     phi' - r_par'''' - (phi r_par')',   r_par' = eps = r'^2/2:         (2')
+ *
+ * the longitudinal bending terms, O(eps Q^2) against the bulk tension (Eq.
+ * tension-integral-eq), so O(eps) relative (test_sim_modes measures it);
+ * at the nodes r_par'''' is the bending stencil on the slopes eps_e (r_par''
+ * = r_par''' = 0 at a free end, and at a wall, where d_tau r_par = 0 anyway)
+ * and (phi r_par')' puts 1 - eps_e on phi_e in phi'.  Without it they are not
+ * simulated.  Differentiating (2) in s
  * and inserting d_tau eps = r'.d_tau r' with (1) gives, at every instant, a
  * linear second-order boundary-value problem for phi (no time derivative of
  * phi appears): phi is solved from the constraint itself, not from the
@@ -80,8 +88,7 @@
  * ensemble mean and standard error) and scalars (enum bk_sim_scalar) per
  * realisation, with their ensemble means and standard errors.
  *
- * Not simulated (report as not done): thermal noise during relaxation, the
- * longitudinal bending terms.
+ * Not simulated (report as not done): thermal noise during relaxation.
  *
  * Thread safety: a bk_sim is used by one thread at a time.
  */
@@ -100,6 +107,9 @@ extern "C" {
 
 /* Optional effects (bits of bk_sim_params.effects). */
 #define BK_SIM_ANISOTROPY 1u /* -(1 - zeta) int r'.d_tau r of Eq. tension-integral-eq */
+/* -r_par'''' - (phi r_par')' of Eq. parallel-eq-motion, r_par' = eps: O(eps) against the
+ * kept terms (Eq. tension-integral-eq's r_par''' + phi r_par', O(eps Q^2) against phi) */
+#define BK_SIM_LONG_BENDING 2u
 
 #define BK_SIM_M_MIN 8
 #define BK_SIM_M_MAX 1048576

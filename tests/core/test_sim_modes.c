@@ -17,7 +17,15 @@
  *       within 3 se;
  *  B  hinged rod, deterministic flat N = 8 modes: the spectrum is eps0/8 on
  *     n <= 8 and 0 beyond, to rounding (the sines are exact on the grid);
- *  C  an unknown free_field is BK_EINVAL. */
+ *  C  an unknown free_field is BK_EINVAL;
+ *  D  the longitudinal bending terms (BK_SIM_LONG_BENDING) change the
+ *     tension by O(eps), as Eq. tension-integral-eq says: the largest
+ *     relative change of phi_mean over three times (hinged, flat N = 8,
+ *     where eps0 scales out of the leading order) grows by 10 (7 .. 13)
+ *     from eps0 = 1e-4 to 1e-3 (measured 1.50 eps0 both); on a free rod
+ *     (beta = 2, one realisation; its boundary layer depends on Lambda, so
+ *     no exact scaling) the change of phi_mid stays below 10 eps (measured
+ *     3.4 eps and 1.0 eps at eps = 1.7e-4 and 1.7e-3). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -143,11 +151,80 @@ static void bad_field(void)
     bk_sim_free(s);
 }
 
+/* the largest relative change of scalar k over the times when the
+ * longitudinal bending terms are added, for parameters p */
+static double lbend_change(bk_sim_params p, enum bk_sim_scalar k)
+{
+    static const double tau[3] = {1e-4, 1e-3, 1e-2};
+    double v[2][3], worst = 0.0;
+    for (int on = 0; on < 2; on++) {
+        p.effects = on ? BK_SIM_LONG_BENDING : 0u;
+        bk_error e;
+        bk_sim *s = bk_sim_alloc(&p, &e);
+        enum bk_status st = s ? bk_sim_run(s, tau, 3, 1, &e) : e.status;
+        bkt_ok(st == BK_OK, "D: run (%s)", st ? e.msg : "");
+        for (size_t i = 0; i < 3; i++) {
+            bk_value x = {NAN, 0};
+            if (st == BK_OK && bk_sim_scalar(s, i, k, &x, NULL) != BK_OK)
+                x.val = NAN;
+            v[on][i] = x.val;
+        }
+        bk_sim_free(s);
+    }
+    for (size_t i = 0; i < 3; i++)
+        worst = fmax(worst, fabs(v[1][i] - v[0][i]) / fabs(v[0][i]));
+    return worst;
+}
+
+static void long_bending(void)
+{
+    bk_sim_params p = bk_sim_params_default();
+    p.ends = BK_SIM_HINGED;
+    p.M = 128;
+    p.tol = 1e-10;
+    double d[2];
+    for (int i = 0; i < 2; i++) {
+        p.eps0 = i ? 1e-3 : 1e-4;
+        d[i] = lbend_change(p, BK_SIM_PHI_MEAN);
+    }
+    printf("D hinged: |dphi/phi| = %.3g (eps 1e-4), %.3g (1e-3): ratio %.2f\n", d[0], d[1],
+           d[1] / d[0]);
+    bkt_ok(d[1] / d[0] >= 7.0 && d[1] / d[0] <= 13.0 && d[1] <= 1e-2 && d[0] > 0.0,
+           "D hinged: the longitudinal bending terms are O(eps) (ratio %.2f, %.3g)", d[1] / d[0],
+           d[1]);
+    bk_sim_params f = bk_sim_params_default();
+    f.L = 40.0;
+    f.M = 160;
+    f.init = BK_SIM_INIT_EPS0;
+    f.tol = 1e-9;
+    double st[2];
+    for (int i = 0; i < 2; i++) {
+        f.spectrum = bk_eps0_power(2.0, i ? 2000.0 : 20000.0); /* eps ~ 1/Lambda */
+        f.spectrum.qmin = 0.2;
+        d[i] = lbend_change(f, BK_SIM_PHI_MID);
+        bk_error e;
+        bk_sim *s = bk_sim_alloc(&f, &e);
+        static const double t0[1] = {1e-12};
+        bk_value x = {0, 0};
+        if (s && bk_sim_run(s, t0, 1, 1, &e) == BK_OK)
+            (void)!bk_sim_scalar(s, 0, BK_SIM_STORED, &x, NULL);
+        st[i] = x.val;
+        bk_sim_free(s);
+    }
+    printf("D free: stored %.3g, %.3g; |dphi_mid/phi_mid| = %.3g, %.3g: ratio %.2f\n", st[0],
+           st[1], d[0], d[1], d[1] / d[0]);
+    bkt_ok(d[0] > 0.0 && d[0] <= 10.0 * st[0] && d[1] <= 10.0 * st[1],
+           "D free: the longitudinal bending terms are O(eps): %.3g <= 10 x %.3g, %.3g <= 10 x "
+           "%.3g",
+           d[0], st[0], d[1], st[1]);
+}
+
 int main(void)
 {
     bk_library_init();
     thermal_free();
     hinged_exact();
     bad_field();
+    long_bending();
     return bkt_done("test_sim_modes");
 }

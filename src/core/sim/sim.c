@@ -98,9 +98,9 @@ static enum bk_status check_grid(const bk_sim_params *p, bk_error *err)
     if (!(p->zeta > 0.0 && p->zeta <= 1.0))
         return bk_error_set(err, BK_EINVAL, "zeta",
                             "zeta = zeta_par/zeta_perp must be in (0, 1]");
-    if (p->effects & ~BK_SIM_ANISOTROPY)
+    if (p->effects & ~(BK_SIM_ANISOTROPY | BK_SIM_LONG_BENDING))
         return bk_error_set(err, BK_EINVAL, "effects", "unknown effect bits 0x%x",
-                            p->effects & ~BK_SIM_ANISOTROPY);
+                            p->effects & ~(BK_SIM_ANISOTROPY | BK_SIM_LONG_BENDING));
     if (!isfinite(p->tol) || !(p->tol >= TOL_MIN && p->tol <= BK_TOL_MAX))
         return bk_error_set(err, BK_EINVAL, "tol", "tol must be in [%g, %g]", TOL_MIN,
                             BK_TOL_MAX);

@@ -40,6 +40,7 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->zeta = p->zeta;
     m->hinged = p->ends == BK_SIM_HINGED;
     m->aniso = (p->effects & BK_SIM_ANISOTROPY) != 0;
+    m->lbend = (p->effects & BK_SIM_LONG_BENDING) != 0;
     m->j0 = m->hinged ? 1 : 0;
     m->nmov = m->hinged ? m->M - 1 : m->M + 1;
     size_t M = m->M, nn = (M + 1) * m->d, ne = M * m->d;
@@ -67,9 +68,13 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->amp = calloc(M, sizeof *m->amp);
     m->amp2 = calloc(M, sizeof *m->amp2);
     m->spec = calloc(M, sizeof *m->spec);
+    m->onem = calloc(M, sizeof *m->onem);
+    m->kpar = calloc(M + 1, sizeof *m->kpar);
+    m->Ppar = calloc(M + 1, sizeof *m->Ppar);
     if (!m->tl || !m->tia || !m->w || !m->iw || !m->t || !m->c || !m->Kr || !m->u0 || !m->force ||
         !m->dg || !m->up || !m->lo || !m->rhs || !m->x || !m->bdg || !m->bup || !m->blo ||
         !m->brhs || !m->by || !m->bz || !m->modes || !m->amp || !m->amp2 || !m->spec ||
+        !m->onem || !m->kpar || !m->Ppar ||
         bkp_sim_modes_init(m->modes, M, m->L, !m->hinged) != BK_OK)
         return BK_ENOMEM;
     for (size_t j = 0; j <= M; j++) {
@@ -101,6 +106,9 @@ void bkp_sim_model_free(bkp_sim_model *m)
     free(m->amp);
     free(m->amp2);
     free(m->spec);
+    free(m->onem);
+    free(m->kpar);
+    free(m->Ppar);
     gsl_vector *v[] = {m->dg,  m->up,  m->lo,   m->rhs, m->x, m->bdg,
                        m->bup, m->blo, m->brhs, m->by,  m->bz};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
@@ -163,6 +171,26 @@ static void row_weights(const bkp_sim_model *m, size_t e, double *ap, double *am
     }
 }
 
+/* The longitudinal bending terms of Eq. parallel-eq-motion (BK_SIM_LONG_BENDING):
+ * -(phi r_par')' puts 1 - eps_e on each edge's phi in phi' (m->onem), and
+ * r_par'''' = eps''' is the bending force of r_par, bkp_sim_bend's stencil on
+ * the slopes eps_e (curvatures (eps_j - eps_{j-1})/ds inside, 0 at the end
+ * nodes: r_par'' = r_par''' = 0 at a free end), times iw_j (m->Ppar).
+ * Without the effect, 1 and 0. */
+static void long_bending(bkp_sim_model *m)
+{
+    size_t d = m->d, M = m->M;
+    double ids = 1.0 / m->ds;
+    for (size_t e = 0; e < M; e++)
+        m->onem[e] = m->lbend ? 1.0 - 0.5 * dot(m->t + e * d, m->t + e * d, d) : 1.0;
+    for (size_t j = 0; j <= M; j++)
+        m->kpar[j] = j > 0 && j < M ? (m->onem[j - 1] - m->onem[j]) * ids : 0.0;
+    for (size_t j = 0; j <= M; j++) {
+        double km = j > 0 ? m->kpar[j - 1] : 0.0, kp = j < M ? m->kpar[j + 1] : 0.0;
+        m->Ppar[j] = m->lbend ? m->iw[j] * (km - 2.0 * m->kpar[j] + kp) * ids * ids : 0.0;
+    }
+}
+
 /* Assemble (C) for every edge (times ds): sub-diagonal lo[e-1] (phi_{e-1}),
  * diagonal dg[e], super-diagonal up[e] (phi_{e+1}) and rhs[e]. */
 static void assemble(bkp_sim_model *m)
@@ -178,19 +206,19 @@ static void assemble(bkp_sim_model *m)
             diag += iwn * dot(ap, t + e * d, d);
             if (e + 1 < M)
                 sup -= iwn * dot(ap, t + (e + 1) * d, d);
-            b -= m->ds * dot(ap, u0 + (e + 1) * d, d);
-            diag += 1.0 / m->w[e + 1]; /* -V_{e+1}: phi_e - phi_{e+1} over w */
+            b -= m->ds * (dot(ap, u0 + (e + 1) * d, d) + m->Ppar[e + 1]);
+            diag += m->onem[e] / m->w[e + 1]; /* -V_{e+1}: phi_e - phi_{e+1} over w */
             if (e + 1 < M)
-                sup -= 1.0 / m->w[e + 1];
+                sup -= m->onem[e + 1] / m->w[e + 1];
         }
         if (iwe != 0.0) { /* u_e = u0 + iw (phi_{e-1} t_{e-1} - phi_e t_e)/ds */
             if (e > 0)
                 sub += iwe * dot(am, t + (e - 1) * d, d);
             diag -= iwe * dot(am, t + e * d, d);
-            b -= m->ds * dot(am, u0 + e * d, d);
-            diag += 1.0 / m->w[e]; /* +V_e: phi_e - phi_{e-1} over w */
+            b -= m->ds * (dot(am, u0 + e * d, d) - m->Ppar[e]);
+            diag += m->onem[e] / m->w[e]; /* +V_e: phi_e - phi_{e-1} over w */
             if (e > 0)
-                sub -= 1.0 / m->w[e];
+                sub -= m->onem[e - 1] / m->w[e];
         }
         dg[e] = diag;
         rhs[e] = b;
@@ -247,6 +275,7 @@ enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
     for (size_t j = 0, i = 0; i < nn; j++)
         for (size_t c = 0; c < m->d; c++, i++)
             m->u0[i] = -m->iw[j] * m->Kr[i];
+    long_bending(m);
     assemble(m);
     if (m->hinged) {
         enum bk_status st = solve_hinged(m, phi);

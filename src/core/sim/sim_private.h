@@ -75,6 +75,7 @@ typedef struct bkp_sim_model {
     double L, ds, zeta;
     int hinged;
     int aniso;       /* BK_SIM_ANISOTROPY                              */
+    int lbend;       /* BK_SIM_LONG_BENDING                            */
     size_t j0, nmov; /* first movable node, movable nodes             */
     double *w, *iw;  /* friction weight per node and its inverse (0: fixed) */
     /* work: (M+1) d for node vectors, M d for edge vectors, M scalars */
@@ -84,7 +85,9 @@ typedef struct bkp_sim_model {
     double *tl, *tia;                             /* bkp_tridiag work, M each */
     bkp_sim_modes *modes;                         /* the rod's own modes (sim_modes.c) */
     double *amp, *amp2;                           /* work: one component's mode amplitudes, M */
-    double *spec; /* the mode spectrum of the last observation, M */
+    double *spec;               /* the mode spectrum of the last observation, M */
+    double *onem, *kpar, *Ppar; /* longitudinal bending: 1 - eps_e (M), the curvatures of
+                                   r_par and iw r_par'''' per node (M+1) */
 } bkp_sim_model;
 
 enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p);
