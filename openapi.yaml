@@ -665,8 +665,9 @@ paths:
         `/problems/cost-exceeds-deadline` that says how many realisations,
         or how fine a grid, would fit.  A simulation that runs past the
         deadline, or whose client disconnects, is stopped (422
-        `/problems/deadline-exceeded`).  The effects `thermal_noise` and
-        `longitudinal_bending` are not simulated: asking for them is a 422.
+        `/problems/deadline-exceeded`).  The effect `thermal_noise` is not
+        simulated: asking for it is a 422; `longitudinal_bending` adds the
+        terms the header sim.h names (O(ε)).
 
         `buckle simulate FILE.json` prints the same body (with a progress
         bar on stderr when stderr is a terminal; no deadline).  The result
@@ -1211,7 +1212,7 @@ components:
                 realisations: 1
                 seed: 1
                 tol: 1.0e-07
-                effects: {"simulated": [], "left_out": [{"effect": "thermal_noise", "why": "thermal noise during relaxation is not simulated by this version (docs/SIMULATION.md)"}, {"effect": "longitudinal_bending", "why": "the longitudinal bending terms are O(eps Q^2) against the bulk tension (Eq. tension-integral-eq) and are not simulated"}]}
+                effects: {"simulated": [], "left_out": [{"effect": "thermal_noise", "why": "thermal noise during relaxation is not simulated by this version (docs/SIMULATION.md)"}, {"effect": "longitudinal_bending", "why": "the longitudinal bending terms of Eq. parallel-eq-motion are O(eps Q^2) against the bulk tension (Eq. tension-integral-eq): left out unless asked for"}]}
                 cost: {"estimated_seconds": 0.17242670223681106, "estimated_steps": 334.16027565273464}
                 stats: {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007935553170059142}
                 accuracy: {"tol": 1.0e-07, "error_estimate": 1.0e-06}
@@ -1916,6 +1917,7 @@ components:
               additionalProperties: false
               properties:
                 spectrum: {const: power, description: 'The initial spectrum as understood.'}
+                field: {type: string, enum: [uniform, bending_modes], default: uniform, description: 'Free ends: the random field that carries ε⁰(q) — uniform, the cos and sin modes kπ/L of the 2L-periodic extension (the theory''s statistically uniform field), or bending_modes, the free rod''s own bending modes with ⟨a_n²⟩ = 2ε⁰(k_n)(π/L)/(d q̃_n²) (equipartition for a thermal spectrum; they store 1 + 6/(k_n L) of their bulk share near the ends, docs/SIMULATION.md).'}
                 beta: {type: number, description: 'Exponent β of the initial spectrum ε⁰ ∝ q^−β (or n^−β), 1.'}
                 Lambda: {type: number, exclusiveMinimum: 0, description: 'Length Λ of ε⁰(q) = (Λq)^−β/… (length); thermal: π lp (dims 3), 2π lp (dims 2).'}
                 qmin: {type: number, minimum: 0, description: 'Lower cutoff of ε⁰(q) (1/length); null or absent: none.'}
@@ -1926,6 +1928,7 @@ components:
               additionalProperties: false
               properties:
                 spectrum: {const: thermal, description: 'The initial spectrum as understood.'}
+                field: {type: string, enum: [uniform, bending_modes], default: uniform, description: 'Free ends: the random field that carries ε⁰(q) — uniform, the cos and sin modes kπ/L of the 2L-periodic extension (the theory''s statistically uniform field), or bending_modes, the free rod''s own bending modes with ⟨a_n²⟩ = 2ε⁰(k_n)(π/L)/(d q̃_n²) (equipartition for a thermal spectrum; they store 1 + 6/(k_n L) of their bulk share near the ends, docs/SIMULATION.md).'}
                 lp: {type: number, exclusiveMinimum: 0, description: 'Persistence length κ/(k_BT) (length).'}
                 dims: {type: integer, enum: [2, 3], default: 3, description: 'Transverse components of the thermal contour: 3 (a rod in space) or 2 (in a plane).'}
                 qmin: {type: number, minimum: 0, description: 'Lower cutoff of ε⁰(q) (1/length); null or absent: none.'}
@@ -1936,6 +1939,7 @@ components:
               additionalProperties: false
               properties:
                 spectrum: {const: table, description: 'The initial spectrum as understood.'}
+                field: {type: string, enum: [uniform, bending_modes], default: uniform, description: 'Free ends: the random field that carries ε⁰(q) — uniform, the cos and sin modes kπ/L of the 2L-periodic extension (the theory''s statistically uniform field), or bending_modes, the free rod''s own bending modes with ⟨a_n²⟩ = 2ε⁰(k_n)(π/L)/(d q̃_n²) (equipartition for a thermal spectrum; they store 1 + 6/(k_n L) of their bulk share near the ends, docs/SIMULATION.md).'}
                 q: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}, description: 'Wave numbers (1/length).'}
                 eps: {type: array, minItems: 2, maxItems: 100000, items: {type: number, exclusiveMinimum: 0}, description: 'Stored length per wave number ε⁰ at each q (length).'}
             - type: object
@@ -1950,13 +1954,13 @@ components:
           type: array
           minItems: 1
           maxItems: 64
-          items: {type: string, enum: [tension_mean, tension_mid, Phi_mid, width, delta_R, delta_RG, w2, stored, tension_profile, Phi_profile, eps_profile]}
+          items: {type: string, enum: [tension_mean, tension_mid, Phi_mid, width, delta_R, delta_RG, w2, stored, tension_profile, Phi_profile, eps_profile, mode_spectrum]}
         realisations: {type: integer, minimum: 1, maximum: 1000000, default: 1, description: 'Number of independent realisations of the ensemble.'}
         seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1, description: 'Seed of the random initial amplitudes (bit-for-bit reproducible).'}
         effects:
           type: array
           maxItems: 16
-          description: 'Off unless asked for: anisotropy (the term −(1−ζ̂)∫r⊥''∂τr⊥ of Eq. tension-integral-eq), two_components (a second transverse component); thermal_noise and longitudinal_bending are not simulated (422).'
+          description: 'Off unless asked for: anisotropy (the term −(1−ζ̂)∫r⊥''∂τr⊥ of Eq. tension-integral-eq), two_components (a second transverse component), longitudinal_bending (the terms −r∥'''' − (φr∥')' of Eq. parallel-eq-motion, O(ε)); thermal_noise is not simulated (422).'
           items: {type: string, enum: [anisotropy, two_components, thermal_noise, longitudinal_bending]}
         tol: {type: number, minimum: 1.0e-12, maximum: 0.1, default: 1.0e-6, description: 'Local relative error per step of the adaptive integrator.'}
         max_steps: {type: integer, minimum: 1, description: 'Step limit per realisation (default 1e6).'}
@@ -1994,7 +1998,7 @@ components:
           required: [solver, dropped]
           additionalProperties: false
           properties:
-            solver: {type: string, enum: [adiabatic, confined, discrete bulk, bulk, none], description: 'Which of libbuckle''s solvers made the prediction.'}
+            solver: {type: string, enum: [adiabatic, adiabatic (free modes), confined, discrete bulk, bulk, none], description: 'Which of libbuckle''s solvers made the prediction (adiabatic (free modes): over the free rod''s bending modes, with field bending_modes).'}
             dropped: {type: number, minimum: 0, description: 'Relative size of the terms the leading-order theory drops (the stored length per length).'}
             why: {type: string, description: 'Why solver is none.'}
         tension_mean: {$ref: '#/components/schemas/SimScalar', description: 'The tension φ averaged along the rod, (1/L)∫φ ds (1/length²).'}
@@ -2008,6 +2012,16 @@ components:
         tension_profile: {$ref: '#/components/schemas/SimProfile', description: 'The tension φ(s) at the edge midpoints s (1/length²).'}
         Phi_profile: {$ref: '#/components/schemas/SimProfile', description: 'The time-integrated tension Φ(s) at the edge midpoints s (length²).'}
         eps_profile: {$ref: '#/components/schemas/SimProfile', description: 'The stored length per length ε(s) at the edge midpoints s (1).'}
+        mode_spectrum: {$ref: '#/components/schemas/SimModes', description: 'The stored length per length of each of the rod''s own modes (1).'}
+    SimModes:
+      type: object
+      description: 'The mode spectrum: the contour''s least-squares amplitudes a_n on the rod''s own modes — the free rod''s bending modes W_n (k_n from cos(k_n L) cosh(k_n L) = 1, n ≤ M/2) for free ends, the sines (n ≤ M − 1) between walls — as the stored length ε_n = u_n Σ|a_n|², u_n = q̃_n²/2 (bending modes, mean square 1) or q̃_n²/4 (sines), q̃_n = (2/ds) sin(k_n ds/2): the theory''s ε(k_n, τ). Ensemble mean and standard error per mode.'
+      required: [mean, sem, k]
+      additionalProperties: false
+      properties:
+        mean: {$ref: '#/components/schemas/NumberArray', description: 'Ensemble mean of ε_n, mode n = 1, 2, … (1).'}
+        sem: {$ref: '#/components/schemas/NumberArray', description: 'Standard error of the ensemble mean (1).'}
+        k: {$ref: '#/components/schemas/NumberArray', description: 'The modes'' wave numbers k_n (1/length).'}
     Simulate:
       type: object
       required: [meta, rod, realisations, seed, tol, effects, cost, stats, accuracy, times]

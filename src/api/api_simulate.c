@@ -12,11 +12,13 @@
  *               | {"spectrum": "power", "beta", "Lambda", ["qmin"], ["qmax"]}
  *               | {"spectrum": "thermal", "lp", ["dims": 3 | 2], ["qmin"], ["qmax"]}
  *               | {"spectrum": "table", "q": [...], "eps": [...]}
+ *                 (a spectrum also takes ["field": "uniform" | "bending_modes"]: the free
+ *                 rod's random field, sim.h bk_sim_free_field)
  *               | {"contour": [(M + 1) x components numbers, node-major]},
  *     "times":        [tau, ...]  (1 .. SIM_MAX_TIMES, increasing),
  *     "observables":  ["tension_mean" | "tension_mid" | "Phi_mid" | "width" | "delta_R" |
  *                      "delta_RG" | "w2" | "stored" | "tension_profile" | "Phi_profile" |
- *                      "eps_profile", ...],
+ *                      "eps_profile" | "mode_spectrum", ...],
  *     ["realisations": 1 .. 1e6, default 1], ["seed": 0 .. 2^53, default 1],
  *     ["effects": ["anisotropy" | "two_components" | "thermal_noise" |
  *                  "longitudinal_bending", ...]], ["tol": default 1e-6],
@@ -25,8 +27,8 @@
  * The names are the v1 vocabulary (docs/API.md "Names"): the tension phi is
  * "tension", the paper's mode number N is "n_max"; the names of before
  * (phi_mean, phi_mid, phi_profile, N) are a 400 that names the new one.
- * The effects "thermal_noise" and "longitudinal_bending" are not simulated
- * by libbuckle (sim.h): asking for them is a 422 that says so.
+ * The effect "thermal_noise" is not simulated by libbuckle (sim.h): asking
+ * for it is a 422 that says so; "longitudinal_bending" is BK_SIM_LONG_BENDING.
  *
  * Response: rod{L, M, ds, ends, components, zeta}, realisations, seed, tol,
  * effects{simulated[], left_out[{effect, why}]}, cost{estimated_seconds,
@@ -35,7 +37,8 @@
  * dropped, why}, each scalar asked {value, error (standard error of the
  * mean), theory {value, error} | null, z (null without a standard error: one
  * realisation), rel, why}, each profile
- * {mean[], sem[]}.
+ * {mean[], sem[]} (mode_spectrum: {mean[], sem[], k[]}, one per mode, sim.h
+ * BK_SIM_MODES).
  *
  * Cost: before running, bk_sim_cost_estimate holds the request against
  * opt->budget_s (the daemon's compute deadline); more is a 422
@@ -63,7 +66,7 @@
 /* observables: the scalars in enum order, then the profiles */
 #define OBS_PROFILE0 BK_SIM_NSCALAR
 static const char *const profile_names[BK_SIM_NFIELD] = {"tension_profile", "Phi_profile",
-                                                         "eps_profile"};
+                                                         "eps_profile", "mode_spectrum"};
 /* renamed for v1: {before, now} */
 static const char *const renamed[][2] = {
     {"phi_mean", "tension_mean"}, {"phi_mid", "tension_mid"}, {"phi_profile", "tension_profile"}};
@@ -72,8 +75,8 @@ static const char *const effect_names[] = {"anisotropy", "two_components", "ther
 enum { EFF_ANISO = 1, EFF_TWO = 2, EFF_NOISE = 4, EFF_LBEND = 8 };
 static const char *const left_out_why[] = {
     [2] = "thermal noise during relaxation is not simulated by this version (docs/SIMULATION.md)",
-    [3] = "the longitudinal bending terms are O(eps Q^2) against the bulk tension (Eq. "
-          "tension-integral-eq) and are not simulated"};
+    [3] = "the longitudinal bending terms of Eq. parallel-eq-motion are O(eps Q^2) against the "
+          "bulk tension (Eq. tension-integral-eq): left out unless asked for"};
 
 typedef struct {
     bk_sim_params p;
@@ -224,9 +227,29 @@ static int parse_spectrum(sim_in *in, json_t *ini, const char *kind)
     return 0;
 }
 
+/* "field": "uniform" | "bending_modes" (a spectrum on a free rod, sim.h
+ * bk_sim_free_field), taken out of ini before the spectrum's strict unpack */
+static int parse_field(sim_in *in, json_t *ini)
+{
+    json_t *f = json_object_get(ini, "field");
+    if (f == NULL)
+        return 0;
+    const char *v = json_string_value(f);
+    if (json_object_get(ini, "spectrum") == NULL)
+        return bad(in, "initial.field", "initial.field goes with an initial spectrum");
+    if (v && strcmp(v, "bending_modes") == 0)
+        in->p.free_field = BK_SIM_BENDING_MODES;
+    else if (!v || strcmp(v, "uniform") != 0)
+        return bad(in, "initial.field", "initial.field must be \"uniform\" or \"bending_modes\"");
+    json_object_del(ini, "field");
+    return 0;
+}
+
 static int parse_initial(sim_in *in, json_t *ini)
 {
     const char *kind = NULL;
+    if (json_is_object(ini) && parse_field(in, ini))
+        return -1;
     json_t *c = json_object_get(ini, "contour");
     int n = (json_object_get(ini, "modes") != NULL) + (json_object_get(ini, "spectrum") != NULL) +
             (c != NULL);
@@ -350,7 +373,8 @@ static int parse(sim_in *in, json_t *root)
         return -1;
     in->theory = theory;
     in->p.components = (in->effects & EFF_TWO) ? 2 : 1;
-    in->p.effects = (in->effects & EFF_ANISO) ? BK_SIM_ANISOTROPY : 0u;
+    in->p.effects = ((in->effects & EFF_ANISO) ? BK_SIM_ANISOTROPY : 0u) |
+                    ((in->effects & EFF_LBEND) ? BK_SIM_LONG_BENDING : 0u);
     if (parse_initial(in, ini) || num_array(in, times, "times", &in->tau, &in->nt, SIM_MAX_TIMES))
         return -1;
     return parse_run(in, jR, jseed, jsteps);
@@ -398,8 +422,14 @@ static void put_profiles(bkp_out *o, json_t *j, const sim_in *in, const bk_sim *
         if (bk_sim_profile(s, it, (enum bk_sim_field)f, mean, sem, NULL) != BK_OK)
             continue;
         json_t *x = json_object();
-        bkp_set_array(o, x, "mean", mean, in->p.M);
-        bkp_set_array(o, x, "sem", sem, in->p.M);
+        size_t n = f == BK_SIM_MODES ? bk_sim_modes(s) : in->p.M; /* the modes n = 1 .. */
+        bkp_set_array(o, x, "mean", mean, n);
+        bkp_set_array(o, x, "sem", sem, n);
+        if (f == BK_SIM_MODES) {
+            for (size_t i = 0; i < n; i++)
+                mean[i] = bk_sim_mode_k(s, i);
+            bkp_set_array(o, x, "k", mean, n);
+        }
         json_object_set_new(j, profile_names[f], x);
     }
 }
@@ -454,9 +484,10 @@ static void put_head(bkp_out *o, const sim_in *in, const bk_sim *s, const bk_sim
     bkp_set_real(o, b, "tol", in->p.tol);
     json_t *sim = json_array(), *left = json_array();
     for (int k = 0; k < 4; k++) {
-        if (k < 2 && (in->effects >> k) & 1u)
+        int asked = (in->effects >> k) & 1u, can = k != 2; /* thermal noise: not simulated */
+        if (can && asked)
             json_array_append_new(sim, json_string(effect_names[k]));
-        if (k >= 2) {
+        if (!can || (k == 3 && !asked)) {
             json_t *x = json_object();
             bkp_set_str(o, x, "effect", effect_names[k]);
             bkp_set_str(o, x, "why", left_out_why[k]);
@@ -570,11 +601,9 @@ static void run(bkp_out *o, sim_in *in, const bk_api_options *opt)
         over_budget(o, in, &cost, budget);
         return;
     }
-    if (st == BK_OK && (in->effects & (EFF_NOISE | EFF_LBEND))) {
-        int k = (in->effects & EFF_NOISE) ? 2 : 3;
+    if (st == BK_OK && (in->effects & EFF_NOISE))
         st = bk_error_set(&err, BK_EDOM, "effects", "%s; leave %s out of effects",
-                          left_out_why[k], effect_names[k]);
-    }
+                          left_out_why[2], effect_names[2]);
     if (opt && opt->progress) {
         in->p.progress = progress_cb;
         in->p.progress_ctx = (void *)opt;

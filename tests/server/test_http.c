@@ -659,6 +659,9 @@ static void group_basic(void)
         " \"Lambda\": 2000, \"qmin\": 0.2}, \"times\": [1], \"observables\": [\"tension_mid\","
         " \"delta_R\", \"w2\", \"eps_profile\"], \"realisations\": 4, \"seed\": 3,"
         " \"effects\": [\"anisotropy\", \"two_components\"], \"tol\": 1e-3}",
+        "{\"rod\": {\"L\": 20, \"M\": 40}, \"initial\": {\"spectrum\": \"thermal\", \"lp\": 200,"
+        " \"field\": \"bending_modes\"}, \"times\": [1], \"observables\": [\"w2\","
+        " \"mode_spectrum\"], \"realisations\": 2}",
         "{\"rod\": {\"L\": 1, \"M\": 8}, \"initial\": {\"contour\": [0, 1e-3, 2e-3, 1e-3, 0,"
         " -1e-3, -2e-3, -1e-3, 0]}, \"times\": [1e-4], \"observables\": [\"stored\"],"
         " \"theory\": false}",
