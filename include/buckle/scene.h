@@ -253,9 +253,11 @@ BK_API void bk_scene_result_free(bk_scene_result *r);
  *                     simulated when 10 eps >= tol, the scene's rule;
  *   two components    a thermal spectrum in 3D (dims 3) fluctuates in two
  *                     transverse directions: simulated; else one;
- *   thermal noise,    not simulated by libbuckle (sim.h): left out, with the
- *   longitudinal      scene's quench check, and the size eps, as criterion.
- *   bending
+ *   longitudinal      -r_par'''' - (phi r_par')' of Eq. parallel-eq-motion
+ *   bending           (sim.h BK_SIM_LONG_BENDING), also of relative size eps:
+ *                     simulated with the anisotropy, when 10 eps >= tol;
+ *   thermal noise     not simulated by libbuckle (sim.h): left out, with the
+ *                     scene's quench check as criterion.
  *
  * Times with the same simulated effects share one run (an ensemble from
  * tau = 0 through their times).  The grid resolves 8 tau_min^(-1/4) (at least

@@ -75,8 +75,9 @@ static void case_a(void)
     if (v == NULL)
         return;
     bkt_ok(v->nruns == 1 && v->runs[0].M == 512 && v->runs[0].realisations == 16 &&
-               v->runs[0].effects == BK_SIM_ANISOTROPY && v->runs[0].components == 1 &&
-               fabs(v->runs[0].qmax - 1e8) < 1e-6 * 1e8 && v->runs[0].times == 3,
+               v->runs[0].effects == (BK_SIM_ANISOTROPY | BK_SIM_LONG_BENDING) &&
+               v->runs[0].components == 1 && fabs(v->runs[0].qmax - 1e8) < 1e-6 * 1e8 &&
+               v->runs[0].times == 3,
            "A: one run, M = 512 (%zu), anisotropy, qmax 1e8 (%g)", v->runs[0].M, v->runs[0].qmax);
     for (size_t i = 0; i < 3; i++) {
         const bk_scene_verify_time *V = &v->times[i];

@@ -104,8 +104,12 @@ static wish decide(const bk_scene_result *r, const bk_scene_time *T, double tol,
     add(V, BK_SCENE_EFFECT_THERMAL_NOISE, 0, q ? q->value : 0.0,
         "not simulated by libbuckle (sim.h); the theory leaves it out too (scene: %.140s)",
         q ? q->criterion : "no quench check");
-    add(V, BK_SCENE_EFFECT_LONGITUDINAL_BENDING, 0, eps,
-        "not simulated (sim.h): O(eps Q^2) against the bulk tension, eps = %.3g", eps);
+    if (an)
+        w.effects |= BK_SIM_LONG_BENDING;
+    add(V, BK_SCENE_EFFECT_LONGITUDINAL_BENDING, an, eps,
+        "-r_par'''' - (phi r_par')' of Eq. parallel-eq-motion, O(eps Q^2) against the bulk "
+        "tension, relative size eps = %.3g: %s (x10 %s tol)",
+        eps, an ? "simulated" : "left out", an ? ">=" : "<");
     return w;
 }
 
