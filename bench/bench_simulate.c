@@ -60,7 +60,8 @@ static double run_cpu(const bk_sim_params *p, const double *tau, size_t n, size_
         *cpu = cpu_now() - c0;
     for (size_t i = 0; phi && i < n; i++) {
         bk_value v;
-        (void)bk_sim_scalar(s, i, BK_SIM_PHI_MEAN, &v, NULL);
+        if (bk_sim_scalar(s, i, BK_SIM_PHI_MEAN, &v, NULL) != BK_OK)
+            exit(1);
         phi[i] = v.val;
     }
     if (st)
@@ -333,7 +334,8 @@ static void dump_free(const char *dir)
         if (bk_adiabatic_solve(a, &sp, L, tt[i], 1e-7, &e) != BK_OK ||
             bk_adiabatic_profile(a, sg, M, NULL, pa, NULL, NULL, &e) != BK_OK)
             exit(1);
-        (void)bk_sim_profile(s, (size_t)i, BK_SIM_PHI, mean, sem, NULL);
+        if (bk_sim_profile(s, (size_t)i, BK_SIM_PHI, mean, sem, NULL) != BK_OK)
+            exit(1);
         if (i % 2 == 0) {
             fprintf(f, "%s\"tau = %g\"\n", i ? "\n\n" : "", tt[i]);
             for (size_t k = 0; k < M / 2; k += 2) /* the left half, every second edge */
@@ -343,9 +345,12 @@ static void dump_free(const char *dir)
         bk_adiabatic_result r;
         bkb_check(bk_adiabatic_get(a, &r, NULL), BK_OK, "bk_adiabatic_get");
         bk_value w, dr, rg, th_rg;
-        (void)bk_sim_scalar(s, (size_t)i, BK_SIM_WIDTH, &w, NULL);
-        (void)bk_sim_scalar(s, (size_t)i, BK_SIM_DELTA_R, &dr, NULL);
-        (void)bk_sim_scalar(s, (size_t)i, BK_SIM_DELTA_RG, &rg, NULL);
+        if (bk_sim_scalar(s, (size_t)i, BK_SIM_WIDTH, &w, NULL) != BK_OK)
+            exit(1);
+        if (bk_sim_scalar(s, (size_t)i, BK_SIM_DELTA_R, &dr, NULL) != BK_OK)
+            exit(1);
+        if (bk_sim_scalar(s, (size_t)i, BK_SIM_DELTA_RG, &rg, NULL) != BK_OK)
+            exit(1);
         bkb_check(bk_adiabatic_delta_RG(a, &th_rg, NULL), BK_OK, "bk_adiabatic_delta_RG");
         fprintf(g, "%g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", tt[i], w.val, w.err, dr.val,
                 dr.err, r.delta_R.val, rg.val, rg.err, th_rg.val);

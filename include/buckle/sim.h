@@ -251,12 +251,12 @@ BK_API double bk_sim_mode_k(const bk_sim *s, size_t i);
  * of a profile at time index it; arrays of bk_sim_edges() values.
  * Statuses: BK_EINVAL (no run, it out of range, bad field). */
 BK_API enum bk_status bk_sim_profile(const bk_sim *s, size_t it, enum bk_sim_field f,
-                                     double *mean, double *sem, bk_error *err);
+                                     double *mean, double *sem, bk_error *err) BK_WUR;
 
 /* Ensemble mean (val) and standard error of the mean (err) of a scalar.
  * Statuses: BK_EINVAL. */
 BK_API enum bk_status bk_sim_scalar(const bk_sim *s, size_t it, enum bk_sim_scalar k,
-                                    bk_value *out, bk_error *err);
+                                    bk_value *out, bk_error *err) BK_WUR;
 
 /* One realisation's value (NAN outside the run's range). */
 BK_API double bk_sim_sample(const bk_sim *s, size_t realisation, size_t it, enum bk_sim_scalar k);
@@ -284,7 +284,7 @@ typedef struct bk_sim_cost {
  * as bk_sim_run checks them).  The initial state is not checked here. */
 BK_API enum bk_status bk_sim_cost_estimate(const bk_sim_params *p, const double *tau, size_t n,
                                            size_t realisations, double budget_s, bk_sim_cost *out,
-                                           bk_error *err);
+                                           bk_error *err) BK_WUR;
 
 typedef struct bk_sim_stats {
     size_t realisations, times;

@@ -445,7 +445,8 @@ static enum bk_status put_time(bkp_out *o, json_t *arr, const sim_in *in, const 
         st = bk_sim_theory_get(s, &in->p, in->tau, it, in->theory_tol, &th, err);
     else
         for (int k = 0; k < BK_SIM_NSCALAR; k++)
-            (void)bk_sim_scalar(s, it, (enum bk_sim_scalar)k, &th.scalar[k].sim, NULL);
+            if (bk_sim_scalar(s, it, (enum bk_sim_scalar)k, &th.scalar[k].sim, err) != BK_OK)
+                return err ? err->status : BK_EINVAL;
     if (st != BK_OK)
         return st;
     json_t *j = json_object();

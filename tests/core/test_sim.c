@@ -210,8 +210,8 @@ static void test_conservation(void)
     bkt_ok(bk_sim_run(s, tau, 3, 2, &e) == BK_OK, "hinged random run (%s)", e.msg);
     for (size_t i = 0; i < 3; i++) {
         bk_value st, dr;
-        (void)bk_sim_scalar(s, i, BK_SIM_STORED, &st, NULL);
-        (void)bk_sim_scalar(s, i, BK_SIM_DELTA_R, &dr, NULL);
+        BKT_OK(bk_sim_scalar(s, i, BK_SIM_STORED, &st, NULL));
+        BKT_OK(bk_sim_scalar(s, i, BK_SIM_DELTA_R, &dr, NULL));
         bkt_ok(fabs(dr.val) <= 100.0 * p.tol * st.val,
                "tau=%g: stored length %.6g conserved to 100 tol (released %.2e)", tau[i], st.val,
                dr.val);
@@ -503,7 +503,7 @@ static void test_methods_agree(void)
         for (int i = 0; i < 3; i++)
             for (int q = 0; q < 3; q++) {
                 bk_value x = {NAN, 0};
-                (void)bk_sim_scalar(s, (size_t)i, ks[q], &x, NULL);
+                BKT_OK(bk_sim_scalar(s, (size_t)i, ks[q], &x, NULL));
                 v[k][i][q] = x.val;
             }
         bk_sim_free(s);

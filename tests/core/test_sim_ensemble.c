@@ -176,7 +176,7 @@ static void side_by_side(const char *name, const bk_sim *s, const theory *th, do
         printf("  tau=%-6.3g", taus[i]);
         for (int k = 0; k < 4; k++) {
             bk_value v;
-            (void)bk_sim_scalar(s, (size_t)i, ks[k], &v, NULL);
+            BKT_OK(bk_sim_scalar(s, (size_t)i, ks[k], &v, NULL));
             double tol = sqrt(9.0 * v.err * v.err + eps * eps * v.val * v.val +
                               th[i].err * th[i].err * want[k] * want[k]);
             printf(" | %s %.4g±%.2g th %.4g (%+.1f)", bk_sim_scalar_name(ks[k]), v.val, v.err,
@@ -236,7 +236,7 @@ static int collapse(const bk_sim *s, const bk_eps0 *sp, double L, double Lambda,
     int outside = 0, checked = 0;
     for (int i = 0; i < NT; i++) {
         double lam = sqrt(Lambda / BK_ZETA_HAT) * pow(taus[i], lambda_exp), q = sqrt(taus[i]);
-        (void)bk_sim_profile(s, (size_t)i, BK_SIM_PHI, mean, sem, NULL);
+        BKT_OK(bk_sim_profile(s, (size_t)i, BK_SIM_PHI, mean, sem, NULL));
         for (size_t e = 0; e < M; e++) {
             se[e] = bk_sim_edge_s(s, e);
             double d = fmin(se[e], L - se[e]); /* distance to the nearer end */
@@ -290,7 +290,7 @@ static void type2(void)
     if (s == NULL)
         return;
     bk_value st;
-    (void)bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL);
+    BKT_OK(bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL));
     theory th[NT];
     bk_eps0 spg = sp;
     spg.qmax = BK_PI * (double)(bk_sim_edges(s) - 1) / L; /* the grid's highest mode */
@@ -299,7 +299,7 @@ static void type2(void)
     /* the bulk: sqrt(tau) phi_mid -> sqrt(alpha_2), up to the cutoffs' shift */
     for (int i = 0; i < NT; i++) {
         bk_value v;
-        (void)bk_sim_scalar(s, (size_t)i, BK_SIM_PHI_MID, &v, NULL);
+        BKT_OK(bk_sim_scalar(s, (size_t)i, BK_SIM_PHI_MID, &v, NULL));
         double q = sqrt(taus[i]), shift = fabs(q * th[i].phi_mid - SQRT_ALPHA2);
         double tol = sqrt(9.0 * q * q * v.err * v.err + shift * shift +
                           st.val * st.val * SQRT_ALPHA2 * SQRT_ALPHA2);
@@ -343,7 +343,7 @@ static void short_rod(void)
     if (s == NULL)
         return;
     bk_value st;
-    (void)bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL);
+    BKT_OK(bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL));
     theory th[NT];
     bk_eps0 spg = sp;
     spg.qmax = BK_PI * (double)(bk_sim_edges(s) - 1) / L;
@@ -367,7 +367,7 @@ static void type1(void)
     theory th[NT];
     predict(&sp, L, th);
     bk_value st;
-    (void)bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL);
+    BKT_OK(bk_sim_scalar(s, 0, BK_SIM_STORED, &st, NULL));
     side_by_side("type I, beta = 0, qmax = 2", s, th, st.val, 0);
     check_exponent("lambda (type I)", s, R, BK_SIM_WIDTH,
                    theory_slope(th, offsetof(theory, width)), 0.25, 0.125);

@@ -284,8 +284,8 @@ static size_t plan(const bk_scene_result *r, const group *g, const bk_scene_veri
                          "the estimate is good to a factor 2): verify fewer or later times, or "
                          "with the CLI",
                          p->M, g->n, c.seconds / (double)o->realisations, budget);
-        else
-            (void)bk_sim_cost_estimate(p, g->tau, g->n, R, 0.0, &c, NULL);
+        else if (bk_sim_cost_estimate(p, g->tau, g->n, R, 0.0, &c, NULL) != BK_OK)
+            c.seconds *= (double)R / (double)o->realisations; /* cannot happen: checked above */
     }
     run->estimated_seconds = c.seconds;
     run->realisations = R;

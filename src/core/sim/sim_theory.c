@@ -283,7 +283,8 @@ static void differences(const bk_sim *s, size_t it, bk_sim_theory *o)
 {
     for (int k = 0; k < BK_SIM_NSCALAR; k++) {
         bk_sim_versus *v = &o->scalar[k];
-        (void)bk_sim_scalar(s, it, (enum bk_sim_scalar)k, &v->sim, NULL);
+        if (bk_sim_scalar(s, it, (enum bk_sim_scalar)k, &v->sim, NULL) != BK_OK)
+            v->sim.val = v->sim.err = 0.0; /* cannot happen: the run and it are checked */
         v->z = v->rel = 0.0;
         if (!v->available)
             continue;
