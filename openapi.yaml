@@ -1960,7 +1960,7 @@ components:
         effects:
           type: array
           maxItems: 16
-          description: 'Off unless asked for: anisotropy (the term −(1−ζ̂)∫r⊥''∂τr⊥ of Eq. tension-integral-eq), two_components (a second transverse component), longitudinal_bending (the terms −r∥'''' − (φr∥')' of Eq. parallel-eq-motion, O(ε)); thermal_noise is not simulated (422).'
+          description: 'Off unless asked for: anisotropy (the term −(1−ζ̂)∫r⊥''∂τr⊥ of Eq. tension-integral-eq), two_components (a second transverse component), longitudinal_bending (the terms −r∥'''''''' − (φr∥'')'' of Eq. parallel-eq-motion, O(ε)); thermal_noise is not simulated (422).'
           items: {type: string, enum: [anisotropy, two_components, thermal_noise, longitudinal_bending]}
         tol: {type: number, minimum: 1.0e-12, maximum: 0.1, default: 1.0e-6, description: 'Local relative error per step of the adaptive integrator.'}
         max_steps: {type: integer, minimum: 1, description: 'Step limit per realisation (default 1e6).'}
