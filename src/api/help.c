@@ -76,10 +76,13 @@ static const char simulate_help[] =
     "                          | spectrum: power, beta, Lambda [qmin, qmax]\n"
     "                          | spectrum: thermal, lp [dims, qmin, qmax]\n"
     "                          | spectrum: table, q[], eps[] | contour: [...]}\n"
+    "                          (a spectrum: field uniform | bending_modes, free ends)\n"
     "  times        required  [tau, ...], 1 to 1000, increasing\n"
     "  observables  required  [tension_mean, tension_mid, Phi_mid, width, delta_R, delta_RG,\n"
-    "                          w2, stored, tension_profile, Phi_profile, eps_profile]\n"
-    "  realisations default 1, seed default 1, effects [anisotropy, two_components],\n"
+    "                          w2, stored, tension_profile, Phi_profile, eps_profile,\n"
+    "                          mode_spectrum]\n"
+    "  realisations default 1, seed default 1,\n"
+    "  effects [anisotropy, two_components, longitudinal_bending],\n"
     "  tol default 1e-6, max_steps, theory default true, theory_tol default 1e-8\n\n"
     "Example:\n  buckle simulate docs/simulate-hinged.json\n";
 
