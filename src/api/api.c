@@ -547,7 +547,10 @@ static char *encode_csv(json_t *body, const bkp_column *cols, const char *reques
         w_put(&w, line, strlen(line));
     }
     w_put(&w, "\n", 1);
-    for (size_t r = 0; r < nrow; r++) {
+    for (size_t r = 0; r < nrow && !w.oom; r++) {
+        /* as in the JSON encoder: encoding counts in the compute deadline */
+        if ((r & 1023) == 0 && bk_interrupted())
+            w.oom = 1;
         for (size_t k = 0; k < ncol; k++) {
             json_t *v = json_array_get(c[k].arr, r);
             char buf[48] = "";

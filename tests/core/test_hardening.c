@@ -191,6 +191,28 @@ static void test_interrupt(void)
            detail ? detail : "-");
     json_decref(j);
 
+    /* the same for the CSV encoder */
+    const char *const big_csv[] = {
+        "spectrum=flat", "n_max=1e20", "tau_min=1e-9", "tau_max=1", "n=20000",
+        "format=csv",    NULL};
+    k = (counter){0, 1 << 30};
+    bk_interrupt_set(count_hook, &k);
+    j = handle("bulk", big_csv, &hs);
+    bk_interrupt_set(NULL, NULL);
+    bkt_ok(hs == 200 && j == NULL, "bulk csv, 20000 taus, uncut: 200 and not JSON (%d)", hs);
+    json_decref(j);
+    int total_csv = k.calls;
+    k = (counter){0, total_csv - 1};
+    bk_interrupt_set(count_hook, &k);
+    j = handle("bulk", big_csv, &hs);
+    bk_interrupt_set(NULL, NULL);
+    check_cut("bulk csv, 20000 taus, cut at the encoder's last poll", j, hs, "tau");
+    detail = json_string_value(json_object_get(j, "detail"));
+    bkt_ok(detail && strstr(detail, "encoded"),
+           "... the CSV encoding was cut (%d polls, JSON %d): %s", total_csv, total,
+           detail ? detail : "-");
+    json_decref(j);
+
     k = (counter){0, 1};
     bk_interrupt_set(count_hook, &k);
     bk_response r;
