@@ -92,23 +92,12 @@ void bkp_sim_model_free(bkp_sim_model *m)
 {
     if (m == NULL)
         return;
-    free(m->w);
-    free(m->iw);
-    free(m->t);
-    free(m->Kr);
-    free(m->c);
-    free(m->u0);
-    free(m->force);
-    free(m->tl);
-    free(m->tia);
     bkp_sim_modes_free(m->modes);
+    double *d[] = {m->w,   m->iw,  m->t,    m->Kr,   m->c,    m->u0,   m->force, m->tl,
+                   m->tia, m->amp, m->amp2, m->spec, m->onem, m->kpar, m->Ppar};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+        free(d[i]);
     free(m->modes);
-    free(m->amp);
-    free(m->amp2);
-    free(m->spec);
-    free(m->onem);
-    free(m->kpar);
-    free(m->Ppar);
     gsl_vector *v[] = {m->dg,  m->up,  m->lo,   m->rhs, m->x, m->bdg,
                        m->bup, m->blo, m->brhs, m->by,  m->bz};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
