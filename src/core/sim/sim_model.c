@@ -188,7 +188,8 @@ static void assemble(bkp_sim_model *m)
     double *dg = m->dg->data, *up = m->up->data, *lo = m->lo->data, *rhs = m->rhs->data;
     const double *t = m->t, *u0 = m->u0;
     for (size_t e = 0; e < M; e++) {
-        double ap[2], am[2], diag = 0.0, sup = 0.0, sub = 0.0, b = 0.0;
+        double ap[2] = {0.0, 0.0}, am[2] = {0.0, 0.0};
+        double diag = 0.0, sup = 0.0, sub = 0.0, b = 0.0;
         row_weights(m, e, ap, am);
         double iwn = m->iw[e + 1], iwe = m->iw[e];
         if (iwn != 0.0) { /* u_{e+1} = u0 + iw (phi_e t_e - phi_{e+1} t_{e+1})/ds */

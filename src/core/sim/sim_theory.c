@@ -246,7 +246,8 @@ static enum bk_status hinged_rod(const bk_sim_params *p, double tau, double tol,
     if (p->init == BK_SIM_INIT_MODES) {
         bk_confined *c = bk_confined_alloc(&p->modes, &e);
         bk_confined_point pt;
-        st = c ? bk_confined_solve(c, tau / (L2 * L2), tol, &pt, &e) : e.status;
+        st = c ? bk_confined_solve(c, tau / (L2 * L2), tol, &pt, &e)
+               : (e.status != BK_OK ? e.status : BK_ENOMEM);
         bk_confined_free(c);
         if (st == BK_OK) {
             o->solver = "confined";
