@@ -24,13 +24,8 @@ cd "$(dirname "$0")/.."
 CC=clang ./deploy/build.sh build-asan -DBK_SANITIZE=address,undefined -DBK_WITH_BENCH=OFF \
   -DCMAKE_BUILD_TYPE=Debug
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2 -E '^server_hostile_')
-# one rerun allowed here, and only here: under ASan alone, about 1 run in 10
-# of server_hostile_share ends with glibc's "malloc assertion failure in
-# __malloc_arena_thread_freeres" as a thread exits at SIGTERM (0 in 30 plain
-# runs; an open defect, docs/RELIABILITY.md section 8).  A test that fails
-# twice still fails the stage.
 (cd build-asan && BK_LATENCY_SLACK=4 ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2 \
-  --repeat until-pass:2 -R '^server_hostile_')
+  -R '^server_hostile_')
 CC=clang ./deploy/build.sh build-tsan -DBK_SANITIZE=thread -DBK_WITH_BENCH=OFF
 (cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" BK_LATENCY_SLACK=4 \
   ctest --output-on-failure -j2 \

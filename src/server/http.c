@@ -1854,6 +1854,13 @@ bks_server *bks_server_start(const bks_config *cfg, char *err, size_t errlen)
         bks_server_stop(s);
         return NULL;
     }
+    /* glibc's malloc_trim initialises glibc's allocator on its first call.
+     * Under a sanitizer, which replaces malloc, nothing else has done so,
+     * and two workers' first job_run trims raced: each ran ptmalloc_init
+     * and claimed the main arena, and glibc aborted at their exit
+     * (__malloc_arena_thread_freeres: attached_threads).  The first call is
+     * made here, before any worker runs. */
+    malloc_trim(0);
     s->pool = bks_pool_new((int)cfg->workers, (size_t)cfg->queue, (size_t)cfg->queue_share);
     s->guard = bks_guard_new(cfg->header_timeout, cfg->min_rate);
     if (s->pool == NULL || s->guard == NULL) {
