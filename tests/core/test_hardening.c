@@ -133,6 +133,30 @@ static void check_cut(const char *what, json_t *j, int st, const char *param)
            type ? type : "-", p ? p : "-");
 }
 
+/* Count every poll of a large /bulk, then stop it at the last, which must
+ * be the encoder's: the answer is the deadline 422 that says so. */
+static void check_encoder_cut(const char *what, const char *const *words, int csv)
+{
+    int hs;
+    counter k = {0, 1 << 30};
+    bk_interrupt_set(count_hook, &k);
+    json_t *j = handle("bulk", words, &hs);
+    bk_interrupt_set(NULL, NULL);
+    bkt_ok(hs == 200 && (j == NULL) == csv, "%s, uncut: 200 and %s (%d)", what,
+           csv ? "not JSON" : "JSON", hs);
+    json_decref(j);
+    int total = k.calls;
+    k = (counter){0, total - 1};
+    bk_interrupt_set(count_hook, &k);
+    j = handle("bulk", words, &hs);
+    bk_interrupt_set(NULL, NULL);
+    check_cut(what, j, hs, "tau");
+    const char *detail = json_string_value(json_object_get(j, "detail"));
+    bkt_ok(detail && strstr(detail, "encoded"), "... %s: the encoding was cut (%d polls): %s",
+           what, total, detail ? detail : "-");
+    json_decref(j);
+}
+
 static void test_interrupt(void)
 {
     bk_error err;
@@ -171,47 +195,14 @@ static void test_interrupt(void)
     check_cut("alpha/curve, n = 1000, cut after 5", j, hs, "n");
     json_decref(j);
 
-    /* the encoding of the body counts in the deadline: count every poll of
-     * a 20000-tau /bulk, then stop at the last, which is the encoder's */
+    /* the encoding of the body counts in the deadline, JSON and CSV alike */
     const char *const big[] = {"spectrum=flat", "n_max=1e20", "tau_min=1e-9",
                                "tau_max=1",     "n=20000",    NULL};
-    k = (counter){0, 1 << 30};
-    bk_interrupt_set(count_hook, &k);
-    j = handle("bulk", big, &hs);
-    bk_interrupt_set(NULL, NULL);
-    json_decref(j);
-    int total = k.calls;
-    k = (counter){0, total - 1};
-    bk_interrupt_set(count_hook, &k);
-    j = handle("bulk", big, &hs);
-    bk_interrupt_set(NULL, NULL);
-    check_cut("bulk, 20000 taus, cut at the encoder's last poll", j, hs, "tau");
-    const char *detail = json_string_value(json_object_get(j, "detail"));
-    bkt_ok(detail && strstr(detail, "encoded"), "... the encoding was cut (%d polls): %s", total,
-           detail ? detail : "-");
-    json_decref(j);
-
-    /* the same for the CSV encoder */
     const char *const big_csv[] = {
         "spectrum=flat", "n_max=1e20", "tau_min=1e-9", "tau_max=1", "n=20000",
         "format=csv",    NULL};
-    k = (counter){0, 1 << 30};
-    bk_interrupt_set(count_hook, &k);
-    j = handle("bulk", big_csv, &hs);
-    bk_interrupt_set(NULL, NULL);
-    bkt_ok(hs == 200 && j == NULL, "bulk csv, 20000 taus, uncut: 200 and not JSON (%d)", hs);
-    json_decref(j);
-    int total_csv = k.calls;
-    k = (counter){0, total_csv - 1};
-    bk_interrupt_set(count_hook, &k);
-    j = handle("bulk", big_csv, &hs);
-    bk_interrupt_set(NULL, NULL);
-    check_cut("bulk csv, 20000 taus, cut at the encoder's last poll", j, hs, "tau");
-    detail = json_string_value(json_object_get(j, "detail"));
-    bkt_ok(detail && strstr(detail, "encoded"),
-           "... the CSV encoding was cut (%d polls, JSON %d): %s", total_csv, total,
-           detail ? detail : "-");
-    json_decref(j);
+    check_encoder_cut("bulk, 20000 taus", big, 0);
+    check_encoder_cut("bulk csv, 20000 taus", big_csv, 1);
 
     k = (counter){0, 1};
     bk_interrupt_set(count_hook, &k);
