@@ -378,31 +378,25 @@ static int refine_panels(const bkp_cont *C, const bkp_expo *e, double eta, int r
     }
 }
 
+static void swap(double *a, double *b)
+{
+    double t = *a;
+    *a = *b;
+    *b = t;
+}
+
 /* Panels sorted by position (insertion sort; they are nearly sorted). */
 static void sort_panels(design *d)
 {
     for (int i = 1; i < d->np; i++)
         for (int j = i; j > 0 && d->pl[j - 1] > d->pl[j]; j--) {
-            double t;
-            t = d->pl[j];
-            d->pl[j] = d->pl[j - 1];
-            d->pl[j - 1] = t;
-            t = d->pr[j];
-            d->pr[j] = d->pr[j - 1];
-            d->pr[j - 1] = t;
-            t = d->I[j];
-            d->I[j] = d->I[j - 1];
-            d->I[j - 1] = t;
-            t = d->est[j];
-            d->est[j] = d->est[j - 1];
-            d->est[j - 1] = t;
+            swap(&d->pl[j], &d->pl[j - 1]);
+            swap(&d->pr[j], &d->pr[j - 1]);
+            swap(&d->I[j], &d->I[j - 1]);
+            swap(&d->est[j], &d->est[j - 1]);
             for (int k = 0; k < NDES; k++) {
-                t = d->Im[j][k];
-                d->Im[j][k] = d->Im[j - 1][k];
-                d->Im[j - 1][k] = t;
-                t = d->Em[j][k];
-                d->Em[j][k] = d->Em[j - 1][k];
-                d->Em[j - 1][k] = t;
+                swap(&d->Im[j][k], &d->Im[j - 1][k]);
+                swap(&d->Em[j][k], &d->Em[j - 1][k]);
             }
         }
 }
