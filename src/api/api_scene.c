@@ -452,6 +452,27 @@ static int tau_underflows(const bk_scene_time *T)
     return T->status == BK_OK && !(fabs(T->tau) >= DBL_MIN);
 }
 
+/* The effects, split by whether each was taken into account: {in: [...],
+ * out: [...]}, each {effect, size, criterion} (a scene time's included and
+ * skipped, a verify run's simulated and left_out). */
+static json_t *effects_json(bkp_out *o, const bk_scene_effect *effs, int n, const char *in,
+                            const char *out)
+{
+    json_t *a_in = json_array(), *a_out = json_array();
+    for (int i = 0; i < n; i++) {
+        const bk_scene_effect *e = &effs[i];
+        json_t *x = json_object();
+        bkp_set_str(o, x, "effect", bk_scene_effect_name(e->id));
+        bkp_set_real(o, x, "size", e->size);
+        bkp_set_str(o, x, "criterion", e->criterion);
+        json_array_append_new(e->included ? a_in : a_out, x);
+    }
+    json_t *eff = json_object();
+    json_object_set_new(eff, in, a_in);
+    json_object_set_new(eff, out, a_out);
+    return eff;
+}
+
 static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene_time *T)
 {
     json_t *j = json_object();
@@ -496,19 +517,8 @@ static void put_time(bkp_out *o, json_t *arr, const bk_scene *sc, const bk_scene
         bkp_set_value(o, j, "bending_energy", T->energy);
     if (T->computed & BK_OBS_DISSIPATION)
         bkp_set_value(o, j, "dissipation", T->dissipation);
-    json_t *inc = json_array(), *skip = json_array();
-    for (int i = 0; i < T->neff; i++) {
-        const bk_scene_effect *e = &T->effects[i];
-        json_t *x = json_object();
-        bkp_set_str(o, x, "effect", bk_scene_effect_name(e->id));
-        bkp_set_real(o, x, "size", e->size);
-        bkp_set_str(o, x, "criterion", e->criterion);
-        json_array_append_new(e->included ? inc : skip, x);
-    }
-    json_t *eff = json_object();
-    json_object_set_new(eff, "included", inc);
-    json_object_set_new(eff, "skipped", skip);
-    json_object_set_new(j, "effects", eff);
+    json_object_set_new(j, "effects",
+                        effects_json(o, T->effects, T->neff, "included", "skipped"));
     json_t *ch = json_array();
     for (int i = 0; i < T->nchecks; i++)
         json_array_append_new(ch, check_json(o, &T->checks[i]));
@@ -593,22 +603,12 @@ static json_t *verify_time(bkp_out *o, const bk_scene_verify_time *V)
         return j;
     }
     bkp_set_int(o, j, "run", V->run);
-    json_t *vals = json_array(), *sim = json_array(), *left = json_array();
+    json_t *vals = json_array();
     for (int i = 0; i < V->nvalues; i++)
         json_array_append_new(vals, verify_value(o, &V->values[i]));
-    for (int i = 0; i < V->neff; i++) {
-        const bk_scene_effect *e = &V->effects[i];
-        json_t *x = json_object();
-        bkp_set_str(o, x, "effect", bk_scene_effect_name(e->id));
-        bkp_set_real(o, x, "size", e->size);
-        bkp_set_str(o, x, "criterion", e->criterion);
-        json_array_append_new(e->included ? sim : left, x);
-    }
     json_object_set_new(j, "values", vals);
-    json_t *eff = json_object();
-    json_object_set_new(eff, "simulated", sim);
-    json_object_set_new(eff, "left_out", left);
-    json_object_set_new(j, "effects", eff);
+    json_object_set_new(j, "effects",
+                        effects_json(o, V->effects, V->neff, "simulated", "left_out"));
     return j;
 }
 
