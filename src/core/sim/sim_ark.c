@@ -12,7 +12,7 @@
  * weighted by the tension's instant response to short modes (bending_weights),
  * B(phi) r the tension force (linear in r for a given phi) and phi_ref the
  * tension at the step's start scaled with the drift of its mean
- * (stage_matrix): the bending
+ * (stage_reference): the bending
  * and the tension force on the grid modes are implicit and linear (one
  * pentadiagonal LDL^T of W + gamma h (K_kap - B(phi_ref)) per stage), the
  * explicit remainder is what those leave of the tension's response.  The
@@ -222,8 +222,7 @@ static void first_rates(bkp_sim_stepper *st)
  * p the quadratic drift of the mean tension pbar through the last three
  * accepted steps (sim_step.c; linear after one step, 0 on a realisation's
  * first): the profile scaled with its mean (shifted instead while the drift
- * exceeds half the mean), into st->phiref, and the factorised W + gamma h
- * (K_kap - B(phi_ref)) of each component.  The tension's change within a
+ * exceeds half the mean), into phiref.  The tension's change within a
  * step, B(phi - phi_n) on the grid modes, is a rate ~ h (dphi/dtau) q^2
  * that limits the explicit part on fine grids (steps ~ M); with the drift
  * in the implicit part only what it misses is left explicit.  Measured,
@@ -236,7 +235,7 @@ static void first_rates(bkp_sim_stepper *st)
  * vanishes at its ends), scaled 69 + 20 / 460 + 0.  F_I depends on tau
  * through phi_ref only, at the stage times c_i shared by both tableaus,
  * which the ARK order conditions allow. */
-static enum bk_status stage_matrix(bkp_sim_stepper *st, double h, int i)
+static void stage_reference(bkp_sim_stepper *st, double h, int i, double *phiref)
 {
     bkp_sim_model *m = st->m;
     const ark_pair *T = pair(st);
@@ -249,20 +248,41 @@ static enum bk_status stage_matrix(bkp_sim_stepper *st, double h, int i)
     double pbar = st->drift[2];
     if (dp != 0.0 && fabs(dp) <= 0.5 * fabs(pbar)) /* the profile scaled with its mean */
         for (size_t e = 0; e < m->M; e++)
-            st->phiref[e] = st->phi0[e] * (1.0 + dp / pbar);
+            phiref[e] = st->phi0[e] * (1.0 + dp / pbar);
     else /* no drift yet, or a mean near 0: shifted */
         for (size_t e = 0; e < m->M; e++)
-            st->phiref[e] = st->phi0[e] + dp;
-    enum bk_status s = BK_OK;
-    for (size_t c = 0; c < m->d && s == BK_OK; c++)
-        s = bkp_sim_factor_kappa(m, T->gam * h, st->phiref, st->kap_on ? st->kap : NULL, c,
-                                 st->band[c]);
-    return s;
+            phiref[e] = st->phi0[e] + dp;
+}
+
+/* Every implicit stage's phi_ref and matrix at the step's start (they
+ * depend on y_n and h only), factorised together (bkp_penta_factor_n):
+ * stage i's phi_ref at st->phiref + (i - 1) M, its matrix of component c at
+ * st->band[(i - 1) d + c].  The bending part is the same for all stages. */
+static enum bk_status stage_matrices(bkp_sim_stepper *st, double h)
+{
+    bkp_sim_model *m = st->m;
+    const ark_pair *T = pair(st);
+    size_t d = m->d, nb = (size_t)(T->ns - 1) * d;
+    double g = T->gam * h;
+    for (size_t c = 0; c < d; c++)
+        bkp_sim_band_bending(m, g, st->kap_on ? st->kap : NULL, c, st->band[c]);
+    for (int i = T->ns - 1; i >= 1; i--) {
+        double *phiref = st->phiref + (size_t)(i - 1) * m->M;
+        stage_reference(st, h, i, phiref);
+        for (size_t c = 0; c < d; c++) {
+            gsl_matrix *AB = st->band[(size_t)(i - 1) * d + c];
+            if (i > 1) /* n x 3, contiguous (gsl_matrix_alloc): gsl_matrix_memcpy goes by rows */
+                memcpy(AB->data, st->band[c]->data, 3 * AB->size1 * sizeof(double));
+            bkp_sim_band_tension(m, g, phiref, AB);
+        }
+    }
+    return bkp_penta_factor_n(st->band, nb);
 }
 
 /* Stage i's implicit solve: r part of Y = (W + gamma h (K_kap - B))^-1 W Z,
  * Phi part Y = Z; F_I = (Y - Z)/(gamma h) for r, 0 for Phi. */
-static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, double *Y, double *FI)
+static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, int stage, double *Y,
+                                     double *FI)
 {
     bkp_sim_model *m = st->m;
     size_t d = m->d, M = m->M, nr = (M + 1) * d;
@@ -270,7 +290,7 @@ static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, double *Y, d
     for (size_t c = 0; c < d; c++) {
         for (size_t i = 0; i < m->nmov; i++)
             bv[i] = m->w[i + m->j0] * st->z[(i + m->j0) * d + c];
-        bkp_penta_solve(st->band[c], bv);
+        bkp_penta_solve(st->band[(size_t)(stage - 1) * d + c], bv);
         for (size_t j = 0; j <= M; j++)
             Y[j * d + c] = m->iw[j] == 0.0 ? 0.0 : bv[j - m->j0];
     }
@@ -283,17 +303,18 @@ static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, double *Y, d
 
 /* The explicit rate at stage state Y: W^-1 [B(phi(Y) - phi_n) + K_kap - K] r
  * and phi(Y). */
-static enum bk_status explicit_stage(bkp_sim_stepper *st, const double *Y, double *FE)
+static enum bk_status explicit_stage(bkp_sim_stepper *st, int stage, const double *Y, double *FE)
 {
     bkp_sim_model *m = st->m;
     size_t M = m->M, d = m->d, nr = (M + 1) * d;
     double *dphi = st->phi1;
+    const double *phiref = st->phiref + (size_t)(stage - 1) * M;
     enum bk_status s = bkp_sim_tension(m, Y, FE + nr); /* leaves m->t, m->c, m->Kr of Y */
     st->evals++;
     if (s != BK_OK)
         return s;
     for (size_t e = 0; e < M; e++)
-        dphi[e] = FE[nr + e] - st->phiref[e];
+        dphi[e] = FE[nr + e] - phiref[e];
     bkp_sim_tension_force(m, dphi, m->force);
     if (!st->kap_on) { /* K_kap = K */
         for (size_t j = 0; j <= M; j++)
@@ -322,48 +343,65 @@ static double rms_rel(const double *err, const double *y, size_t n)
     return q > 0.0 ? sqrt(s / q) : INFINITY;
 }
 
+/* Stage i's starting state z = y_n + h sum_j<i (ae_ij F_E,j + ai_ij F_I,j)
+ * (F_I has no Phi part). */
+static void stage_sum(bkp_sim_stepper *st, double h, int i)
+{
+    const ark_pair *T = pair(st);
+    size_t nr = (st->m->M + 1) * st->m->d, ny = st->ny;
+    double *restrict z = st->z;
+    memcpy(z, st->y, ny * sizeof(double));
+    for (int j = 0; j < i; j++) {
+        double ae = h * T->ae[i * T->ns + j], ai = h * T->ai[i * T->ns + j];
+        const double *restrict fe = st->FE[j], *restrict fi = st->FI[j];
+        for (size_t k = 0; k < nr; k++)
+            z[k] += ae * fe[k] + ai * fi[k];
+        for (size_t k = nr; k < ny; k++)
+            z[k] += ae * fe[k];
+    }
+}
+
+/* The step's end st->ynew = y_n + h sum_i b_i F_i and the difference to
+ * the embedded end, err = h sum_i (b_i - bh_i) F_i, F = F_E + F_I. */
+static void step_sum(bkp_sim_stepper *st, double h, double *restrict err)
+{
+    const ark_pair *T = pair(st);
+    size_t ny = st->ny;
+    double *restrict yn = st->ynew;
+    memcpy(yn, st->y, ny * sizeof(double));
+    memset(err, 0, ny * sizeof(double));
+    for (int i = 0; i < T->ns; i++) {
+        double b = h * T->b[i], db = h * (T->b[i] - T->bh[i]);
+        const double *restrict fe = st->FE[i], *restrict fi = st->FI[i];
+        for (size_t k = 0; k < ny; k++) {
+            double f = fe[k] + fi[k];
+            yn[k] += b * f;
+            err[k] += db * f;
+        }
+    }
+}
+
 /* One attempted step of size h from st->y (tension st->phi0) into
  * st->ynew; the error estimate over tol in *e. */
 enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e)
 {
     bkp_sim_model *m = st->m;
-    size_t ny = st->ny, nr = (m->M + 1) * m->d;
+    size_t nr = (m->M + 1) * m->d;
     bkp_sim_slopes(m, st->y, m->t);
     bending_weights(st);
-    enum bk_status s = BK_OK;
     first_rates(st);
-    const ark_pair *T = pair(st);
-    int ns = T->ns;
+    int ns = pair(st)->ns;
+    enum bk_status s = stage_matrices(st, h);
     for (int i = 1; i < ns && s == BK_OK; i++) {
-        s = stage_matrix(st, h, i);
-        memcpy(st->z, st->y, ny * sizeof(double));
-        for (int j = 0; j < i; j++) { /* F_I has no Phi part */
-            double ae = h * T->ae[i * ns + j], ai = h * T->ai[i * ns + j];
-            const double *fe = st->FE[j], *fi = st->FI[j];
-            for (size_t k = 0; k < nr; k++)
-                st->z[k] += ae * fe[k] + ai * fi[k];
-            for (size_t k = nr; k < ny; k++)
-                st->z[k] += ae * fe[k];
-        }
+        stage_sum(st, h, i);
+        s = implicit_stage(st, h, i, st->ynew, st->FI[i]);
         if (s == BK_OK)
-            s = implicit_stage(st, h, st->ynew, st->FI[i]);
-        if (s == BK_OK)
-            s = explicit_stage(st, st->ynew, st->FE[i]);
+            s = explicit_stage(st, i, st->ynew, st->FE[i]);
     }
     if (s != BK_OK)
         return s;
     double *err = st->z;
-    memcpy(st->ynew, st->y, ny * sizeof(double));
-    memset(err, 0, ny * sizeof(double));
-    for (int i = 0; i < ns; i++) {
-        double b = h * T->b[i], db = h * (T->b[i] - T->bh[i]);
-        const double *fe = st->FE[i], *fi = st->FI[i];
-        for (size_t k = 0; k < ny; k++) {
-            double f = fe[k] + fi[k];
-            st->ynew[k] += b * f;
-            err[k] += db * f;
-        }
-    }
+    step_sum(st, h, err);
     double eP = rms_rel(err + nr, st->ynew + nr, m->M);
     /* the tension at the end and at the embedded solution ynew - err */
     for (size_t k = 0; k < nr; k++)

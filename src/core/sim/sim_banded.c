@@ -82,31 +82,57 @@ enum bk_status bkp_tridiag_solve2(size_t n, const double *dg, const double *up, 
     return BK_OK;
 }
 
+/* Row i of the LDL^T factorisation of one matrix a (see bkp_penta_factor_n)
+ * with its carried state v = (E_i-1, 1/D_i-1, F_i-1, F_i-2^2/D_i-2). */
+__attribute__((always_inline)) static inline int penta_row(double *a, size_t i, size_t n,
+                                                           double *v)
+{
+    double *row = a + 3 * i, e1 = v[0], id1 = v[1], f1 = v[2];
+    double d = row[0] - e1 * e1 * id1 - v[3];
+    if (!(d > 0.0) || !isfinite(d))
+        return 0;
+    double id = 1.0 / d;
+    double e = i + 1 < n ? row[1] - f1 * id1 * e1 : 0.0; /* L_i+1,i-1 = F_i-1/D_i-1 */
+    double f = i + 2 < n ? row[2] : 0.0;
+    row[0] = id;
+    row[1] = e * id;
+    row[2] = f * id;
+    v[3] = f1 * f1 * id1;
+    v[0] = e;
+    v[1] = id;
+    v[2] = f;
+    return 1;
+}
+
 enum bk_status bkp_penta_factor(gsl_matrix *AB)
+{
+    double v[4] = {0.0, 0.0, 0.0, 0.0}; /* in registers, once penta_row is inlined */
+    for (size_t i = 0, n = AB->size1; i < n; i++)
+        if (!penta_row(AB->data, i, n, v))
+            return BK_ETOL;
+    return BK_OK;
+}
+
+enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k)
 {
     /* D_i = A_ii - E_i-1^2/D_i-1 - F_i-2^2/D_i-2 with E_i = L_i+1,i D_i =
      * A_i+1,i - L_i+1,i-1 E_i-1 and F_i = L_i+2,i D_i = A_i+2,i: one
-     * division per row (the reciprocal), the rest multiplications */
-    size_t n = AB->size1;
-    double *a = AB->data;
-    double e1 = 0.0, id1 = 0.0, f1 = 0.0, q = 0.0; /* E_i-1, 1/D_i-1, F_i-1, F_i-2^2/D_i-2 */
-    for (size_t i = 0; i < n; i++) {
-        double *row = a + 3 * i;
-        double d = row[0] - e1 * e1 * id1 - q;
-        if (!(d > 0.0) || !isfinite(d))
-            return BK_ETOL;
-        double id = 1.0 / d;
-        double e = i + 1 < n ? row[1] - f1 * id1 * e1 : 0.0; /* L_i+1,i-1 = F_i-1/D_i-1 */
-        double f = i + 2 < n ? row[2] : 0.0;
-        row[0] = id;
-        row[1] = e * id;
-        row[2] = f * id;
-        q = f1 * f1 * id1;
-        e1 = e;
-        id1 = id;
-        f1 = f;
-    }
-    return BK_OK;
+     * division per row (the reciprocal), the rest multiplications.  The k
+     * matrices' rows are interleaved: their recurrences are independent, so
+     * the divisions' latencies overlap (perf, M = 512, ARK's five stage
+     * matrices: 3.1 us each one at a time) */
+    if (k == 0 || k > BKP_PENTA_MAX)
+        return BK_EDOM;
+    size_t n = AB[0]->size1;
+    double v[BKP_PENTA_MAX][4] = {{0.0}};
+    double *a[BKP_PENTA_MAX];
+    for (size_t j = 0; j < k; j++)
+        a[j] = AB[j]->data;
+    int ok = 1;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < k; j++)
+            ok &= penta_row(a[j], i, n, v[j]);
+    return ok ? BK_OK : BK_ETOL;
 }
 
 void bkp_penta_solve(const gsl_matrix *LD, double *x)

@@ -26,6 +26,12 @@ enum bk_status bkp_tridiag_solve2(size_t n, const double *dg, const double *up, 
  * band storage (n x 3, AB(i, k) = A(i, i + k)) factored in place, LDL^T;
  * BK_ETOL if a pivot is not positive.  Then x <- A^-1 x. */
 enum bk_status bkp_penta_factor(gsl_matrix *AB);
+/* The same for k <= BKP_PENTA_MAX matrices of one size at once, each as
+ * bkp_penta_factor would, bit for bit: the rows' recurrences are
+ * latency-bound, and k independent ones share a pass.  BK_ETOL if any is
+ * not positive definite (the others may then be left half done). */
+#define BKP_PENTA_MAX 16
+enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k);
 void bkp_penta_solve(const gsl_matrix *LD, double *x);
 /* The rod's own modes on the grid (sim_modes.c): the free rod's bending
  * modes W_n (free ends, n = 1 .. M-2) or the sines (hinged, n = 1 .. M-1). */
@@ -112,6 +118,8 @@ void bkp_sim_tension_force(const bkp_sim_model *m, const double *phi, double *fo
  * ARK5(4)8L[2]SAb (sim_ark.c). */
 #define BKP_SIM_ORDER 4  /* extrapolation and ARK4: local error ~ h^4 of the embedded method */
 #define BKP_SIM_STAGES 8 /* ARK stages, at most */
+/* implicit matrices: the extrapolation's ORDER, ARK's implicit stages times 2 components */
+#define BKP_SIM_BANDS (2 * (BKP_SIM_STAGES - 1))
 typedef struct bkp_sim_stepper {
     bkp_sim_model *m;
     int method;   /* enum bk_sim_method                             */
@@ -123,9 +131,11 @@ typedef struct bkp_sim_stepper {
     double *FE[BKP_SIM_STAGES], *FI[BKP_SIM_STAGES]; /* ARK stage rates    */
     double *y, *z, *ynew;              /* state, scratch, the attempt's end             */
     double *phi0, *phin, *phi1, *phi2; /* tension of y, of ynew; scratch  */
-    gsl_matrix *band[BKP_SIM_ORDER];   /* implicit matrices, Cholesky factors */
+    gsl_matrix *band[BKP_SIM_BANDS];   /* implicit matrices, LDL^T factors: the
+                                          extrapolation's substeps; ARK: stage i's of
+                                          component c at (i - 1) d + c */
     double *kap, *kc; /* ARK: bending weight per curvature (sim_ark.c), kap c; (M+1) d */
-    double *phiref;   /* ARK: a stage's phi_ref, M                              */
+    double *phiref;   /* ARK: stage i's phi_ref at (i - 1) M, (STAGES - 1) M    */
     double drift[3];  /* ARK: the mean tension's divided differences (sim_step.c) */
     double h_prev;    /* ARK: the last accepted step                            */
     int rate_ok;      /* ARK: 0 at a realisation's start, 1: drift[0] set, 2: both */
@@ -147,6 +157,12 @@ enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *ph
  * / ds^4 (kap[j d + comp], j the interior node; NULL: K), component comp. */
 enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
                                     const double *kap, size_t comp, gsl_matrix *AB);
+/* bkp_sim_factor_kappa in two parts, for matrices factorised together
+ * (bkp_penta_factor_n): g K_kap into AB, then W - g B(phi) added to it
+ * (phi NULL: W), in the order that function adds them. */
+void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
+                          gsl_matrix *AB);
+void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB);
 /* One attempt of step h from st->y (tension st->phi0): the end into
  * st->ynew, its tension into st->phin, the error estimate over tol into *e. */
 enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e);

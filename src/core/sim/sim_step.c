@@ -43,12 +43,12 @@ enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m, int m
     if (!st->work || !st->y || !st->z || !st->ynew || !st->phi0 || !st->phin || !st->phi1 ||
         !st->phi2 || !st->b)
         return BK_ENOMEM;
-    for (size_t k = 0; k < (ark ? m->d : BKP_SIM_ORDER); k++)
+    for (size_t k = 0; k < (ark ? (BKP_SIM_STAGES - 1) * m->d : BKP_SIM_ORDER); k++)
         if ((st->band[k] = gsl_matrix_alloc(m->nmov, 3)) == NULL)
             return BK_ENOMEM;
     if (ark && (!(st->kap = calloc((m->M + 1) * m->d, sizeof(double))) ||
                 !(st->kc = calloc((m->M + 1) * m->d, sizeof(double))) ||
-                !(st->phiref = calloc(m->M, sizeof(double)))))
+                !(st->phiref = calloc((BKP_SIM_STAGES - 1) * m->M, sizeof(double)))))
         return BK_ENOMEM;
     st->T = st->work;
     for (int i = 0; ark && i < BKP_SIM_STAGES; i++) {
@@ -69,24 +69,18 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st)
         free(v[i]);
     if (st->b)
         gsl_vector_free(st->b);
-    for (int k = 0; k < BKP_SIM_ORDER; k++)
+    for (int k = 0; k < BKP_SIM_BANDS; k++)
         if (st->band[k])
             gsl_matrix_free(st->band[k]);
     memset(st, 0, sizeof *st);
 }
 
-/* W + g (K_kap - B(phi)) (phi NULL: no tension term; kap NULL: K) over the
- * movable nodes, K_kap = D^T diag(kap) D / ds^4 (D: second differences at
- * the interior nodes, kap[j d + comp] a weight per curvature, 1 for K),
- * B(phi) the tension force's matrix ((phi_{j-1} + phi_j)/ds^2 on the
- * diagonal, -phi_j/ds^2 beside it), in GSL's symmetric band storage
- * AB(i, k) = A(i, i + k), and its LDL^T factors (bkp_penta_factor).  BK_ETOL if it is not
- * positive definite. */
-enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
-                                    const double *kap, size_t comp, gsl_matrix *AB)
+/* bkp_sim_factor_kappa's two parts (below) */
+void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
+                          gsl_matrix *AB)
 {
     size_t M = m->M, j0 = m->j0, n = m->nmov;
-    double k = g / (m->ds * m->ds * m->ds * m->ds), kb = g / (m->ds * m->ds);
+    double k = g / (m->ds * m->ds * m->ds * m->ds);
     double *A = AB->data;
     /* K_kap = D^T diag(kap) D: the curvature at node j (1 .. M-1) adds
      * kap_j (1, -2, 1)^T (1, -2, 1) on nodes j-1, j, j+1; entries summed in
@@ -106,6 +100,12 @@ enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const doub
         A[3 * i + 2] = i + 2 < n ? kp : 0.0;
     }
 #undef KJ
+}
+
+void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB)
+{
+    size_t M = m->M, j0 = m->j0, n = m->nmov;
+    double kb = g / (m->ds * m->ds);
     for (size_t e = 0; phi != NULL && e < M; e++) { /* edge e couples nodes e, e+1 */
         int ma = m->iw[e] != 0.0, mb = m->iw[e + 1] != 0.0;
         if (ma)
@@ -117,6 +117,20 @@ enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const doub
     }
     for (size_t i = 0; i < n; i++)
         AB->data[i * 3] += m->w[i + j0];
+}
+
+/* W + g (K_kap - B(phi)) (phi NULL: no tension term; kap NULL: K) over the
+ * movable nodes, K_kap = D^T diag(kap) D / ds^4 (D: second differences at
+ * the interior nodes, kap[j d + comp] a weight per curvature, 1 for K),
+ * B(phi) the tension force's matrix ((phi_{j-1} + phi_j)/ds^2 on the
+ * diagonal, -phi_j/ds^2 beside it), in GSL's symmetric band storage
+ * AB(i, k) = A(i, i + k), and its LDL^T factors (bkp_penta_factor).  BK_ETOL if it is not
+ * positive definite. */
+enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
+                                    const double *kap, size_t comp, gsl_matrix *AB)
+{
+    bkp_sim_band_bending(m, g, kap, comp, AB);
+    bkp_sim_band_tension(m, g, phi, AB);
     return bkp_penta_factor(AB);
 }
 
