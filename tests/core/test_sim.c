@@ -461,7 +461,12 @@ static void test_cancel(void)
     bk_sim_free(s);
 }
 
-/* bk_sim_cost_estimate: within a factor 2 of the steps taken, fits that fit */
+/* bk_sim_cost_estimate: within a factor 2 of the steps taken, fits that fit.
+ * ARK gets the extrapolation's step law (sim_step.c), an upper bound: its
+ * rows (5 .. 7, rows 0 .. 2 with ARK) must not take more than twice the
+ * estimate, and the estimate must stay within a factor 2 of what the
+ * extrapolation took on the same rod (row i - 5).  A bound on how far the
+ * law may over-estimate ARK would fail whenever ARK gets faster. */
 static void test_cost(void)
 {
     struct {
@@ -476,6 +481,7 @@ static void test_cost(void)
         {4, 64, 1e-6, 1e-6, 0, 0}, {8, 256, 1e-6, 0, 1, 0},  {8, 128, 1e-5, 0, 0, 1},
         {8, 128, 1e-9, 0, 0, 1},   {32, 512, 1e-7, 0, 0, 1},
     };
+    double took[8];
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         bk_sim_params p = bkt_sim_hinged(rows[i].N, rows[i].M, 1e-6, rows[i].tol);
         p.h_fixed = rows[i].h;
@@ -495,11 +501,19 @@ static void test_cost(void)
         bk_sim_stats_get(s, &ss);
         bk_sim_free(s);
         double got = (double)(ss.steps + ss.rejected) / 2.0, ratio = c.steps / got;
+        took[i] = got;
         printf("  cost row %zu: estimated %.0f steps, took %.0f (ratio %.2f)\n", i, c.steps, got,
                ratio);
-        double hi = rows[i].ark ? 4.0 : 2.0; /* ARK: the extrapolation's law, an upper bound */
-        bkt_ok(ratio > 0.5 && ratio < hi, "row %zu: step estimate %.0f within [0.5, %g] x %.0f",
-               i, c.steps, hi, got);
+        if (!rows[i].ark)
+            bkt_ok(ratio > 0.5 && ratio < 2.0,
+                   "row %zu: step estimate %.0f within [0.5, 2] x %.0f", i, c.steps, got);
+        else {
+            double rx = c.steps / took[i - 5];
+            bkt_ok(ratio > 0.5 && rx > 0.5 && rx < 2.0,
+                   "row %zu: ARK took %.0f steps, at most 2 x the estimate %.0f, which is within "
+                   "[0.5, 2] x the extrapolation's %.0f (ratio %.2f)",
+                   i, got, c.steps, took[i - 5], rx);
+        }
         bkt_ok(c.point_steps == c.steps * (double)(p.M + 1) * 2.0 && c.seconds > 0.0,
                "row %zu: point-steps = steps x grid x realisations", i);
     }
