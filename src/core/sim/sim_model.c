@@ -21,6 +21,7 @@
  * away exactly -- the conservation law d/dtau sum eps_e ds = -ds^2 sum_j
  * c_j.u_j = 0 -- and rows 1..M-1 are solved for phi_1.. given phi_0 (two
  * tridiagonal solves); the sum row then fixes phi_0 without cancellation. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,12 +92,25 @@ void bkp_sim_model_free(bkp_sim_model *m)
     memset(m, 0, sizeof *m);
 }
 
+/* The forward difference (x_{i+d} - x_i)/ds: the slopes of the nodes, the
+ * curvatures of the slopes (ids = 1/ds). */
+static inline double fwd_diff(const double *x, size_t i, size_t d, double ids)
+{
+    return (x[i + d] - x[i]) * ids;
+}
+
+/* The bending stencil (c_{j-1} - 2 c_j + c_{j+1})/ds^2 at index i (k = 1/ds^2). */
+static inline double bend_at(const double *cv, size_t i, size_t d, double k)
+{
+    return (cv[i - d] - 2.0 * cv[i] + cv[i + d]) * k;
+}
+
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
 {
     size_t n = m->M * m->d, d = m->d;
     double ids = 1.0 / m->ds;
     for (size_t i = 0; i < n; i++)
-        t[i] = (r[i + d] - r[i]) * ids;
+        t[i] = fwd_diff(r, i, d, ids);
 }
 
 /* curvatures k_j = (t_j - t_{j-1})/ds at the interior nodes, 0 at the end
@@ -108,7 +122,7 @@ static void curvatures_of(const bkp_sim_model *m, const double *t, double *k)
     for (size_t c = 0; c < d; c++)
         k[c] = k[M * d + c] = 0.0;
     for (size_t i = d; i < M * d; i++)
-        k[i] = (t[i] - t[i - d]) * ids;
+        k[i] = fwd_diff(t, i - d, d, ids);
 }
 
 /* from m->t into m->c */
@@ -117,18 +131,72 @@ void bkp_sim_curvatures(bkp_sim_model *m)
     curvatures_of(m, m->t, m->c);
 }
 
+/* K r at the end nodes from the curvatures m->c: 0 at a fixed node, c = 0
+ * beyond the ends */
+static void bend_ends(const bkp_sim_model *m, double *Kr)
+{
+    size_t d = m->d, M = m->M;
+    double k = 1.0 / (m->ds * m->ds);
+    const double *cv = m->c;
+    for (size_t c = 0; c < d; c++) {
+        Kr[c] = m->iw[0] == 0.0 ? 0.0 : (cv[d + c] - 2.0 * cv[c]) * k;
+        Kr[M * d + c] = m->iw[M] == 0.0 ? 0.0 : ((cv[(M - 1) * d + c] - 2.0 * cv[M * d + c]) * k);
+    }
+}
+
 void bkp_sim_bend(const bkp_sim_model *m, const double *r, double *Kr)
 {
     (void)r; /* from the curvatures m->c of r, which the caller has set */
     size_t d = m->d, M = m->M;
     double k = 1.0 / (m->ds * m->ds);
-    const double *cv = m->c;
     for (size_t i = d; i < M * d; i++) /* the interior nodes move, hinged or free */
-        Kr[i] = (cv[i - d] - 2.0 * cv[i] + cv[i + d]) * k;
-    for (size_t c = 0; c < d; c++) { /* the end nodes: c = 0 beyond them */
-        Kr[c] = m->iw[0] == 0.0 ? 0.0 : (cv[d + c] - 2.0 * cv[c]) * k;
-        Kr[M * d + c] = m->iw[M] == 0.0 ? 0.0 : ((cv[(M - 1) * d + c] - 2.0 * cv[M * d + c]) * k);
+        Kr[i] = bend_at(m->c, i, d, k);
+    bend_ends(m, Kr);
+}
+
+/* The tension's node sweep of r: m->t, m->c and m->Kr as bkp_sim_slopes,
+ * bkp_sim_curvatures and bkp_sim_bend leave them, and the bending rate u0 =
+ * -iw K r + u_extra, the same operations on each value fused into two
+ * passes; the interior nodes' iw is 1 exactly (bkp_sim_model_init), their
+ * -iw K r is -K r bit for bit.  d (1 or 2) and extra (u_extra set) are
+ * constants at each call, for the compiler. */
+__attribute__((always_inline)) static inline void
+node_sweep(bkp_sim_model *m, const double *restrict r, size_t d, int extra)
+{
+    size_t M = m->M, n = M * d;
+    double ids = 1.0 / m->ds, k = 1.0 / (m->ds * m->ds);
+    double *restrict t = m->t, *restrict cv = m->c, *restrict Kr = m->Kr, *restrict u0 = m->u0;
+    const double *restrict ux = m->u_extra;
+    for (size_t c = 0; c < d; c++) {
+        t[c] = fwd_diff(r, c, d, ids);
+        cv[c] = cv[n + c] = 0.0;
     }
+    for (size_t i = d; i < n; i++) {
+        t[i] = fwd_diff(r, i, d, ids);
+        cv[i] = fwd_diff(t, i - d, d, ids);
+    }
+    bend_ends(m, Kr);
+    for (size_t i = d; i < n; i++) {
+        Kr[i] = bend_at(cv, i, d, k);
+        u0[i] = -Kr[i] + (extra ? ux[i] : 0.0);
+    }
+    for (size_t c = 0; c < d; c++) {
+        u0[c] = -m->iw[0] * Kr[c] + (extra ? ux[c] : 0.0);
+        u0[n + c] = -m->iw[M] * Kr[n + c] + (extra ? ux[n + c] : 0.0);
+    }
+}
+
+static void node_sweep_of(bkp_sim_model *m, const double *r)
+{
+    int extra = m->u_extra != NULL;
+    if (m->d == 1 && extra)
+        node_sweep(m, r, 1, 1);
+    else if (m->d == 1)
+        node_sweep(m, r, 1, 0);
+    else if (extra)
+        node_sweep(m, r, 2, 1);
+    else
+        node_sweep(m, r, 2, 0);
 }
 
 __attribute__((always_inline)) static inline double dot(const double *a, const double *b,
@@ -137,22 +205,56 @@ __attribute__((always_inline)) static inline double dot(const double *a, const d
     return d == 1 ? a[0] * b[0] : a[0] * b[0] + a[1] * b[1];
 }
 
+/* What the rows of (C) read and write, taken from the model once per
+ * evaluation: in locals the compiler need not reload zeta and ds after
+ * every store into the system. */
+typedef struct rows {
+    size_t M;
+    double zeta, al, ds, zdd; /* al: 1 - zeta with the anisotropy, else 0; zeta ds^2 */
+    const double *t, *tr, *u0, *iw, *onem, *Ppar, *eps_rate;
+    double *dg, *up, *lo, *rhs;
+} rows;
+
+static rows rows_of(bkp_sim_model *m)
+{
+    return (rows){.M = m->M,
+                  .zeta = m->zeta,
+                  .al = m->aniso ? 1.0 - m->zeta : 0.0,
+                  .ds = m->ds,
+                  .zdd = m->zeta * m->ds * m->ds,
+                  .t = m->t,
+                  .tr = m->t_row ? m->t_row : m->t, /* the row's slopes (noise: t + dt) */
+                  .u0 = m->u0,
+                  .iw = m->iw,
+                  .onem = m->onem,
+                  .Ppar = m->Ppar,
+                  .eps_rate = m->eps_rate,
+                  .dg = m->dg,
+                  .up = m->up,
+                  .lo = m->lo,
+                  .rhs = m->rhs};
+}
+
 /* The weights a+ (on u_{e+1}) and a- (on u_e) of row e of (C):
  * zeta t_e +/- (1 - zeta) tbar_j with the anisotropy term, tbar_j the mean
  * slope at node j (the one edge's at an end).  inner: 0 < e < M - 1; d =
- * m->d; both constants at every call, for the compiler. */
+ * m->d; plain: neither effect (row_plain); constants at every call, for
+ * the compiler. */
 __attribute__((always_inline)) static inline void
-row_weights(const bkp_sim_model *m, size_t e, int inner, size_t d, double *ap, double *am)
+row_weights(const rows *q, size_t e, int inner, size_t d, int plain, double *ap, double *am)
 {
-    size_t M = m->M;
-    double al = m->aniso ? 1.0 - m->zeta : 0.0;
-    const double *tr = m->t_row ? m->t_row : m->t; /* the row's slopes (noise: t + dt) */
+    const double *t = q->t;
     for (size_t c = 0; c < d; c++) {
-        double te = m->t[e * d + c];
-        double tn = inner || e + 1 < M ? 0.5 * (te + m->t[(e + 1) * d + c]) : te; /* tbar_{e+1} */
-        double tp = inner || e > 0 ? 0.5 * (te + m->t[(e - 1) * d + c]) : te;     /* tbar_e */
-        ap[c] = m->zeta * tr[e * d + c] + al * tn;
-        am[c] = -m->zeta * tr[e * d + c] - al * tp;
+        double te = t[e * d + c];
+        if (plain) {
+            ap[c] = q->zeta * q->tr[e * d + c];
+            am[c] = -q->zeta * q->tr[e * d + c];
+            continue;
+        }
+        double tn = inner || e + 1 < q->M ? 0.5 * (te + t[(e + 1) * d + c]) : te; /* tbar_{e+1} */
+        double tp = inner || e > 0 ? 0.5 * (te + t[(e - 1) * d + c]) : te;        /* tbar_e */
+        ap[c] = q->zeta * q->tr[e * d + c] + q->al * tn;
+        am[c] = -q->zeta * q->tr[e * d + c] - q->al * tp;
     }
 }
 
@@ -178,68 +280,131 @@ static void long_bending(bkp_sim_model *m)
 }
 
 /* Row e of (C) (times ds): sub-diagonal lo[e-1] (phi_{e-1}), diagonal
- * dg[e], super-diagonal up[e] (phi_{e+1}) and rhs[e].  inner: 0 < e < M -
- * 1, where both nodes move (hinged or free) and both neighbours exist; d
- * = m->d (constants, as for row_weights). */
-__attribute__((always_inline)) static inline void assemble_row(bkp_sim_model *m, size_t e,
-                                                               int inner, size_t d)
+ * dg[e], super-diagonal up[e] (phi_{e+1}) and rhs[e], but for the noise's
+ * eps_rate (assemble).  inner: 0 < e < M - 1, where both nodes move (hinged
+ * or free), with iw = 1 exactly (bkp_sim_model_init: the products by iw
+ * are the identity), and both neighbours exist; d = m->d; plain (row_plain):
+ * onem = 1, Ppar = 0 and al = 0, whose terms change no bit of the row
+ * (from b = 0 on, b - ds (x + 0) = b - ds x, and with the anisotropy's al
+ * tbar = +-0 only a zero weight's sign differs, which the row's sums
+ * absorb); constants, as for row_weights. */
+__attribute__((always_inline)) static inline void assemble_row(const rows *q, size_t e, int inner,
+                                                               size_t d, int plain)
 {
-    size_t M = m->M;
-    const double *t = m->t, *u0 = m->u0;
+    size_t M = q->M;
+    const double *t = q->t, *u0 = q->u0;
     double ap[2] = {0.0, 0.0}, am[2] = {0.0, 0.0};
     double diag = 0.0, sup = 0.0, sub = 0.0, b = 0.0;
-    row_weights(m, e, inner, d, ap, am);
-    double iwn = m->iw[e + 1], iwe = m->iw[e];
+    row_weights(q, e, inner, d, plain, ap, am);
+    double iwn = inner ? 1.0 : q->iw[e + 1], iwe = inner ? 1.0 : q->iw[e];
+    double on = plain ? 1.0 : q->onem[e], onn = 1.0, onp = 1.0; /* 1 - eps: e, e + 1, e - 1 */
+    if (!plain && (inner || e + 1 < M))
+        onn = q->onem[e + 1];
+    if (!plain && (inner || e > 0))
+        onp = q->onem[e - 1];
     if (inner || iwn != 0.0) { /* u_{e+1} = u0 + iw (phi_e t_e - phi_{e+1} t_{e+1})/ds */
         diag += iwn * dot(ap, t + e * d, d);
         if (inner || e + 1 < M)
             sup -= iwn * dot(ap, t + (e + 1) * d, d);
-        b -= m->ds * (dot(ap, u0 + (e + 1) * d, d) + m->Ppar[e + 1]);
-        diag += m->onem[e] * iwn; /* -V_{e+1}: phi_e - phi_{e+1} over w */
+        double x = dot(ap, u0 + (e + 1) * d, d);
+        b -= q->ds * (plain ? x : x + q->Ppar[e + 1]);
+        diag += on * iwn; /* -V_{e+1}: phi_e - phi_{e+1} over w */
         if (inner || e + 1 < M)
-            sup -= m->onem[e + 1] * iwn;
+            sup -= onn * iwn;
     }
     if (inner || iwe != 0.0) { /* u_e = u0 + iw (phi_{e-1} t_{e-1} - phi_e t_e)/ds */
         if (inner || e > 0)
             sub += iwe * dot(am, t + (e - 1) * d, d);
         diag -= iwe * dot(am, t + e * d, d);
-        b -= m->ds * (dot(am, u0 + e * d, d) - m->Ppar[e]);
-        diag += m->onem[e] * iwe; /* +V_e: phi_e - phi_{e-1} over w */
+        double x = dot(am, u0 + e * d, d);
+        b -= q->ds * (plain ? x : x - q->Ppar[e]);
+        diag += on * iwe; /* +V_e: phi_e - phi_{e-1} over w */
         if (inner || e > 0)
-            sub -= m->onem[e - 1] * iwe;
+            sub -= onp * iwe;
     }
-    if (m->eps_rate) /* the row is zeta ds^2 d_tau eps_e - ds (V_{e+1} - V_e) */
-        b -= m->zeta * m->ds * m->ds * m->eps_rate[e];
-    m->dg[e] = diag;
-    m->rhs[e] = b;
+    q->dg[e] = diag;
+    q->rhs[e] = b;
     if (inner || e + 1 < M)
-        m->up[e] = sup;
+        q->up[e] = sup;
     if (inner || e > 0)
-        m->lo[e - 1] = sub;
+        q->lo[e - 1] = sub;
 }
 
-__attribute__((always_inline)) static inline void assemble_d(bkp_sim_model *m, size_t d)
+__attribute__((always_inline)) static inline void assemble_d(const rows *q, size_t d, int plain)
 {
-    size_t M = m->M;
-    assemble_row(m, 0, 0, d);
+    size_t M = q->M;
+    assemble_row(q, 0, 0, d, 0);
     for (size_t e = 1; e + 1 < M; e++)
-        assemble_row(m, e, 1, d);
-    assemble_row(m, M - 1, 0, d);
+        assemble_row(q, e, 1, d, plain);
+    assemble_row(q, M - 1, 0, d, 0);
 }
 
-/* Every row of (C), specialised for one and two components. */
+/* Every row of (C), specialised for one and two components and for a rod
+ * without the anisotropy and the longitudinal bending (plain), the noise's
+ * eps_rate last, as the last term of each rhs. */
 static void assemble(bkp_sim_model *m)
 {
-    if (m->d == 1)
-        assemble_d(m, 1);
+    rows q = rows_of(m);
+    int plain = !m->aniso && !m->lbend;
+    if (m->d == 1 && plain)
+        assemble_d(&q, 1, 1);
+    else if (m->d == 1)
+        assemble_d(&q, 1, 0);
+    else if (plain)
+        assemble_d(&q, 2, 1);
     else
-        assemble_d(m, 2);
+        assemble_d(&q, 2, 0);
+    if (q.eps_rate) /* the row is zeta ds^2 d_tau eps_e - ds (V_{e+1} - V_e) */
+        for (size_t e = 0; e < m->M; e++)
+            q.rhs[e] -= q.zdd * q.eps_rate[e];
 }
 
-/* Hinged ends: rows 1..M-1 for phi_1.. given phi_0, and the sum row. */
+/* Term k of the sum row (solve_hinged) into *num and *den: S_k = -zeta ds
+ * t_k.(iw_{k+1} c_{k+1} - iw_k c_k) on phi_k (on phi_0 itself for k = 0,
+ * else through phi_k = y_k-1 - phi_0 z_k-1) and zeta ds^2 (c_k.u0_k -
+ * eps_rate_k) of the rhs, in the order of the sums' one pass.  inner: 0 <
+ * k < M - 1, iw = 1 exactly; d; eps: eps_rate set; constants. */
+__attribute__((always_inline)) static inline void sum_term(const bkp_sim_model *m,
+                                                           const double *c, size_t k, int inner,
+                                                           size_t d, int eps, double *num,
+                                                           double *den)
+{
+    const double *t = m->t;
+    double zd = m->zeta * m->ds, zdd = zd * m->ds;
+    double iwn = inner ? 1.0 : m->iw[k + 1], iwk = inner ? 1.0 : m->iw[k];
+    double S = 0.0;
+    for (size_t q = 0; q < d; q++)
+        S -= zd * t[k * d + q] * (iwn * c[(k + 1) * d + q] - iwk * c[k * d + q]);
+    if (k == 0)
+        *den += S;
+    else {
+        *num -= S * m->by[k - 1];
+        *den -= S * m->bz[k - 1];
+    }
+    *num += zdd * dot(c + k * d, m->u0 + k * d, d);
+    if (eps)
+        *num -= zdd * m->eps_rate[k];
+}
+
+/* The sum row's phi_0 = num/den, from the curvatures c; d, eps as for
+ * sum_term. */
+__attribute__((always_inline)) static inline double sum_row_d(const bkp_sim_model *m,
+                                                              const double *c, size_t d, int eps)
+{
+    size_t M = m->M;
+    double num = 0.0, den = 0.0;
+    sum_term(m, c, 0, 0, d, eps, &num, &den);
+    for (size_t k = 1; k + 1 < M; k++)
+        sum_term(m, c, k, 1, d, eps, &num, &den);
+    sum_term(m, c, M - 1, 0, d, eps, &num, &den);
+    return !(den != 0.0) ? NAN : num / den;
+}
+
+/* Hinged ends: rows 1..M-1 for phi_1.. given phi_0, and the sum row;
+ * BK_ETOL if phi is not finite. */
 static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
 {
-    size_t M = m->M, d = m->d;
+    size_t M = m->M;
     /* rows 1..M-1 (one elimination): y for phi_0 = 0, z per unit phi_0
      * (right-hand side A[1][0] e_0) */
     if (bkp_tridiag_solve2(M - 1, m->dg + 1, m->up + 1, m->lo + 1, m->us, m->rhs + 1, m->by,
@@ -247,53 +412,38 @@ static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
         return BK_ETOL;
     /* the sum row: S_k = -zeta ds t_k.(iw_{k+1} c_{k+1} - iw_k c_k), and
      * sum rhs = zeta ds^2 sum_j c_j.u0_j */
-    const double *by = m->by, *bz = m->bz, *c = m->c, *t = m->t;
-    double num = 0.0, den = 0.0, zd = m->zeta * m->ds;
+    const double *c = m->c;
     if (m->t_row) { /* the rows' curvatures, of the row slopes */
         curvatures_of(m, m->t_row, m->cr);
         c = m->cr;
     }
-    for (size_t k = 0; k < M; k++) {
-        double S = 0.0;
-        for (size_t q = 0; q < d; q++)
-            S -=
-                zd * t[k * d + q] * (m->iw[k + 1] * c[(k + 1) * d + q] - m->iw[k] * c[k * d + q]);
-        if (k == 0)
-            den += S;
-        else {
-            num -= S * by[k - 1];
-            den -= S * bz[k - 1];
-        }
-        num += zd * m->ds * dot(c + k * d, m->u0 + k * d, d);
-        if (m->eps_rate)
-            num -= zd * m->ds * m->eps_rate[k];
-    }
-    if (!(den != 0.0) || !isfinite(num / den))
+    int eps = m->eps_rate != NULL;
+    double p0;
+    if (m->d == 1)
+        p0 = eps ? sum_row_d(m, c, 1, 1) : sum_row_d(m, c, 1, 0);
+    else
+        p0 = eps ? sum_row_d(m, c, 2, 1) : sum_row_d(m, c, 2, 0);
+    if (!isfinite(p0))
         return BK_ETOL;
-    phi[0] = num / den;
-    for (size_t k = 1; k < M; k++)
-        phi[k] = by[k - 1] - phi[0] * bz[k - 1];
-    return BK_OK;
+    phi[0] = p0;
+    const double *restrict by = m->by, *restrict bz = m->bz;
+    int finite = 1;
+    for (size_t k = 1; k < M; k++) {
+        phi[k] = by[k - 1] - p0 * bz[k - 1];
+        finite &= fabs(phi[k]) <= DBL_MAX;
+    }
+    return finite ? BK_OK : BK_ETOL;
 }
 
 enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
 {
-    size_t nn = (m->M + 1) * m->d;
-    bkp_sim_slopes(m, r, m->t);
-    bkp_sim_curvatures(m);
-    bkp_sim_bend(m, r, m->Kr);
-    for (size_t j = 0, i = 0; i < nn; j++)
-        for (size_t c = 0; c < m->d; c++, i++)
-            m->u0[i] = -m->iw[j] * m->Kr[i] + (m->u_extra ? m->u_extra[i] : 0.0);
+    node_sweep_of(m, r);
     if (m->lbend)
         long_bending(m);
     assemble(m);
-    if (m->hinged) {
-        enum bk_status st = solve_hinged(m, phi);
-        if (st != BK_OK)
-            return st;
-    } else if (bkp_tridiag_solve2(m->M, m->dg, m->up, m->lo, m->us, m->rhs, phi, 0.0, NULL) !=
-               BK_OK)
+    if (m->hinged)
+        return solve_hinged(m, phi);
+    if (bkp_tridiag_solve2(m->M, m->dg, m->up, m->lo, m->us, m->rhs, phi, 0.0, NULL) != BK_OK)
         return BK_ETOL;
     for (size_t e = 0; e < m->M; e++)
         if (!isfinite(phi[e]))
@@ -301,16 +451,28 @@ enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
     return BK_OK;
 }
 
-void bkp_sim_tension_force(const bkp_sim_model *m, const double *phi, double *force)
+/* bkp_sim_tension_force for d components (1 or 2, a constant at each call) */
+__attribute__((always_inline)) static inline void tension_force_d(const bkp_sim_model *m,
+                                                                  const double *restrict phi,
+                                                                  double *restrict force,
+                                                                  size_t d)
 {
-    size_t d = m->d, M = m->M;
+    size_t M = m->M;
     double ids = 1.0 / m->ds;
+    const double *restrict t = m->t;
     for (size_t j = 1; j < M; j++) /* the interior nodes move, hinged or free */
         for (size_t c = 0; c < d; c++)
-            force[j * d + c] =
-                (phi[j - 1] * m->t[(j - 1) * d + c] - phi[j] * m->t[j * d + c]) * ids;
+            force[j * d + c] = (phi[j - 1] * t[(j - 1) * d + c] - phi[j] * t[j * d + c]) * ids;
     for (size_t c = 0; c < d; c++) { /* phi = 0 beyond the ends */
-        force[c] = m->iw[0] == 0.0 ? 0.0 : -phi[0] * m->t[c] * ids;
-        force[M * d + c] = m->iw[M] == 0.0 ? 0.0 : phi[M - 1] * m->t[(M - 1) * d + c] * ids;
+        force[c] = m->iw[0] == 0.0 ? 0.0 : -phi[0] * t[c] * ids;
+        force[M * d + c] = m->iw[M] == 0.0 ? 0.0 : phi[M - 1] * t[(M - 1) * d + c] * ids;
     }
+}
+
+void bkp_sim_tension_force(const bkp_sim_model *m, const double *phi, double *force)
+{
+    if (m->d == 1)
+        tension_force_d(m, phi, force, 1);
+    else
+        tension_force_d(m, phi, force, 2);
 }
