@@ -585,6 +585,30 @@ static void test_methods_agree(void)
         }
 }
 
+/* The step controller's retries (sim_step.c, retry_step) where the
+ * explicit part's stability limits ARK5's step: hinged flat N = 8, M =
+ * 512, tol 5.6e-6, tau to 1e-2 (bench_simulate's peer row).  Shrinking
+ * every retry with the full order took 95 steps and 65 rejections (0.68
+ * per step); with the order the retries show, 85 and 36 (0.42).  The step
+ * sequence is deterministic. */
+static void test_retries(void)
+{
+    if (BKT_SANITIZED)
+        return; /* 14 ms here, seconds under the sanitizers; nothing memory-specific */
+    bk_sim_params p = bkt_sim_hinged(8, 512, 1e-6, 5.6e-6);
+    p.method = BK_SIM_ARK5;
+    const double tau[5] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
+    bk_error e;
+    bk_sim *s = bk_sim_alloc(&p, &e);
+    bkt_ok(s && bk_sim_run(s, tau, 5, 1, &e) == BK_OK, "ARK5, M = 512 (%s)", e.msg);
+    bk_sim_stats ss;
+    bk_sim_stats_get(s, &ss);
+    bk_sim_free(s);
+    bkt_ok((double)ss.rejected < 0.55 * (double)ss.steps,
+           "ARK5 at its stability limit: %zu rejections in %zu steps, fewer than 0.55 per step",
+           ss.rejected, ss.steps);
+}
+
 int main(void)
 {
     bk_library_init();
@@ -612,5 +636,6 @@ int main(void)
     test_time_order(BK_SIM_ARK);
     test_time_order(BK_SIM_ARK5);
     test_methods_agree();
+    test_retries();
     return bkt_done("test_sim");
 }

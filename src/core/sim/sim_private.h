@@ -134,14 +134,15 @@ typedef struct bkp_sim_stepper {
     gsl_matrix *band[BKP_SIM_BANDS];   /* implicit matrices, LDL^T factors: the
                                           extrapolation's substeps; ARK: stage i's of
                                           component c at (i - 1) d + c */
-    double *kap, *kc; /* ARK: bending weight per curvature (sim_ark.c), kap c; (M+1) d */
-    double *phiref;   /* ARK: stage i's phi_ref at (i - 1) M, (STAGES - 1) M    */
-    double drift[3];  /* ARK: the mean tension's divided differences (sim_step.c) */
-    double h_prev;    /* ARK: the last accepted step                            */
-    int rate_ok;      /* ARK: 0 at a realisation's start, 1: drift[0] set, 2: both */
-    int kap_on;       /* ARK: the bending weights kap differ from 1 this step   */
-    gsl_vector *b;    /* one component's right-hand side, nmov        */
-    double h;         /* next step to try                              */
+    double *kap, *kc;    /* ARK: bending weight per curvature (sim_ark.c), kap c; (M+1) d */
+    double *phiref;      /* ARK: stage i's phi_ref at (i - 1) M, (STAGES - 1) M    */
+    double drift[3];     /* ARK: the mean tension's divided differences (sim_step.c) */
+    double h_prev;       /* ARK: the last accepted step                            */
+    int rate_ok;         /* ARK: 0 at a realisation's start, 1: drift[0] set, 2: both */
+    int kap_on;          /* ARK: the bending weights kap differ from 1 this step   */
+    gsl_vector *b;       /* one component's right-hand side, nmov        */
+    double h;            /* next step to try                              */
+    double rej_h, rej_e; /* the last rejected attempt at this tau and its error (0: none) */
     size_t steps, rejected, evals;
     double h_min, h_max;
 } bkp_sim_stepper;

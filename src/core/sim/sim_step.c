@@ -8,9 +8,13 @@
  * Step control: an attempt returns its error estimate over tol, e; it is
  * accepted when e <= 1, and the next step is h 0.9 e^(-1/p), limited to
  * [h/5, 4h]; a rejected step is retried at h max(1/5, 0.9 e^(-1/p)) (p:
- * the order of the error estimate, 4, and 5 for BK_SIM_ARK5).  (A PI
- * controller, Gustafsson's 0.7/0.4, took a third more steps here.)  An attempt whose implicit matrix is
- * not positive definite or whose tension is not finite is retried at h/4.
+ * the order of the error estimate, 4, and 5 for BK_SIM_ARK5; from the
+ * second retry at the same tau on, the order the retries show,
+ * retry_step).  (A PI controller, Gustafsson's 0.7/0.4, took a third more
+ * steps here; capping the step below one that jumped past the explicit
+ * part's stability limit took more, too: that limit depends on the state.)
+ * An attempt whose implicit matrix is not positive definite or whose
+ * tension is not finite is retried at h/4.
  * The steps land exactly on the requested times. */
 #include <float.h>
 #include <math.h>
@@ -166,6 +170,27 @@ static double next_step(double H, double e, int order)
     return H * fmin(GROW_MAX, fmax(SHRINK_MIN, f));
 }
 
+/* The retry after attempt H failed (s) or was rejected with error ratio e
+ * > 1.  The first retry assumes the estimate's order; a second one at the
+ * same tau measures the order the two attempts show, p = log(e'/e) /
+ * log(H'/H) in [1, order], and shrinks with it: on fine grids the stiff
+ * modes reduce the order (ARK5, hinged M = 512, late times: e 5.45, 2.28,
+ * 1.35 at H 4.6e-5, 3.0e-5, 2.3e-5, p ~ 2), and the full order's
+ * shrinking took three to five retries per rejected step. */
+static double retry_step(bkp_sim_stepper *st, double H, double e, enum bk_status s)
+{
+    if (s != BK_OK) {
+        st->rej_h = 0.0;
+        return 0.25 * H;
+    }
+    double p = st->order;
+    if (st->rej_h > H && st->rej_e > e)
+        p = fmin(p, fmax(1.0, log(st->rej_e / e) / log(st->rej_h / H)));
+    st->rej_h = H;
+    st->rej_e = e;
+    return H * fmax(SHRINK_MIN, SAFETY * pow(e, -1.0 / p));
+}
+
 enum bk_status bkp_sim_step_poll(double tau, double tau_end, size_t steps_left, const char *hint,
                                  bk_error *err)
 {
@@ -226,7 +251,7 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
             e = 0.0; /* fixed steps: always accepted */
         if (s != BK_OK || e > 1.0) {
             st->rejected++;
-            st->h = H * (s != BK_OK ? 0.25 : fmax(SHRINK_MIN, SAFETY * pow(e, -1.0 / st->order)));
+            st->h = retry_step(st, H, e, s);
             continue;
         }
         if (st->ark)
@@ -234,6 +259,7 @@ enum bk_status bkp_sim_advance(bkp_sim_stepper *st, double *tau, double tau_end,
         memcpy(st->y, st->ynew, st->ny * sizeof *st->y);
         memcpy(st->phi0, st->phin, st->m->M * sizeof *st->phi0);
         double hn = next_step(H, e, st->order);
+        st->rej_h = 0.0;
         st->h = last ? fmax(st->h, hn) : hn; /* a clipped last step does not shrink h */
         enum bk_status as =
             bkp_sim_step_accepted(st, tau, H, last, tau_end, p, done, share, tau_final, err);
