@@ -46,9 +46,12 @@ enum bk_status bkp_tridiag_solve2(size_t n, const double *dg, const double *up, 
         double tn = dg[i] * th - lo[i - 1] * up[i - 1] * tm;
         tm = th;
         th = tn;
-        if (!(th != 0.0) || !isfinite(th))
-            return BK_ETOL;
-        if (fabs(th) > MINOR_BIG || fabs(th) < MINOR_SMALL) {
+        /* one branch, predicted, for the rare minor out of the range:
+         * zero, not finite (NaN fails both tests) or to be rescaled */
+        double at = fabs(th);
+        if (!(at <= MINOR_BIG) | !(at >= MINOR_SMALL)) {
+            if (!(th != 0.0) || !isfinite(th))
+                return BK_ETOL;
             int ex;
             (void)frexp(th, &ex);
             th = ldexp(th, -ex);

@@ -92,17 +92,17 @@ void bkp_sim_model_free(bkp_sim_model *m)
     memset(m, 0, sizeof *m);
 }
 
-/* The forward difference (x_{i+d} - x_i)/ds: the slopes of the nodes, the
- * curvatures of the slopes (ids = 1/ds). */
-static inline double fwd_diff(const double *x, size_t i, size_t d, double ids)
+/* The difference quotient (hi - lo)/ds: a slope of two nodes, a curvature
+ * of two slopes (ids = 1/ds). */
+static inline double quot(double lo, double hi, double ids)
 {
-    return (x[i + d] - x[i]) * ids;
+    return (hi - lo) * ids;
 }
 
-/* The bending stencil (c_{j-1} - 2 c_j + c_{j+1})/ds^2 at index i (k = 1/ds^2). */
-static inline double bend_at(const double *cv, size_t i, size_t d, double k)
+/* The bending stencil (c_{j-1} - 2 c_j + c_{j+1})/ds^2 (k = 1/ds^2). */
+static inline double bend3(double cm, double c0, double cp, double k)
 {
-    return (cv[i - d] - 2.0 * cv[i] + cv[i + d]) * k;
+    return (cm - 2.0 * c0 + cp) * k;
 }
 
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
@@ -110,7 +110,7 @@ void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
     size_t n = m->M * m->d, d = m->d;
     double ids = 1.0 / m->ds;
     for (size_t i = 0; i < n; i++)
-        t[i] = fwd_diff(r, i, d, ids);
+        t[i] = quot(r[i], r[i + d], ids);
 }
 
 /* curvatures k_j = (t_j - t_{j-1})/ds at the interior nodes, 0 at the end
@@ -122,7 +122,7 @@ static void curvatures_of(const bkp_sim_model *m, const double *t, double *k)
     for (size_t c = 0; c < d; c++)
         k[c] = k[M * d + c] = 0.0;
     for (size_t i = d; i < M * d; i++)
-        k[i] = fwd_diff(t, i - d, d, ids);
+        k[i] = quot(t[i - d], t[i], ids);
 }
 
 /* from m->t into m->c */
@@ -149,17 +149,44 @@ void bkp_sim_bend(const bkp_sim_model *m, const double *r, double *Kr)
     (void)r; /* from the curvatures m->c of r, which the caller has set */
     size_t d = m->d, M = m->M;
     double k = 1.0 / (m->ds * m->ds);
+    const double *cv = m->c;
     for (size_t i = d; i < M * d; i++) /* the interior nodes move, hinged or free */
-        Kr[i] = bend_at(m->c, i, d, k);
+        Kr[i] = bend3(cv[i - d], cv[i], cv[i + d], k);
     bend_ends(m, Kr);
+}
+
+/* One component's running values in node_sweep: t_{j-1}, c_{j-1}, c_{j-2}. */
+typedef struct sweep {
+    double tp, c1, c2;
+} sweep;
+
+/* node_sweep at index i = j d + c: t_j, c_j into the arrays and K r and u0
+ * of node j - 1 */
+__attribute__((always_inline)) static inline void
+sweep_step(sweep *w, size_t i, size_t d, const double *restrict r, double *restrict t,
+           double *restrict cv, double *restrict Kr, double *restrict u0,
+           const double *restrict ux, double ids, double k, int extra)
+{
+    double tj = quot(r[i], r[i + d], ids), cj = quot(w->tp, tj, ids);
+    t[i] = tj;
+    cv[i] = cj;
+    double kr = bend3(w->c2, w->c1, cj, k);
+    Kr[i - d] = kr;
+    u0[i - d] = -kr + (extra ? ux[i - d] : 0.0);
+    w->tp = tj;
+    w->c2 = w->c1;
+    w->c1 = cj;
 }
 
 /* The tension's node sweep of r: m->t, m->c and m->Kr as bkp_sim_slopes,
  * bkp_sim_curvatures and bkp_sim_bend leave them, and the bending rate u0 =
- * -iw K r + u_extra, the same operations on each value fused into two
- * passes; the interior nodes' iw is 1 exactly (bkp_sim_model_init), their
- * -iw K r is -K r bit for bit.  d (1 or 2) and extra (u_extra set) are
- * constants at each call, for the compiler. */
+ * -iw K r + u_extra, the same operations on each value in one pass, the
+ * last slopes and curvatures in registers (read back from memory, each
+ * load would wait on the store just made); the interior nodes' iw is 1
+ * exactly (bkp_sim_model_init), their -iw K r is -K r bit for bit.  The
+ * end nodes' K r and u0 last (the first step's are not theirs).  d (1 or
+ * 2) and extra (u_extra set) are constants at each call, for the
+ * compiler. */
 __attribute__((always_inline)) static inline void
 node_sweep(bkp_sim_model *m, const double *restrict r, size_t d, int extra)
 {
@@ -167,19 +194,22 @@ node_sweep(bkp_sim_model *m, const double *restrict r, size_t d, int extra)
     double ids = 1.0 / m->ds, k = 1.0 / (m->ds * m->ds);
     double *restrict t = m->t, *restrict cv = m->c, *restrict Kr = m->Kr, *restrict u0 = m->u0;
     const double *restrict ux = m->u_extra;
+    sweep w[2];
     for (size_t c = 0; c < d; c++) {
-        t[c] = fwd_diff(r, c, d, ids);
-        cv[c] = cv[n + c] = 0.0;
+        w[c].tp = t[c] = quot(r[c], r[d + c], ids);
+        w[c].c1 = w[c].c2 = cv[c] = cv[n + c] = 0.0;
     }
-    for (size_t i = d; i < n; i++) {
-        t[i] = fwd_diff(r, i, d, ids);
-        cv[i] = fwd_diff(t, i - d, d, ids);
+    for (size_t j = 1; j < M; j++) {
+        sweep_step(&w[0], j * d, d, r, t, cv, Kr, u0, ux, ids, k, extra);
+        if (d == 2)
+            sweep_step(&w[1], j * d + 1, d, r, t, cv, Kr, u0, ux, ids, k, extra);
     }
-    bend_ends(m, Kr);
-    for (size_t i = d; i < n; i++) {
-        Kr[i] = bend_at(cv, i, d, k);
+    for (size_t c = 0; c < d; c++) { /* node M - 1, c_M = 0 */
+        size_t i = (M - 1) * d + c;
+        Kr[i] = bend3(w[c].c2, w[c].c1, 0.0, k);
         u0[i] = -Kr[i] + (extra ? ux[i] : 0.0);
     }
+    bend_ends(m, Kr);
     for (size_t c = 0; c < d; c++) {
         u0[c] = -m->iw[0] * Kr[c] + (extra ? ux[c] : 0.0);
         u0[n + c] = -m->iw[M] * Kr[n + c] + (extra ? ux[n + c] : 0.0);
