@@ -360,12 +360,58 @@ __attribute__((always_inline)) static inline void assemble_row(const rows *q, si
         q->lo[e - 1] = sub;
 }
 
+/* Two doubles, one per row: the plain rows of one component two at a time
+ * (rows2_plain), each lane by the scalar operations. */
+typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+
+static inline v2 load2(const double *p)
+{
+    v2 v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+static inline void store2(double *p, v2 v)
+{
+    memcpy(p, &v, sizeof v);
+}
+
+/* Rows e and e + 1 of (C), inner and plain, d = 1: assemble_row's
+ * operations on both rows at once (iw, onem = 1: the products by them
+ * are the identity; Ppar, al = 0). */
+static inline void rows2_plain(const rows *q, size_t e)
+{
+    const v2 zero = {0.0, 0.0};
+    v2 tr = load2(q->tr + e), te = load2(q->t + e);
+    v2 ap = q->zeta * tr, am = -q->zeta * tr;
+    v2 diag = zero + ap * te;
+    v2 sup = zero - ap * load2(q->t + e + 1);
+    v2 b = zero - q->ds * (ap * load2(q->u0 + e + 1));
+    diag = diag + 1.0;
+    sup = sup - 1.0;
+    v2 sub = zero + am * load2(q->t + e - 1);
+    diag = diag - am * te;
+    b = b - q->ds * (am * load2(q->u0 + e));
+    diag = diag + 1.0;
+    sub = sub - 1.0;
+    store2(q->dg + e, diag);
+    store2(q->rhs + e, b);
+    store2(q->up + e, sup);
+    store2(q->lo + e - 1, sub);
+}
+
 __attribute__((always_inline)) static inline void assemble_d(const rows *q, size_t d, int plain)
 {
-    size_t M = q->M;
+    size_t M = q->M, e = 1;
     assemble_row(q, 0, 0, d, 0);
-    for (size_t e = 1; e + 1 < M; e++)
-        assemble_row(q, e, 1, d, plain);
+    if (d == 1 && plain) { /* rows 1 .. M-2 in pairs, the last pair again if odd */
+        for (; e + 2 < M; e += 2)
+            rows2_plain(q, e);
+        if (e + 1 < M)
+            rows2_plain(q, M - 3);
+    } else
+        for (; e + 1 < M; e++)
+            assemble_row(q, e, 1, d, plain);
     assemble_row(q, M - 1, 0, d, 0);
 }
 
