@@ -105,6 +105,25 @@ static inline double bend3(double cm, double c0, double cp, double k)
     return (cm - 2.0 * c0 + cp) * k;
 }
 
+/* Two doubles, one per node or row: one component's node sweep and plain
+ * rows two at a time (sweep2, rows2_plain), each lane by the scalar
+ * operations in their order.  gcc -O2 does not vectorise these loops (its
+ * very-cheap cost model takes no loop whose trip count is not a known
+ * multiple of the vector length). */
+typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+
+static inline v2 load2(const double *p)
+{
+    v2 v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+static inline void store2(double *p, v2 v)
+{
+    memcpy(p, &v, sizeof v);
+}
+
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
 {
     size_t n = m->M * m->d, d = m->d;
@@ -178,6 +197,27 @@ sweep_step(sweep *w, size_t i, size_t d, const double *restrict r, double *restr
     w->c1 = cj;
 }
 
+/* node_sweep's steps j and j + 1 for d = 1, one per lane: tp = (t_{j-2},
+ * t_{j-1}) and cp = (c_{j-2}, c_{j-1}) on entry, (t_j, t_{j+1}) and (c_j,
+ * c_{j+1}) on return; sweep_step's operations on each lane. */
+__attribute__((always_inline)) static inline void
+sweep2(v2 *tp, v2 *cp, size_t j, const double *restrict r, double *restrict t,
+       double *restrict cv, double *restrict Kr, double *restrict u0, const double *restrict ux,
+       double ids, double k, int extra)
+{
+    v2 tj = (load2(r + j + 1) - load2(r + j)) * ids; /* quot */
+    v2 tm = {(*tp)[1], tj[0]};
+    v2 cj = (tj - tm) * ids;
+    v2 cm = {(*cp)[1], cj[0]};
+    v2 kr = (*cp - 2.0 * cm + cj) * k; /* bend3 */
+    store2(t + j, tj);
+    store2(cv + j, cj);
+    store2(Kr + j - 1, kr);
+    store2(u0 + j - 1, extra ? -kr + load2(ux + j - 1) : -kr + 0.0);
+    *tp = tj;
+    *cp = cj;
+}
+
 /* The tension's node sweep of r: m->t, m->c and m->Kr as bkp_sim_slopes,
  * bkp_sim_curvatures and bkp_sim_bend leave them, and the bending rate u0 =
  * -iw K r + u_extra, the same operations on each value in one pass, the
@@ -199,7 +239,14 @@ node_sweep(bkp_sim_model *m, const double *restrict r, size_t d, int extra)
         w[c].tp = t[c] = quot(r[c], r[d + c], ids);
         w[c].c1 = w[c].c2 = cv[c] = cv[n + c] = 0.0;
     }
-    for (size_t j = 1; j < M; j++) {
+    size_t j = 1;
+    if (d == 1) { /* pairs of nodes (sweep2), then the last alone */
+        v2 tp = {0.0, w[0].tp}, cp = {0.0, 0.0};
+        for (; j + 1 < M; j += 2)
+            sweep2(&tp, &cp, j, r, t, cv, Kr, u0, ux, ids, k, extra);
+        w[0] = (sweep){.tp = tp[1], .c1 = cp[1], .c2 = cp[0]};
+    }
+    for (; j < M; j++) {
         sweep_step(&w[0], j * d, d, r, t, cv, Kr, u0, ux, ids, k, extra);
         if (d == 2)
             sweep_step(&w[1], j * d + 1, d, r, t, cv, Kr, u0, ux, ids, k, extra);
@@ -358,22 +405,6 @@ __attribute__((always_inline)) static inline void assemble_row(const rows *q, si
         q->up[e] = sup;
     if (inner || e > 0)
         q->lo[e - 1] = sub;
-}
-
-/* Two doubles, one per row: the plain rows of one component two at a time
- * (rows2_plain), each lane by the scalar operations. */
-typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
-
-static inline v2 load2(const double *p)
-{
-    v2 v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-
-static inline void store2(double *p, v2 v)
-{
-    memcpy(p, &v, sizeof v);
 }
 
 /* Rows e and e + 1 of (C), inner and plain, d = 1: assemble_row's
