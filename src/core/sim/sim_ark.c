@@ -269,12 +269,8 @@ static enum bk_status stage_matrices(bkp_sim_stepper *st, double h)
     for (int i = T->ns - 1; i >= 1; i--) {
         double *phiref = st->phiref + (size_t)(i - 1) * m->M;
         stage_reference(st, h, i, phiref);
-        for (size_t c = 0; c < d; c++) {
-            gsl_matrix *AB = st->band[(size_t)(i - 1) * d + c];
-            if (i > 1) /* n x 3, contiguous (gsl_matrix_alloc): gsl_matrix_memcpy goes by rows */
-                memcpy(AB->data, st->band[c]->data, 3 * AB->size1 * sizeof(double));
-            bkp_sim_band_tension(m, g, phiref, AB);
-        }
+        for (size_t c = 0; c < d; c++) /* stage 1's last: its matrix holds the bending */
+            bkp_sim_band_tension(m, g, phiref, st->band[c], st->band[(size_t)(i - 1) * d + c]);
     }
     return bkp_penta_factor_n(st->band, nb);
 }

@@ -159,11 +159,13 @@ enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *ph
 enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
                                     const double *kap, size_t comp, gsl_matrix *AB);
 /* bkp_sim_factor_kappa in two parts, for matrices factorised together
- * (bkp_penta_factor_n): g K_kap into AB, then W - g B(phi) added to it
- * (phi NULL: W), in the order that function adds them. */
+ * (bkp_penta_factor_n): g K_kap into AB; then AB = bend + W - g B(phi)
+ * (phi NULL: bend + W; bend may be AB), in the order that function adds
+ * them. */
 void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
                           gsl_matrix *AB);
-void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB);
+void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi,
+                          const gsl_matrix *bend, gsl_matrix *AB);
 /* One attempt of step h from st->y (tension st->phi0): the end into
  * st->ynew, its tension into st->phin, the error estimate over tol into *e. */
 enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e);

@@ -106,21 +106,31 @@ void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, s
 #undef KJ
 }
 
-void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB)
+void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi,
+                          const gsl_matrix *bend, gsl_matrix *AB)
 {
+    /* node a gets -kb phi of its edges a-1 and a (in that order, as a loop
+     * over the edges would add them), the coupling to a+1 that of edge a
+     * when both move, then its friction w_a */
     size_t M = m->M, j0 = m->j0, n = m->nmov;
     double kb = g / (m->ds * m->ds);
-    for (size_t e = 0; phi != NULL && e < M; e++) { /* edge e couples nodes e, e+1 */
-        int ma = m->iw[e] != 0.0, mb = m->iw[e + 1] != 0.0;
-        if (ma)
-            AB->data[(e - j0) * 3] -= kb * phi[e];
-        if (mb)
-            AB->data[(e + 1 - j0) * 3] -= kb * phi[e];
-        if (ma && mb)
-            AB->data[(e - j0) * 3 + 1] += kb * phi[e];
+    const double *B = bend->data;
+    double *A = AB->data;
+    for (size_t i = 0; i < n; i++) {
+        size_t a = i + j0; /* node */
+        double v = B[3 * i], o = B[3 * i + 1];
+        if (phi != NULL) {
+            if (a >= 1)
+                v -= kb * phi[a - 1];
+            if (a < M)
+                v -= kb * phi[a];
+            if (i + 1 < n)
+                o += kb * phi[a];
+        }
+        A[3 * i] = v + m->w[a];
+        A[3 * i + 1] = o;
+        A[3 * i + 2] = B[3 * i + 2];
     }
-    for (size_t i = 0; i < n; i++)
-        AB->data[i * 3] += m->w[i + j0];
 }
 
 /* W + g (K_kap - B(phi)) (phi NULL: no tension term; kap NULL: K) over the
@@ -134,7 +144,7 @@ enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const doub
                                     const double *kap, size_t comp, gsl_matrix *AB)
 {
     bkp_sim_band_bending(m, g, kap, comp, AB);
-    bkp_sim_band_tension(m, g, phi, AB);
+    bkp_sim_band_tension(m, g, phi, AB, AB);
     return bkp_penta_factor(AB);
 }
 
