@@ -350,6 +350,8 @@ static void stage_sum(bkp_sim_stepper *st, double h, int i)
     for (int j = 0; j < i; j++) {
         double ae = h * T->ae[i * T->ns + j], ai = h * T->ai[i * T->ns + j];
         const double *restrict fe = st->FE[j], *restrict fi = st->FI[j];
+        if (ae == 0.0 && ai == 0.0)
+            continue; /* a zero of the tableaus adds zeros */
         for (size_t k = 0; k < nr; k++)
             z[k] += ae * fe[k] + ai * fi[k];
         for (size_t k = nr; k < ny; k++)
@@ -362,17 +364,23 @@ static void stage_sum(bkp_sim_stepper *st, double h, int i)
 static void step_sum(bkp_sim_stepper *st, double h, double *restrict err)
 {
     const ark_pair *T = pair(st);
-    size_t ny = st->ny;
+    size_t ny = st->ny, nr = (st->m->M + 1) * st->m->d;
     double *restrict yn = st->ynew;
     memcpy(yn, st->y, ny * sizeof(double));
     memset(err, 0, ny * sizeof(double));
     for (int i = 0; i < T->ns; i++) {
         double b = h * T->b[i], db = h * (T->b[i] - T->bh[i]);
         const double *restrict fe = st->FE[i], *restrict fi = st->FI[i];
-        for (size_t k = 0; k < ny; k++) {
+        if (b == 0.0 && db == 0.0)
+            continue; /* ARK4's stage 2, ARK5's 1 and 2 */
+        for (size_t k = 0; k < nr; k++) {
             double f = fe[k] + fi[k];
             yn[k] += b * f;
             err[k] += db * f;
+        }
+        for (size_t k = nr; k < ny; k++) { /* F_I has no Phi part */
+            yn[k] += b * fe[k];
+            err[k] += db * fe[k];
         }
     }
 }
