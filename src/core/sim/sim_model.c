@@ -21,7 +21,6 @@
  * away exactly -- the conservation law d/dtau sum eps_e ds = -ds^2 sum_j
  * c_j.u_j = 0 -- and rows 1..M-1 are solved for phi_1.. given phi_0 (two
  * tridiagonal solves); the sum row then fixes phi_0 without cancellation. */
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -507,6 +506,40 @@ __attribute__((always_inline)) static inline double sum_row_d(const bkp_sim_mode
     return !(den != 0.0) ? NAN : num / den;
 }
 
+/* 1 if x[0..n-1] are all finite, two at a time: 0 x is 0 for a finite x,
+ * NaN for an infinite or NaN one, and a NaN stays in the sum. */
+static int all_finite(const double *x, size_t n)
+{
+    v2 s2 = {0.0, 0.0};
+    size_t i = 0;
+    for (; i + 1 < n; i += 2)
+        s2 += 0.0 * load2(x + i);
+    double s = s2[0] + s2[1];
+    for (; i < n; i++)
+        s += 0.0 * x[i];
+    return s == 0.0;
+}
+
+/* phi_k = y_{k-1} - phi_0 z_{k-1}, k = 1 .. M-1, two at a time; 1 if every
+ * phi_k is finite (as all_finite, in the same pass). */
+static int phi_rest(const double *restrict y, const double *restrict z, double p0, size_t M,
+                    double *restrict phi)
+{
+    v2 s2 = {0.0, 0.0};
+    size_t k = 1;
+    for (; k + 1 < M; k += 2) {
+        v2 p = load2(y + k - 1) - p0 * load2(z + k - 1);
+        store2(phi + k, p);
+        s2 += 0.0 * p;
+    }
+    double s = s2[0] + s2[1];
+    for (; k < M; k++) {
+        phi[k] = y[k - 1] - p0 * z[k - 1];
+        s += 0.0 * phi[k];
+    }
+    return s == 0.0;
+}
+
 /* Hinged ends: rows 1..M-1 for phi_1.. given phi_0, and the sum row;
  * BK_ETOL if phi is not finite. */
 static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
@@ -533,13 +566,7 @@ static enum bk_status solve_hinged(bkp_sim_model *m, double *phi)
     if (!isfinite(p0))
         return BK_ETOL;
     phi[0] = p0;
-    const double *restrict by = m->by, *restrict bz = m->bz;
-    int finite = 1;
-    for (size_t k = 1; k < M; k++) {
-        phi[k] = by[k - 1] - p0 * bz[k - 1];
-        finite &= fabs(phi[k]) <= DBL_MAX;
-    }
-    return finite ? BK_OK : BK_ETOL;
+    return phi_rest(m->by, m->bz, p0, M, phi) ? BK_OK : BK_ETOL;
 }
 
 enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
@@ -552,10 +579,7 @@ enum bk_status bkp_sim_tension(bkp_sim_model *m, const double *r, double *phi)
         return solve_hinged(m, phi);
     if (bkp_tridiag_solve2(m->M, m->dg, m->up, m->lo, m->us, m->rhs, phi, 0.0, NULL) != BK_OK)
         return BK_ETOL;
-    for (size_t e = 0; e < m->M; e++)
-        if (!isfinite(phi[e]))
-            return BK_ETOL;
-    return BK_OK;
+    return all_finite(phi, m->M) ? BK_OK : BK_ETOL;
 }
 
 /* bkp_sim_tension_force for d components (1 or 2, a constant at each call) */
