@@ -131,16 +131,16 @@ static int peer(int M, int N, double eps0, double rtol, const double *tau, size_
     return 0;
 }
 
-/* the peer's median CPU time of 3 runs (its phi: the last run's; the runs
- * are deterministic) */
+/* the peer's median CPU time of runs (<= 3) runs (its phi: the last run's;
+ * the runs are deterministic) */
 static int peer_median(int M, int N, double eps0, double rtol, const double *tau, size_t n,
-                       double *phi, double *sec, const char *jac)
+                       double *phi, double *sec, const char *jac, int runs)
 {
     double t[3];
-    for (int r = 0; r < 3; r++)
+    for (int r = 0; r < runs; r++)
         if (peer(M, N, eps0, rtol, tau, n, phi, &t[r], jac) != 0)
             return -1;
-    *sec = bkb_median(t, 3);
+    *sec = bkb_median(t, runs);
     return 0;
 }
 
@@ -175,7 +175,7 @@ static void versus_peer(void)
 {
     enum { NT = 5 };
     const double tau[NT] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
-    const int N = 8, Ms[2] = {128, 512};
+    const int N = 8, Ms[3] = {128, 512, 1024};
     const double eps0 = 1e-6;
     printf("## Against the SciPy peer (solve_ivp BDF, the same discrete equations; hinged flat "
            "N = 8, eps0 = 1e-6, tau = 1e-6 .. 1e-2)\n\n"
@@ -188,21 +188,24 @@ static void versus_peer(void)
            "least as "
            "accurate as the peer; the ratio is against the faster of the two peers.  ARK: "
            "ARK4(3)6L[2]SA (BK_SIM_ARK), ARK5: ARK5(4)8L[2]SAb (BK_SIM_ARK5); steps: "
-           "accepted.\n\n");
+           "accepted.  M = 1024: rtol 1e-6 only and one peer run, which takes over a "
+           "minute (its Newton iteration, with the band as Jacobian, stops converging "
+           "on this grid: some 10^5 right-hand sides against 10^3 at M = 512).\n\n");
     printf(
         "| M | peer rtol | peer dense s | peer band s | peer error (band) | buckle method | tol "
         "| buckle s | buckle error | steps | ratio "
         "|\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     const double rtols[2] = {1e-6, 1e-8};
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < 3; g++) {
         double ref[NT];
         bk_sim_params p = bkt_sim_hinged(N, (size_t)Ms[g], eps0, 1e-11);
         run(&p, tau, NT, 1, ref, NULL, NULL);
-        for (int k = 0; k < 2; k++) {
+        for (int k = 0; k < (Ms[g] > 512 ? 1 : 2); k++) {
             double pd[NT], pb[NT], sd = NAN, sb = NAN;
+            int runs = Ms[g] > 512 ? 1 : 3;
             int okd = Ms[g] <= 128 &&
-                      peer_median(Ms[g], N, eps0, rtols[k], tau, NT, pd, &sd, "dense") == 0;
-            int okb = peer_median(Ms[g], N, eps0, rtols[k], tau, NT, pb, &sb, "band") == 0;
+                      peer_median(Ms[g], N, eps0, rtols[k], tau, NT, pd, &sd, "dense", runs) == 0;
+            int okb = peer_median(Ms[g], N, eps0, rtols[k], tau, NT, pb, &sb, "band", runs) == 0;
             if (!okb) {
                 printf("| %d | %g | peer failed | | | | | | | | |\n", Ms[g], rtols[k]);
                 continue;

@@ -191,9 +191,11 @@ enum bk_status bkp_sim_step_accepted(bkp_sim_stepper *st, double *tau, double H,
  * estimated step attempts of one realisation over the times tau[0..n-1]
  * (validated), grid spacing ds; and the cost of one step attempt per grid
  * point and component in seconds.  bench/bench_simulate's cost per step
- * (CPU, unloaded, M = 256 .. 4096) is 0.21 .. 0.25 us for both integrators;
- * the constant is 4 times the largest, a margin for a loaded machine (the
- * same table at load 13 on 2 cores: up to 0.63 us), rejections beyond the
+ * (CPU, load 1.6, M = 256 .. 4096) is 0.14 .. 0.15 us for ARK and 0.19 ..
+ * 0.20 us for the extrapolation (0.21 .. 0.25 us for both before the
+ * stage matrices were factored together and the tension's passes
+ * specialised); the constant is 5 times the largest, a margin for a loaded
+ * machine (the older table at load 13 on 2 cores: up to 0.63 us), rejections beyond the
  * law's 10 %, and the work outside the steps, which the law does not count:
  * the free beta = 2 rod of the checks (M = 1200, 8 realisations, 5 times)
  * spends 3/4 of its time in the initial state's and the observations' mode
