@@ -198,8 +198,11 @@ enum bk_status bkp_sim_step_accepted(bkp_sim_stepper *st, double *tau, double H,
  * machine (the older table at load 13 on 2 cores: up to 0.63 us), rejections beyond the
  * law's 10 %, and the work outside the steps, which the law does not count:
  * the free beta = 2 rod of the checks (M = 1200, 8 realisations, 5 times)
- * spends 3/4 of its time in the initial state's and the observations' mode
- * projections (sim_modes.c) and takes 1.2 us per estimated point-step. */
+ * spends most of its time in the initial state's and the observations' mode
+ * projections (sim_modes.c) and takes 0.63 us per estimated point-step
+ * with the extrapolation, 0.51 us with ARK (16 realisations: 0.59 and
+ * 0.48 s CPU against the estimate's 0.95 s; 1.2 us before the mode fit's
+ * tables). */
 double bkp_sim_first_step(double ds, double tau0); /* the first step tried */
 double bkp_sim_steps_estimate(const bk_sim_params *p, double ds, const double *tau, size_t n);
 #define BKP_SIM_SEC_PER_POINT_STEP 1e-6
