@@ -172,9 +172,9 @@ static void tension_history(bkp_sim_stepper *st, double H)
     st->h_prev = H;
 }
 
-/* the next step after an accepted one with error ratio e, order the
- * error estimate's */
-static double next_step(double H, double e, int order)
+/* the next step after an attempt with error ratio e, order the error
+ * estimate's (or, for a retry, the one the retries show: retry_step) */
+static double next_step(double H, double e, double order)
 {
     double f = e > 0.0 ? SAFETY * pow(e, -1.0 / order) : GROW_MAX;
     return H * fmin(GROW_MAX, fmax(SHRINK_MIN, f));
@@ -198,7 +198,7 @@ static double retry_step(bkp_sim_stepper *st, double H, double e, enum bk_status
         p = fmin(p, fmax(1.0, log(st->rej_e / e) / log(st->rej_h / H)));
     st->rej_h = H;
     st->rej_e = e;
-    return H * fmax(SHRINK_MIN, SAFETY * pow(e, -1.0 / p));
+    return next_step(H, e, p); /* e > 1: the factor is below SAFETY, no growth */
 }
 
 enum bk_status bkp_sim_step_poll(double tau, double tau_end, size_t steps_left, const char *hint,
