@@ -28,6 +28,12 @@ add_test(NAME function_lengths_server
           ${PROJECT_SOURCE_DIR}/src/server --limit 80)
 set_tests_properties(function_lengths_server PROPERTIES TIMEOUT 60)
 
+# The ARK pairs' stiff limit as docs/SIMULATION.md ("Speed") quotes it,
+# from the tableaus in sim_ark.c (issue 16)
+add_test(NAME ark_stiff_limit
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/ark_stiff_limit.py --check)
+set_tests_properties(ark_stiff_limit PROPERTIES TIMEOUT 60)
+
 # Module boundaries (issue 12, docs/ARCHITECTURE.md): the include rules,
 # the link graph from nm against the documented one (acyclic), and every
 # module's own include path refusing the other modules' private headers.
