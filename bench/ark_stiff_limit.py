@@ -16,6 +16,9 @@ pairs; with a stage-dependent one it does not.  The script prints, from the
 tableaus as sim_ark.c has them (one home for the coefficients):
 
   - Y_j, w_j and w_j Y_j per stage;
+  - sum_j w_j c_j Y_j: the next order, for an explicit rate lambda_E (1 +
+    c_j h mu) that drifts with the stage time c_j h, R = h^2 lambda_E mu
+    times this sum;
   - R(-inf) of the end method and of the embedded one (the error estimate's
     sensitivity to stiff content of y_n: the embedded methods are not
     L-stable);
@@ -26,8 +29,9 @@ tableaus as sim_ark.c has them (one home for the coefficients):
 
 With --check it asserts the facts docs/SIMULATION.md quotes (ctest
 ark_stiff_limit): both end methods damp a stiff mode to zero, the embedded
-ones leave -0.15 (ARK4) and 0.25 (ARK5), and ARK5's first-order coupling
-sits on stage 2 alone (w_2 Y_2 = 0.6144, zero from stage 3 on).
+ones leave -0.15 (ARK4) and 0.25 (ARK5), ARK5's first-order coupling
+sits on stage 2 alone (w_2 Y_2 = 0.6144, zero from stage 3 on), and the
+drift sums are 0.0500 (ARK4) and 0.2731 (ARK5).
 
 Usage: bench/ark_stiff_limit.py [--pair ARK4|ARK5] [--mismatch H M PHI D2 ..]
        bench/ark_stiff_limit.py --check
@@ -94,6 +98,9 @@ def report(pair, AE, AI, b, bh):
     print("  Y_j (stiff limit)  " + fmt(Y))
     print("  w_j = b_j - aE_sj  " + fmt(w))
     print("  w_j Y_j            " + fmt([w[j] * Y[j] for j in range(len(b))]))
+    c = [sum(row) for row in AI]
+    print("  sum_j w_j c_j Y_j  %8.4f  (an explicit rate that drifts with the stage time)"
+          % sum(w[j] * c[j] * Y[j] for j in range(len(b))))
     zi, zero = -1e12, [0.0] * len(b)
     print("  R(-inf): end %.3g, embedded %.4g" %
           (amplification(AE, AI, b, zi, zero), amplification(AE, AI, bh, zi, zero)))
@@ -113,16 +120,19 @@ def worst_mode(AE, AI, b, h, M, phi, mismatch):
 def check(src):
     """the documented stiff-limit facts; exit status 1 if one fails"""
     failed, total = 0, 0
-    expect = {"ARK4": (-0.15, None), "ARK5": (0.25, 0.6144)}
-    for pair, (rhat, w2) in expect.items():
+    expect = {"ARK4": (-0.15, None, 0.0500), "ARK5": (0.25, 0.6144, 0.2731)}
+    for pair, (rhat, w2, drift) in expect.items():
         AE, AI, b, bh = tableau(src, pair)
         Y, w = stiff_stages(AE, AI, b)
         wy = [w[j] * Y[j] for j in range(len(b))]
+        c = [sum(row) for row in AI]
         zi, zero = -1e12, [0.0] * len(b)
         rows = [("end R(-inf) = 0", abs(amplification(AE, AI, b, zi, zero)) < 1e-9),
                 ("embedded R(-inf) = %g" % rhat,
                  abs(amplification(AE, AI, bh, zi, zero) - rhat) < 1e-3),
-                ("sum_j w_j Y_j = 0", abs(sum(wy)) < 1e-12)]
+                ("sum_j w_j Y_j = 0", abs(sum(wy)) < 1e-12),
+                ("sum_j w_j c_j Y_j = %g" % drift,
+                 abs(sum(wy[j] * c[j] for j in range(len(b))) - drift) < 1e-4)]
         if w2 is not None:
             rows.append(("w_2 Y_2 = %g" % w2, abs(wy[1] - w2) < 1e-4))
             rows.append(("w_j Y_j = 0 from stage 3", max(abs(x) for x in wy[2:]) < 1e-12))
@@ -131,7 +141,7 @@ def check(src):
             failed += not ok
             total += 1
     print("%d of %d checks failed" % (failed, total))
-    return 1 if failed or total != 8 else 0
+    return 1 if failed or total != 10 else 0
 
 
 def main(argv):
