@@ -106,28 +106,40 @@ def parse(data):
 
 
 def raw(port, data, timeout=10.0, src="127.0.0.1"):
-    """Send data, read one response; (status, headers, body, seconds)."""
+    """Send data, read one response; (status, headers, body, seconds).
+    Once the head is in, the body's chunks are only counted and joined at
+    the end: parsing the whole buffer after every chunk made reading a
+    15 MB body quadratic, up to a second of the client's own CPU (seconds
+    under load) inside the daemon's measured answer time."""
     t0 = time.monotonic()
     s = socket.socket()
     s.settimeout(timeout)
     s.bind((src, 0))
     s.connect(("127.0.0.1", port))
-    out = b""
+    out, rest, missing = b"", [], None
     try:
         s.sendall(data)
         while True:
             d = s.recv(1 << 20)
             if not d:
                 break
+            if missing is not None:  # the head is parsed: count the body
+                rest.append(d)
+                missing -= len(d)
+                if missing <= 0:
+                    break
+                continue
             out += d
             if b"\r\n\r\n" in out:
                 st, h, b = parse(out)
-                if st != 100 and "content-length" in h and len(b) >= int(h["content-length"]):
-                    break
+                if st != 100 and "content-length" in h:
+                    missing = int(h["content-length"]) - len(b)
+                    if missing <= 0:
+                        break
     except (socket.timeout, ConnectionResetError, BrokenPipeError):
         pass
     s.close()
-    st, h, b = parse(out)
+    st, h, b = parse(out + b"".join(rest))
     return st, h, b, time.monotonic() - t0
 
 
