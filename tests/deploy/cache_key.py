@@ -36,6 +36,7 @@ import gzip
 import http.client
 import json
 import os
+import re
 import shutil
 import signal
 import socket
@@ -183,6 +184,14 @@ class Tier:
                 time.sleep(0.05)
         raise SystemExit("cache_key: nginx does not listen")
 
+    def stored(self):
+        """Entries nginx has committed to its result cache: files named by
+        their key's MD5 (temp files, beside them, carry a suffix)."""
+        n = 0
+        for _, _, files in os.walk(os.path.join(self.tmp, "cache")):
+            n += sum(1 for f in files if re.fullmatch(r"[0-9a-f]{32}", f))
+        return n
+
     def stop(self):
         if self.p.poll() is None:
             self.p.terminate()  # the master stops its workers
@@ -280,7 +289,14 @@ def problems(tier, reps, cli_path, tmp, src):
         scene = fh.read()
     st, want = cli(cli_path, None, tmp, scene)
     seen = []
-    for _ in range(2):
+    stored = tier.stored()
+    for i in range(2):
+        if i == 1:
+            # nginx commits the entry just after the answer's last byte
+            # left: an immediate repeat (no key subrequest in between, as
+            # for GET) can come first, and a loaded machine widens that gap
+            check(settled(tier.stored, stored + 1) == stored + 1,
+                  "POST /scene: nginx did not store the answer")
         s, body, h = get(tier.port, "/v1/scene", "POST", scene)
         check(s == st and body == want, "POST /scene: %d, body %s the CLI's" % (s, "=" if body == want else "!="))
         seen.append(h.get("x-cache-status"))
@@ -325,7 +341,11 @@ def overload(tier, rep, cli_path, tmp):
     for th in slow:
         th.join(120)
     seen = []
+    stored = tier.stored()
     for i in range(2):
+        if i == 1:  # as for POST /scene: let nginx commit the entry first
+            check(settled(tier.stored, stored + 1) == stored + 1,
+                  "after overload: nginx did not store the answer")
         s, body, h = get(tier.port, target)
         check(s == st and body == want, "after overload %d: %d, body %s the CLI's"
               % (i, s, "=" if body == want else "!="))
