@@ -82,28 +82,32 @@ def amplification(AE, AI, b, zi, ze):
     return 1.0 + sum(b[j] * (ze[j] + zi) * Y[j] for j in range(s))
 
 
-def stiff_stages(AE, AI, b):
+def stiff_facts(AE, AI, b, bh):
+    """The stiff limit's quantities that report prints and check asserts:
+    Y_j, w_j, w_j Y_j, the drift sum, R(-inf) of the end and embedded."""
     s, gam = len(b), AI[1][1]
     Y = [1.0]
     for i in range(1, s):
         Y.append(-sum(AI[i][j] * Y[j] for j in range(i)) / gam)
     w = [b[j] - AE[s - 1][j] for j in range(s)]
-    return Y, w
+    wy = [w[j] * Y[j] for j in range(s)]
+    c = [sum(row) for row in AI]
+    zi, zero = -1e12, [0.0] * s
+    return {"Y": Y, "w": w, "wy": wy, "drift": sum(wy[j] * c[j] for j in range(s)),
+            "r_end": amplification(AE, AI, b, zi, zero),
+            "r_emb": amplification(AE, AI, bh, zi, zero)}
 
 
 def report(pair, AE, AI, b, bh):
-    Y, w = stiff_stages(AE, AI, b)
+    f = stiff_facts(AE, AI, b, bh)
     fmt = lambda v: " ".join("%8.4f" % x for x in v)
     print("%s: %d stages, gamma %.6g" % (pair, len(b), AI[1][1]))
-    print("  Y_j (stiff limit)  " + fmt(Y))
-    print("  w_j = b_j - aE_sj  " + fmt(w))
-    print("  w_j Y_j            " + fmt([w[j] * Y[j] for j in range(len(b))]))
-    c = [sum(row) for row in AI]
+    print("  Y_j (stiff limit)  " + fmt(f["Y"]))
+    print("  w_j = b_j - aE_sj  " + fmt(f["w"]))
+    print("  w_j Y_j            " + fmt(f["wy"]))
     print("  sum_j w_j c_j Y_j  %8.4f  (an explicit rate that drifts with the stage time)"
-          % sum(w[j] * c[j] * Y[j] for j in range(len(b))))
-    zi, zero = -1e12, [0.0] * len(b)
-    print("  R(-inf): end %.3g, embedded %.4g" %
-          (amplification(AE, AI, b, zi, zero), amplification(AE, AI, bh, zi, zero)))
+          % f["drift"])
+    print("  R(-inf): end %.3g, embedded %.4g" % (f["r_end"], f["r_emb"]))
 
 
 def worst_mode(AE, AI, b, h, M, phi, mismatch):
@@ -122,17 +126,12 @@ def check(src):
     failed, total = 0, 0
     expect = {"ARK4": (-0.15, None, 0.0500), "ARK5": (0.25, 0.6144, 0.2731)}
     for pair, (rhat, w2, drift) in expect.items():
-        AE, AI, b, bh = tableau(src, pair)
-        Y, w = stiff_stages(AE, AI, b)
-        wy = [w[j] * Y[j] for j in range(len(b))]
-        c = [sum(row) for row in AI]
-        zi, zero = -1e12, [0.0] * len(b)
-        rows = [("end R(-inf) = 0", abs(amplification(AE, AI, b, zi, zero)) < 1e-9),
-                ("embedded R(-inf) = %g" % rhat,
-                 abs(amplification(AE, AI, bh, zi, zero) - rhat) < 1e-3),
+        f = stiff_facts(*tableau(src, pair))
+        wy = f["wy"]
+        rows = [("end R(-inf) = 0", abs(f["r_end"]) < 1e-9),
+                ("embedded R(-inf) = %g" % rhat, abs(f["r_emb"] - rhat) < 1e-3),
                 ("sum_j w_j Y_j = 0", abs(sum(wy)) < 1e-12),
-                ("sum_j w_j c_j Y_j = %g" % drift,
-                 abs(sum(wy[j] * c[j] for j in range(len(b))) - drift) < 1e-4)]
+                ("sum_j w_j c_j Y_j = %g" % drift, abs(f["drift"] - drift) < 1e-4)]
         if w2 is not None:
             rows.append(("w_2 Y_2 = %g" % w2, abs(wy[1] - w2) < 1e-4))
             rows.append(("w_j Y_j = 0 from stage 3", max(abs(x) for x in wy[2:]) < 1e-12))
