@@ -192,6 +192,12 @@ class Tier:
             n += sum(1 for f in files if re.fullmatch(r"[0-9a-f]{32}", f))
         return n
 
+    def committed(self, before):
+        """The answer after `before` stored entries is in the cache (polled,
+        at most 5 s): nginx commits an entry just after its last byte left,
+        so a repeat sent at once can arrive first."""
+        return settled(self.stored, before + 1) == before + 1
+
     def stop(self):
         if self.p.poll() is None:
             self.p.terminate()  # the master stops its workers
@@ -291,12 +297,8 @@ def problems(tier, reps, cli_path, tmp, src):
     seen = []
     stored = tier.stored()
     for i in range(2):
-        if i == 1:
-            # nginx commits the entry just after the answer's last byte
-            # left: an immediate repeat (no key subrequest in between, as
-            # for GET) can come first, and a loaded machine widens that gap
-            check(settled(tier.stored, stored + 1) == stored + 1,
-                  "POST /scene: nginx did not store the answer")
+        if i == 1:  # no key subrequest in between, as for GET: wait for it
+            check(tier.committed(stored), "POST /scene: nginx did not store the answer")
         s, body, h = get(tier.port, "/v1/scene", "POST", scene)
         check(s == st and body == want, "POST /scene: %d, body %s the CLI's" % (s, "=" if body == want else "!="))
         seen.append(h.get("x-cache-status"))
@@ -343,9 +345,8 @@ def overload(tier, rep, cli_path, tmp):
     seen = []
     stored = tier.stored()
     for i in range(2):
-        if i == 1:  # as for POST /scene: let nginx commit the entry first
-            check(settled(tier.stored, stored + 1) == stored + 1,
-                  "after overload: nginx did not store the answer")
+        if i == 1:
+            check(tier.committed(stored), "after overload: nginx did not store the answer")
         s, body, h = get(tier.port, target)
         check(s == st and body == want, "after overload %d: %d, body %s the CLI's"
               % (i, s, "=" if body == want else "!="))
