@@ -6,10 +6,7 @@
  * work), so the hinged rod's two right-hand sides per tension solve paid
  * for two factorisations; this is the same elimination without pivoting
  * (Thomas' algorithm, as GSL's) with both right-hand sides eliminated in
- * the factorisation's own pass and substituted back in one more: the
- * passes are latency-bound recurrences, and two independent ones share a
- * pass for the price of one (perf, M = 512: the factorisation and the two
- * separate solves were a third of an ARK step).
+ * the factorisation's own pass and substituted back in one more.
  *
  * The implicit bending matrices (sim_step.c), symmetric positive definite
  * and pentadiagonal, by LDL^T.  GSL's gsl_linalg_cholesky_band_decomp and
@@ -17,8 +14,19 @@
  * the reference CBLAS), which for a band of 2 cost more than the
  * arithmetic: with one factorisation per ARK stage they were 40 % of a
  * step (perf, M = 512).  Same storage as GSL's symmetric band format,
- * AB(i, k) = A(i, i + k), k = 0, 1, 2, overwritten by (1/D_i, L_{i+1,i},
- * L_{i+2,i}). */
+ * AB(i, k) = A(i, i + k), overwritten by the factors (below).
+ *
+ * Both eliminations are twisted ("burn at both ends"): the rows above a
+ * middle row are eliminated downwards and those below it upwards, both in
+ * one loop, and the substitution runs outwards from the middle, again both
+ * halves in one loop.  The passes are latency-bound recurrences (a
+ * multiplication and a subtraction per row, 8 cycles without FMA); two
+ * independent ones share a pass for the price of one (perf, M = 512, ARK
+ * at tol 1e-8: the tension's solve 1.25 us instead of 1.94 us, the stage
+ * matrix's 0.85 us instead of 1.66 us).  The arithmetic per row is the
+ * one-ended elimination's; the pivots of the lower half are those of the
+ * reversed matrix, and the results differ from the one-ended ones by
+ * rounding only (the simulator's tension at tol 1e-8 by ~1e-11). */
 #include <math.h>
 
 #include "sim_private.h"
@@ -28,122 +36,267 @@
 #define MINOR_BIG 0x1p400
 #define MINOR_SMALL 0x1p-400
 
+/* One chain of the tridiagonal elimination: the minors th (of the rows
+ * eliminated so far) and tm (of one row fewer; th/tm is the last pivot),
+ * ia = tm/th, and the running right-hand sides xp, zp. */
+typedef struct tri_chain {
+    double th, tm, ia, xp, zp;
+} tri_chain;
+
+/* The next row of a chain, diagonal dg, couplings cin (of this row to the
+ * eliminated neighbour) and cout (of the neighbour to this row), right-hand
+ * side b: the minor th' = dg th - cin cout tm without a division (the
+ * reciprocal pivot hangs off the recurrence), rescaled by a power of 2 when
+ * out of range; *mult = cout/pivot of the neighbour, the neighbour's
+ * back-substitution coefficient.  x[i] (and z[i]) get the scaled
+ * eliminated right-hand sides.  0 on a zero or non-finite minor. */
+__attribute__((always_inline)) static inline int tri_row(tri_chain *c, double dg, double cin,
+                                                         double cout, double b, double *mult,
+                                                         double *x, double *z)
+{
+    double tn = dg * c->th - cin * cout * c->tm;
+    c->tm = c->th;
+    c->th = tn;
+    /* one branch, predicted, for the rare minor out of the range: zero,
+     * not finite (NaN fails both tests) or to be rescaled */
+    double at = fabs(tn);
+    int ok = 1;
+    if (!(at <= MINOR_BIG) | !(at >= MINOR_SMALL)) {
+        if (!(tn != 0.0) || !isfinite(tn))
+            ok = 0;
+        else {
+            int ex;
+            (void)frexp(tn, &ex);
+            c->th = ldexp(tn, -ex);
+            c->tm = ldexp(c->tm, -ex);
+        }
+    }
+    double l = cin * c->ia;
+    *mult = cout * c->ia;
+    c->ia = c->tm / c->th;
+    c->xp = b - l * c->xp;
+    *x = c->xp * c->ia;
+    if (z) {
+        c->zp = -l * c->zp;
+        *z = c->zp * c->ia;
+    }
+    return ok;
+}
+
+/* The first row of a chain */
+static inline int tri_first(tri_chain *c, double dg, double b, double zb, double *x, double *z)
+{
+    c->tm = 1.0;
+    c->th = dg;
+    c->ia = 1.0 / dg;
+    c->xp = b;
+    c->zp = zb;
+    *x = b * c->ia;
+    if (z)
+        *z = zb * c->ia;
+    return dg != 0.0 && isfinite(dg);
+}
+
+/* Rows 1 .. k-1 downwards (multipliers us[i-1]) and n-2 .. k+1 upwards
+ * (us[i]), two at a time while both halves have rows */
+static int tri_sweep(size_t n, size_t k, const double *dg, const double *up, const double *lo,
+                     double *us, const double *b, double *x, double *z, tri_chain *t,
+                     tri_chain *u)
+{
+    int ok = 1;
+    size_t i = 1, j = n >= 2 ? n - 2 : 0; /* the next rows of each half */
+    for (; i < k && j > k; i++, j--) {
+        ok &= tri_row(t, dg[i], lo[i - 1], up[i - 1], b[i], us + i - 1, x + i, z ? z + i : NULL);
+        ok &= tri_row(u, dg[j], up[j], lo[j], b[j], us + j, x + j, NULL);
+    }
+    for (; i < k; i++)
+        ok &= tri_row(t, dg[i], lo[i - 1], up[i - 1], b[i], us + i - 1, x + i, z ? z + i : NULL);
+    for (; j > k; j--)
+        ok &= tri_row(u, dg[j], up[j], lo[j], b[j], us + j, x + j, NULL);
+    return ok;
+}
+
+/* The middle row k, then both halves substituted outwards */
+static int tri_meet(size_t n, size_t k, const double *dg, const double *up, const double *lo,
+                    double *us, const double *b, double *x, double z0, double *z,
+                    const tri_chain *t, const tri_chain *u)
+{
+    double a = dg[k], rx = b[k], rz = k == 0 ? z0 : 0.0;
+    if (k > 0) { /* the upper half's last row */
+        us[k - 1] = up[k - 1] * t->ia;
+        a -= lo[k - 1] * us[k - 1];
+        rx -= lo[k - 1] * x[k - 1];
+        rz -= z ? lo[k - 1] * z[k - 1] : 0.0;
+    }
+    if (k + 1 < n) { /* the lower half's last row */
+        us[k] = lo[k] * u->ia;
+        a -= up[k] * us[k];
+        rx -= up[k] * x[k + 1];
+    }
+    if (!(a != 0.0) || !isfinite(a))
+        return 0;
+    double xp = x[k] = rx / a, xq = xp, zp = rz / a, zq = zp;
+    if (z)
+        z[k] = zp;
+    /* outwards: x_i = x_i - us_i x_i+1 above, x_j = x_j - us_j-1 x_j-1
+     * below; the last values in registers (through memory, the
+     * store-to-load forwarding would join the recurrence's latency) */
+    size_t i = k, j = k + 1;
+    for (; i > 0 && j < n; i--, j++) {
+        x[i - 1] = xp = x[i - 1] - us[i - 1] * xp;
+        x[j] = xq = x[j] - us[j - 1] * xq;
+        if (z) {
+            z[i - 1] = zp = z[i - 1] - us[i - 1] * zp;
+            z[j] = zq = -us[j - 1] * zq;
+        }
+    }
+    for (; i > 0; i--) {
+        x[i - 1] = xp = x[i - 1] - us[i - 1] * xp;
+        if (z)
+            z[i - 1] = zp = z[i - 1] - us[i - 1] * zp;
+    }
+    for (; j < n; j++) {
+        x[j] = xq = x[j] - us[j - 1] * xq;
+        if (z)
+            z[j] = zq = -us[j - 1] * zq;
+    }
+    return 1;
+}
+
 enum bk_status bkp_tridiag_solve2(size_t n, const double *dg, const double *up, const double *lo,
                                   double *us, const double *b, double *x, double z0, double *z)
 {
-    /* forward: the pivots a_i = th_i/th_i-1 from the leading minors, th_i =
-     * dg_i th_i-1 - lo_i-1 up_i-1 th_i-2 (th_-1 = 1): the recurrence is a
-     * multiply and a subtraction, the divisions hang off it.  x and z
-     * eliminated and scaled by 1/a_i, us_i = up_i/a_i. */
-    double tm = 1.0, th = dg[0];
-    if (!(th != 0.0) || !isfinite(th))
-        return BK_ETOL;
-    double ia = tm / th, xp = b[0], zp = z0;
-    x[0] = xp * ia;
-    if (z)
-        z[0] = zp * ia;
-    for (size_t i = 1; i < n; i++) {
-        double tn = dg[i] * th - lo[i - 1] * up[i - 1] * tm;
-        tm = th;
-        th = tn;
-        /* one branch, predicted, for the rare minor out of the range:
-         * zero, not finite (NaN fails both tests) or to be rescaled */
-        double at = fabs(th);
-        if (!(at <= MINOR_BIG) | !(at >= MINOR_SMALL)) {
-            if (!(th != 0.0) || !isfinite(th))
-                return BK_ETOL;
-            int ex;
-            (void)frexp(th, &ex);
-            th = ldexp(th, -ex);
-            tm = ldexp(tm, -ex);
-        }
-        double l = lo[i - 1] * ia;
-        us[i - 1] = up[i - 1] * ia;
-        ia = tm / th;
-        xp = b[i] - l * xp;
-        x[i] = xp * ia;
-        if (z) {
-            zp = -l * zp;
-            z[i] = zp * ia;
-        }
-    }
-    /* backward: x_i = x_i/a_i - us_i x_i+1, both systems in one pass (the
-     * last value kept in a register: through memory, the store-to-load
-     * forwarding would join the recurrence's latency) */
-    xp = x[n - 1];
-    if (z) {
-        zp = z[n - 1];
-        for (size_t i = n - 1; i-- > 0;) {
-            xp = x[i] - us[i] * xp;
-            zp = z[i] - us[i] * zp;
-            x[i] = xp;
-            z[i] = zp;
-        }
-    } else
-        for (size_t i = n - 1; i-- > 0;)
-            x[i] = xp = x[i] - us[i] * xp;
-    return BK_OK;
+    /* rows 0 .. k-1 eliminated downwards, n-1 .. k+1 upwards, row k last;
+     * z's right-hand side z0 e_0 is 0 on the lower half */
+    if (n == 0)
+        return BK_EDOM;
+    size_t k = n / 2;
+    tri_chain t = {0}, u = {0};
+    int ok = 1;
+    if (k > 0)
+        ok &= tri_first(&t, dg[0], b[0], z0, x, z);
+    if (k + 1 < n)
+        ok &= tri_first(&u, dg[n - 1], b[n - 1], 0.0, x + n - 1, NULL);
+    ok &= tri_sweep(n, k, dg, up, lo, us, b, x, z, &t, &u);
+    ok = ok && tri_meet(n, k, dg, up, lo, us, b, x, z0, z, &t, &u);
+    return ok ? BK_OK : BK_ETOL;
 }
 
-/* Row i of the LDL^T factorisation of one matrix a (see bkp_penta_factor_n)
- * with its carried state v = (E_i-1, 1/D_i-1, F_i-1, F_i-2^2/D_i-2). */
-__attribute__((always_inline)) static inline int penta_row(double *a, size_t i, size_t n,
-                                                           double *v)
+/* The pentadiagonal LDL^T.  From BKP_PENTA_TWIST rows on, the rows 0 ..
+ * k-1 (k = (n-2)/2) are factored downwards, the rows n-1 .. k+2 upwards
+ * (the LDL^T of the reversed matrix, U_i-1,i and U_i-2,i in row i's
+ * places), and the 2 x 2 block of rows k, k+1 that both leave (their
+ * Schur complement) by LDL^T too: row k holds (1/d0, l, 1/d1).  Below, one
+ * LDL^T downwards. */
+#define BKP_PENTA_TWIST 8
+
+/* One row of the LDL^T recurrence: the row's entries a0 = A_ii, a1 =
+ * A_i,i+1, a2 = A_i,i+2 (0 past the matrix; mirrored for the upper half)
+ * and the carried state v = (E_i-1, 1/D_i-1, F_i-1, F_i-2^2/D_i-2): D_i =
+ * a0 - E_i-1^2/D_i-1 - F_i-2^2/D_i-2 with E_i = L_i+1,i D_i = a1 - L_i+1,i-1
+ * E_i-1 and F_i = L_i+2,i D_i = a2, one division per row (the reciprocal).
+ * out = (1/D_i, L_i+1,i, L_i+2,i); 0 if D_i is not positive. */
+__attribute__((always_inline)) static inline int penta_row(double a0, double a1, double a2,
+                                                           double *v, double *out)
 {
-    double *row = a + 3 * i, e1 = v[0], id1 = v[1], f1 = v[2];
-    double d = row[0] - e1 * e1 * id1 - v[3];
-    if (!(d > 0.0) || !isfinite(d))
-        return 0;
+    double e1 = v[0], id1 = v[1], f1 = v[2];
+    double d = a0 - e1 * e1 * id1 - v[3];
+    int ok = d > 0.0 && isfinite(d);
     double id = 1.0 / d;
-    double e = i + 1 < n ? row[1] - f1 * id1 * e1 : 0.0; /* L_i+1,i-1 = F_i-1/D_i-1 */
-    double f = i + 2 < n ? row[2] : 0.0;
-    row[0] = id;
-    row[1] = e * id;
-    row[2] = f * id;
+    double e = a1 - f1 * id1 * e1;
+    out[0] = id;
+    out[1] = e * id;
+    out[2] = a2 * id;
     v[3] = f1 * f1 * id1;
     v[0] = e;
     v[1] = id;
-    v[2] = f;
+    v[2] = a2;
+    return ok;
+}
+
+/* Row i of a matrix a, downwards (the last two rows without their
+ * couplings past the matrix) */
+__attribute__((always_inline)) static inline int penta_down(double *a, size_t i, size_t n,
+                                                            double *v)
+{
+    double *row = a + 3 * i;
+    return penta_row(row[0], i + 1 < n ? row[1] : 0.0, i + 2 < n ? row[2] : 0.0, v, row);
+}
+
+/* Row i, upwards (i >= 2: its couplings A_i,i-1, A_i,i-2 sit in the rows
+ * above, not yet overwritten) */
+__attribute__((always_inline)) static inline int penta_up(double *a, size_t i, double *v)
+{
+    return penta_row(a[3 * i], a[3 * (i - 1) + 1], a[3 * (i - 2) + 2], v, a + 3 * i);
+}
+
+/* The middle block of rows k, k+1: A's entries less both halves'
+ * eliminations (the downward state vt after row k-1, the upward vb after
+ * row k+2), factored into row k */
+static int penta_middle(double *a, size_t k, const double *vt, const double *vb)
+{
+    double m00 = a[3 * k] - vt[0] * vt[0] * vt[1] - vt[3] - vb[2] * vb[2] * vb[1];
+    double m01 = a[3 * k + 1] - vt[2] * vt[1] * vt[0] - vb[2] * vb[1] * vb[0];
+    double m11 = a[3 * (k + 1)] - vt[2] * vt[2] * vt[1] - vb[0] * vb[0] * vb[1] - vb[3];
+    if (!(m00 > 0.0) || !isfinite(m00))
+        return 0;
+    double l = m01 / m00, d1 = m11 - l * m01;
+    if (!(d1 > 0.0) || !isfinite(d1))
+        return 0;
+    a[3 * k] = 1.0 / m00;
+    a[3 * k + 1] = l;
+    a[3 * k + 2] = 1.0 / d1;
     return 1;
 }
 
 enum bk_status bkp_penta_factor(gsl_matrix *AB)
 {
-    double v[4] = {0.0, 0.0, 0.0, 0.0}; /* in registers, once penta_row is inlined */
-    for (size_t i = 0, n = AB->size1; i < n; i++)
-        if (!penta_row(AB->data, i, n, v))
-            return BK_ETOL;
-    return BK_OK;
+    return bkp_penta_factor_n(&AB, 1);
+}
+
+/* The twisted factorisation of k matrices, their rows interleaved: the
+ * recurrences are independent, so the divisions' latencies overlap
+ * (perf, M = 512, ARK's five stage matrices: 3.1 us each one at a time) */
+static int penta_factor_twisted(double *const *a, size_t nm, size_t n)
+{
+    double vt[BKP_PENTA_MAX][4] = {{0.0}}, vb[BKP_PENTA_MAX][4] = {{0.0}};
+    size_t k = (n - 2) / 2, nb = n - 2 - k; /* rows above, below the middle */
+    int ok = 1;
+    for (size_t i = 0; i < k; i++)
+        for (size_t j = 0; j < nm; j++) {
+            ok &= penta_down(a[j], i, n, vt[j]);
+            ok &= penta_up(a[j], n - 1 - i, vb[j]);
+        }
+    for (size_t i = k; i < nb; i++) /* the lower half's one more row */
+        for (size_t j = 0; j < nm; j++)
+            ok &= penta_up(a[j], n - 1 - i, vb[j]);
+    for (size_t j = 0; j < nm; j++)
+        ok = ok && penta_middle(a[j], k, vt[j], vb[j]);
+    return ok;
 }
 
 enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k)
 {
-    /* D_i = A_ii - E_i-1^2/D_i-1 - F_i-2^2/D_i-2 with E_i = L_i+1,i D_i =
-     * A_i+1,i - L_i+1,i-1 E_i-1 and F_i = L_i+2,i D_i = A_i+2,i: one
-     * division per row (the reciprocal), the rest multiplications.  The k
-     * matrices' rows are interleaved: their recurrences are independent, so
-     * the divisions' latencies overlap (perf, M = 512, ARK's five stage
-     * matrices: 3.1 us each one at a time) */
     if (k == 0 || k > BKP_PENTA_MAX)
         return BK_EDOM;
     size_t n = AB[0]->size1;
-    double v[BKP_PENTA_MAX][4] = {{0.0}};
     double *a[BKP_PENTA_MAX];
     for (size_t j = 0; j < k; j++)
         a[j] = AB[j]->data;
+    if (n >= BKP_PENTA_TWIST)
+        return penta_factor_twisted(a, k, n) ? BK_OK : BK_ETOL;
+    double v[BKP_PENTA_MAX][4] = {{0.0}};
     int ok = 1;
     for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < k; j++)
-            ok &= penta_row(a[j], i, n, v[j]);
+            ok &= penta_down(a[j], i, n, v[j]);
     return ok ? BK_OK : BK_ETOL;
 }
 
-void bkp_penta_solve(const gsl_matrix *LD, double *x)
+/* L z = b, then D L^T x = z, downwards for all n rows (below
+ * BKP_PENTA_TWIST); the last two values in registers (see tri_meet) */
+static void penta_solve_down(const double *a, size_t n, double *x)
 {
-    size_t n = LD->size1;
-    const double *a = LD->data;
-    /* L z = b, then D L^T x = z; the last two values in registers (see
-     * bkp_tridiag_solve2) */
     double x2 = x[0], x1 = n >= 2 ? x[1] - a[1] * x[0] : 0.0;
     if (n >= 2)
         x[1] = x1;
@@ -164,4 +317,63 @@ void bkp_penta_solve(const gsl_matrix *LD, double *x)
         x2 = x1;
         x1 = xi;
     }
+}
+
+/* The twisted factors' forward eliminations, rows 0 .. k-1 downwards and
+ * n-1 .. k+2 upwards, both in one loop */
+static void penta_forward(const double *a, size_t n, size_t k, double *x)
+{
+    double t2 = x[0], t1 = x[1] = x[1] - a[1] * x[0];
+    double b2 = x[n - 1], b1 = x[n - 2] = x[n - 2] - a[3 * (n - 1) + 1] * x[n - 1];
+    size_t i = 2, j = n - 3;
+    for (; i < k; i++, j--) {
+        double xi = x[i] - a[3 * (i - 2) + 2] * t2 - a[3 * (i - 1) + 1] * t1;
+        double xj = x[j] - a[3 * (j + 2) + 2] * b2 - a[3 * (j + 1) + 1] * b1;
+        x[i] = xi;
+        x[j] = xj;
+        t2 = t1;
+        t1 = xi;
+        b2 = b1;
+        b1 = xj;
+    }
+    if (j >= k + 2) /* the lower half's one more row */
+        x[j] = x[j] - a[3 * (j + 2) + 2] * b2 - a[3 * (j + 1) + 1] * b1;
+}
+
+/* The middle block, then both halves substituted outwards */
+static void penta_backward(const double *a, size_t n, size_t k, double *x)
+{
+    double c0 = x[k] - a[3 * (k - 1) + 1] * x[k - 1] - a[3 * (k - 2) + 2] * x[k - 2] -
+                a[3 * (k + 2) + 2] * x[k + 2];
+    double c1 = x[k + 1] - a[3 * (k - 1) + 2] * x[k - 1] - a[3 * (k + 2) + 1] * x[k + 2] -
+                a[3 * (k + 3) + 2] * x[k + 3];
+    double l = a[3 * k + 1], x1 = (c1 - l * c0) * a[3 * k + 2], x0 = c0 * a[3 * k] - l * x1;
+    x[k] = x0;
+    x[k + 1] = x1;
+    double t1 = x0, t2 = x1, b1 = x1, b2 = x0; /* x_i+1, x_i+2 above; x_j-1, x_j-2 below */
+    size_t i = k, j = k + 2;
+    for (; i > 0; i--, j++) {
+        double xi = x[i - 1] * a[3 * (i - 1)] - a[3 * (i - 1) + 2] * t2 - a[3 * (i - 1) + 1] * t1;
+        double xj = x[j] * a[3 * j] - a[3 * j + 2] * b2 - a[3 * j + 1] * b1;
+        x[i - 1] = xi;
+        x[j] = xj;
+        t2 = t1;
+        t1 = xi;
+        b2 = b1;
+        b1 = xj;
+    }
+    if (j < n) /* the lower half's one more row */
+        x[j] = x[j] * a[3 * j] - a[3 * j + 2] * b2 - a[3 * j + 1] * b1;
+}
+
+void bkp_penta_solve(const gsl_matrix *LD, double *x)
+{
+    size_t n = LD->size1;
+    if (n < BKP_PENTA_TWIST) {
+        penta_solve_down(LD->data, n, x);
+        return;
+    }
+    size_t k = (n - 2) / 2;
+    penta_forward(LD->data, n, k, x);
+    penta_backward(LD->data, n, k, x);
 }
