@@ -130,6 +130,30 @@ int bkp_sim_ark_order(int method)
     return method == BK_SIM_ARK5 ? ARK5.order : ARK4.order;
 }
 
+/* Element-wise loops two entries at a time (v2, sim_private.h): out =
+ * (a - b) s (b NULL: a s), out = a b; out may be a or b. */
+static void sub_scale(double *out, const double *a, const double *b, double s, size_t n)
+{
+    size_t k = 0;
+    if (b)
+        for (; k + 1 < n; k += 2)
+            store2(out + k, (load2(a + k) - load2(b + k)) * s);
+    else
+        for (; k + 1 < n; k += 2)
+            store2(out + k, load2(a + k) * s);
+    for (; k < n; k++)
+        out[k] = (b ? a[k] - b[k] : a[k]) * s;
+}
+
+static void mul(double *out, const double *a, const double *b, size_t n)
+{
+    size_t k = 0;
+    for (; k + 1 < n; k += 2)
+        store2(out + k, load2(a + k) * load2(b + k));
+    for (; k < n; k++)
+        out[k] = a[k] * b[k];
+}
+
 /* The bending weights kap of the implicit part at the step's start (slopes
  * m->t of y_n): the tension's instantaneous response to a short mode on a
  * locally uniform slope t scales its rate by (1 + zeta' t t^T)^-1 (zeta' =
@@ -150,25 +174,35 @@ int bkp_sim_ark_order(int method)
  * So the weights are used only where the largest zeta' t^2 reaches
  * KAP_MIN. */
 #define KAP_MIN 1e-4
+/* zeta' t_c^2 at curvature node j per component into a, their sum returned */
+static inline double slope_response(const bkp_sim_model *m, double zp, size_t j, double *a)
+{
+    double tot = 0.0;
+    for (size_t c = 0; c < m->d; c++) {
+        double tl = m->t[(j - 1) * m->d + c], tr = m->t[j * m->d + c];
+        a[c] = zp * 0.5 * (tl * tl + tr * tr);
+        tot += a[c];
+    }
+    return tot;
+}
+
 static void bending_weights(bkp_sim_stepper *st)
 {
     bkp_sim_model *m = st->m;
     size_t d = m->d, M = m->M, nr = (M + 1) * d;
-    double zp = m->zeta + (m->aniso ? 1.0 - m->zeta : 0.0), amax = 0.0;
+    double zp = m->zeta + (m->aniso ? 1.0 - m->zeta : 0.0), amax = 0.0, a[2];
+    for (size_t j = 1; j < M; j++)
+        amax = fmax(amax, fabs(slope_response(m, zp, j, a)));
+    st->kap_on = amax >= KAP_MIN; /* a weak response: the plain split is better (see above) */
+    if (!st->kap_on)
+        return; /* kap is not read */
     for (size_t i = 0; i < nr; i++)
         st->kap[i] = 1.0;
     for (size_t j = 1; j < M; j++) {
-        double a[2] = {0.0, 0.0}, tot = 0.0;
-        for (size_t c = 0; c < d; c++) {
-            double tl = m->t[(j - 1) * d + c], tr = m->t[j * d + c];
-            a[c] = zp * 0.5 * (tl * tl + tr * tr);
-            tot += a[c];
-        }
-        amax = fmax(amax, fabs(tot));
+        double tot = slope_response(m, zp, j, a);
         for (size_t c = 0; c < d; c++)
             st->kap[j * d + c] = 1.0 - a[c] / (1.0 + tot);
     }
-    st->kap_on = amax >= KAP_MIN; /* a weak response: the plain split is better (see above) */
 }
 
 /* K_kap r per node (0 at fixed nodes) from the curvatures m->c, into out */
@@ -247,8 +281,7 @@ static void stage_reference(bkp_sim_stepper *st, double h, int i, double *phiref
         dp += ch * (ch + st->h_prev) * st->drift[1];
     double pbar = st->drift[2];
     if (dp != 0.0 && fabs(dp) <= 0.5 * fabs(pbar)) /* the profile scaled with its mean */
-        for (size_t e = 0; e < m->M; e++)
-            phiref[e] = st->phi0[e] * (1.0 + dp / pbar);
+        sub_scale(phiref, st->phi0, NULL, 1.0 + dp / pbar, m->M);
     else /* no drift yet, or a mean near 0: shifted */
         for (size_t e = 0; e < m->M; e++)
             phiref[e] = st->phi0[e] + dp;
@@ -284,14 +317,16 @@ static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, int stage, d
     size_t d = m->d, M = m->M, nr = (M + 1) * d;
     double *bv = st->b->data, ig = 1.0 / (pair(st)->gam * h);
     for (size_t c = 0; c < d; c++) {
-        for (size_t i = 0; i < m->nmov; i++)
-            bv[i] = m->w[i + m->j0] * st->z[(i + m->j0) * d + c];
+        if (d == 1)
+            mul(bv, m->w + m->j0, st->z + m->j0, m->nmov);
+        else
+            for (size_t i = 0; i < m->nmov; i++)
+                bv[i] = m->w[i + m->j0] * st->z[(i + m->j0) * d + c];
         bkp_penta_solve(st->band[(size_t)(stage - 1) * d + c], bv);
         for (size_t j = 0; j <= M; j++)
             Y[j * d + c] = m->iw[j] == 0.0 ? 0.0 : bv[j - m->j0];
     }
-    for (size_t i = 0; i < nr; i++)
-        FI[i] = (Y[i] - st->z[i]) * ig;
+    sub_scale(FI, Y, st->z, ig, nr);
     memcpy(Y + nr, st->z + nr, M * sizeof *Y);
     memset(FI + nr, 0, M * sizeof *FI);
     return BK_OK;
@@ -309,10 +344,13 @@ static enum bk_status explicit_stage(bkp_sim_stepper *st, int stage, const doubl
     st->evals++;
     if (s != BK_OK)
         return s;
-    for (size_t e = 0; e < M; e++)
-        dphi[e] = FE[nr + e] - phiref[e];
+    sub_scale(dphi, FE + nr, phiref, 1.0, M);
     bkp_sim_tension_force(m, dphi, m->force);
-    if (!st->kap_on) { /* K_kap = K */
+    if (!st->kap_on && d == 1) { /* K_kap = K */
+        mul(FE, m->iw, m->force, M + 1);
+        return BK_OK;
+    }
+    if (!st->kap_on) {
         for (size_t j = 0; j <= M; j++)
             for (size_t c = 0; c < d; c++)
                 FE[j * d + c] = m->iw[j] * m->force[j * d + c];
@@ -339,49 +377,128 @@ static double rms_rel(const double *err, const double *y, size_t n)
     return q > 0.0 ? sqrt(s / q) : INFINITY;
 }
 
+/* The nonzero terms of a sum over stages: coefficient pairs (of F_E, of
+ * F_I) and their rates, in the stages' order */
+typedef struct stage_terms {
+    int n;
+    double ce[BKP_SIM_STAGES], ci[BKP_SIM_STAGES];
+    const double *fe[BKP_SIM_STAGES], *fi[BKP_SIM_STAGES];
+} stage_terms;
+
+static void add_term(stage_terms *t, double ce, double ci, const double *fe, const double *fi)
+{
+    if (ce == 0.0 && ci == 0.0)
+        return; /* a zero of the tableaus adds zeros */
+    t->ce[t->n] = ce;
+    t->ci[t->n] = ci;
+    t->fe[t->n] = fe;
+    t->fi[t->n] = fi;
+    t->n++;
+}
+
+/* out[k] = y[k] + sum_j (ce_j fe_j[k] + ci_j fi_j[k]) over the r part (k <
+ * nr), y[k] + sum_j ce_j fe_j[k] over the Phi part (F_I has none), each
+ * term added in the stages' order; one pass, two entries at a time */
+static void sum_terms(const stage_terms *t, const double *restrict y, size_t nr, size_t ny,
+                      double *restrict out)
+{
+    size_t k = 0;
+    for (; k + 3 < nr; k += 4) { /* two independent sums in flight */
+        v2 z = load2(y + k), w = load2(y + k + 2);
+        for (int j = 0; j < t->n; j++) {
+            const double *fe = t->fe[j], *fi = t->fi[j];
+            z += t->ce[j] * load2(fe + k) + t->ci[j] * load2(fi + k);
+            w += t->ce[j] * load2(fe + k + 2) + t->ci[j] * load2(fi + k + 2);
+        }
+        store2(out + k, z);
+        store2(out + k + 2, w);
+    }
+    for (; k < nr; k++) {
+        double z = y[k];
+        for (int j = 0; j < t->n; j++)
+            z += t->ce[j] * t->fe[j][k] + t->ci[j] * t->fi[j][k];
+        out[k] = z;
+    }
+    for (; k + 1 < ny; k += 2) {
+        v2 z = load2(y + k);
+        for (int j = 0; j < t->n; j++)
+            z += t->ce[j] * load2(t->fe[j] + k);
+        store2(out + k, z);
+    }
+    for (; k < ny; k++) {
+        double z = y[k];
+        for (int j = 0; j < t->n; j++)
+            z += t->ce[j] * t->fe[j][k];
+        out[k] = z;
+    }
+}
+
 /* Stage i's starting state z = y_n + h sum_j<i (ae_ij F_E,j + ai_ij F_I,j)
  * (F_I has no Phi part). */
 static void stage_sum(bkp_sim_stepper *st, double h, int i)
 {
     const ark_pair *T = pair(st);
-    size_t nr = (st->m->M + 1) * st->m->d, ny = st->ny;
-    double *restrict z = st->z;
-    memcpy(z, st->y, ny * sizeof(double));
-    for (int j = 0; j < i; j++) {
-        double ae = h * T->ae[i * T->ns + j], ai = h * T->ai[i * T->ns + j];
-        const double *restrict fe = st->FE[j], *restrict fi = st->FI[j];
-        if (ae == 0.0 && ai == 0.0)
-            continue; /* a zero of the tableaus adds zeros */
-        for (size_t k = 0; k < nr; k++)
-            z[k] += ae * fe[k] + ai * fi[k];
-        for (size_t k = nr; k < ny; k++)
-            z[k] += ae * fe[k];
-    }
+    stage_terms t = {0};
+    for (int j = 0; j < i; j++)
+        add_term(&t, h * T->ae[i * T->ns + j], h * T->ai[i * T->ns + j], st->FE[j], st->FI[j]);
+    sum_terms(&t, st->y, (st->m->M + 1) * st->m->d, st->ny, st->z);
 }
 
 /* The step's end st->ynew = y_n + h sum_i b_i F_i and the difference to
- * the embedded end, err = h sum_i (b_i - bh_i) F_i, F = F_E + F_I. */
+ * the embedded end, err = h sum_i (b_i - bh_i) F_i, F = F_E + F_I; one
+ * pass, two entries at a time. */
 static void step_sum(bkp_sim_stepper *st, double h, double *restrict err)
 {
     const ark_pair *T = pair(st);
-    size_t ny = st->ny, nr = (st->m->M + 1) * st->m->d;
+    size_t ny = st->ny, nr = (st->m->M + 1) * st->m->d, k = 0;
     double *restrict yn = st->ynew;
-    memcpy(yn, st->y, ny * sizeof(double));
-    memset(err, 0, ny * sizeof(double));
-    for (int i = 0; i < T->ns; i++) {
-        double b = h * T->b[i], db = h * (T->b[i] - T->bh[i]);
-        const double *restrict fe = st->FE[i], *restrict fi = st->FI[i];
-        if (b == 0.0 && db == 0.0)
-            continue; /* ARK4's stage 2, ARK5's 1 and 2 */
-        for (size_t k = 0; k < nr; k++) {
-            double f = fe[k] + fi[k];
-            yn[k] += b * f;
-            err[k] += db * f;
+    const double *restrict y = st->y;
+    stage_terms t = {0};            /* ce: b_i h, ci: (b_i - bh_i) h */
+    for (int i = 0; i < T->ns; i++) /* ARK4's stage 2, ARK5's 1 and 2 drop out */
+        add_term(&t, h * T->b[i], h * (T->b[i] - T->bh[i]), st->FE[i], st->FI[i]);
+    for (; k + 3 < nr; k += 4) { /* four independent sums in flight */
+        v2 z = load2(y + k), w = load2(y + k + 2), e = {0.0, 0.0}, g = e;
+        for (int j = 0; j < t.n; j++) {
+            v2 f = load2(t.fe[j] + k) + load2(t.fi[j] + k);
+            v2 q = load2(t.fe[j] + k + 2) + load2(t.fi[j] + k + 2);
+            z += t.ce[j] * f;
+            e += t.ci[j] * f;
+            w += t.ce[j] * q;
+            g += t.ci[j] * q;
         }
-        for (size_t k = nr; k < ny; k++) { /* F_I has no Phi part */
-            yn[k] += b * fe[k];
-            err[k] += db * fe[k];
+        store2(yn + k, z);
+        store2(yn + k + 2, w);
+        store2(err + k, e);
+        store2(err + k + 2, g);
+    }
+    for (; k < nr; k++) {
+        double z = y[k], e = 0.0;
+        for (int j = 0; j < t.n; j++) {
+            double f = t.fe[j][k] + t.fi[j][k];
+            z += t.ce[j] * f;
+            e += t.ci[j] * f;
         }
+        yn[k] = z;
+        err[k] = e;
+    }
+    for (; k + 1 < ny; k += 2) { /* F_I has no Phi part */
+        v2 z = load2(y + k), e = {0.0, 0.0};
+        for (int j = 0; j < t.n; j++) {
+            v2 f = load2(t.fe[j] + k);
+            z += t.ce[j] * f;
+            e += t.ci[j] * f;
+        }
+        store2(yn + k, z);
+        store2(err + k, e);
+    }
+    for (; k < ny; k++) {
+        double z = y[k], e = 0.0;
+        for (int j = 0; j < t.n; j++) {
+            z += t.ce[j] * t.fe[j][k];
+            e += t.ci[j] * t.fe[j][k];
+        }
+        yn[k] = z;
+        err[k] = e;
     }
 }
 
@@ -408,16 +525,14 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
     step_sum(st, h, err);
     double eP = rms_rel(err + nr, st->ynew + nr, m->M);
     /* the tension at the end and at the embedded solution ynew - err */
-    for (size_t k = 0; k < nr; k++)
-        err[k] = st->ynew[k] - err[k];
+    sub_scale(err, st->ynew, err, 1.0, nr);
     s = bkp_sim_tension(m, err, st->phi1);
     if (s == BK_OK)
         s = bkp_sim_tension(m, st->ynew, st->phin);
     st->evals += 2;
     if (s != BK_OK)
         return s;
-    for (size_t k = 0; k < m->M; k++)
-        st->phi1[k] -= st->phin[k];
+    sub_scale(st->phi1, st->phi1, st->phin, 1.0, m->M);
     double ep = rms_rel(st->phi1, st->phin, m->M);
     double x = fmax(eP, ep) / tol;
     *e = isfinite(x) ? x : INFINITY;

@@ -104,24 +104,8 @@ static inline double bend3(double cm, double c0, double cp, double k)
     return (cm - 2.0 * c0 + cp) * k;
 }
 
-/* Two doubles, one per node or row: one component's node sweep and plain
- * rows two at a time (sweep2, rows2_plain), each lane by the scalar
- * operations in their order.  gcc -O2 does not vectorise these loops (its
- * very-cheap cost model takes no loop whose trip count is not a known
- * multiple of the vector length). */
-typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
-
-static inline v2 load2(const double *p)
-{
-    v2 v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-
-static inline void store2(double *p, v2 v)
-{
-    memcpy(p, &v, sizeof v);
-}
+/* sweep2 and rows2_plain take one component's nodes and plain rows two
+ * at a time (v2, sim_private.h). */
 
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
 {

@@ -6,6 +6,7 @@
 #define BUCKLE_SIM_PRIVATE_H
 
 #include <stddef.h>
+#include <string.h>
 
 #include <gsl/gsl_fft_halfcomplex.h>
 #include <gsl/gsl_fft_real.h>
@@ -14,6 +15,25 @@
 #include <gsl/gsl_vector.h>
 
 #include "buckle/sim.h"
+
+/* Two doubles, one per node or row: loops that take two at a time, each
+ * lane by the scalar operations in their order (bit for bit the scalar
+ * loop's results).  gcc -O2 does not vectorise such loops itself (its
+ * very-cheap cost model takes no loop whose trip count is not a known
+ * multiple of the vector length). */
+typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+
+static inline v2 load2(const double *p)
+{
+    v2 v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+static inline void store2(double *p, v2 v)
+{
+    memcpy(p, &v, sizeof v);
+}
 
 /* Solve the tridiagonal system (diagonal dg[n], super-diagonal up[n-1],
  * sub-diagonal lo[n-1]) for x (right-hand side b[n]) and, if z is not
