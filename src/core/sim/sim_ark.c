@@ -227,8 +227,7 @@ static void first_rates(bkp_sim_stepper *st)
 {
     bkp_sim_model *m = st->m;
     size_t d = m->d, nr = (m->M + 1) * d;
-    double *fi = st->FI[0], *fe = st->FE[0];
-    bkp_sim_slopes(m, st->y, m->t);
+    double *fi = st->FI[0], *fe = st->FE[0]; /* m->t: y_n's slopes (bkp_sim_attempt_ark) */
     bkp_sim_curvatures(m);
     bkp_sim_bend(m, st->y, m->Kr);
     bkp_sim_tension_force(m, st->phi0, m->force);
