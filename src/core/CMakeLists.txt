@@ -42,6 +42,12 @@ bk_core_module(confined      confined.c confined_window.c confined_sum.c confine
                              confined_continuum.c)
 bk_core_module(sim           sim.c sim_model.c sim_step.c sim_extrap.c sim_ark.c sim_init.c
                              sim_observe.c sim_theory.c sim_banded.c sim_modes.c sim_noise.c)
+# The simulator at -O3 in the optimised builds: -O2's vectoriser (its
+# very-cheap cost model) leaves loops of unknown trip count scalar, and
+# -O3 takes 5 % off an ARK attempt (hinged flat N = 8, M = 512, tol 1e-8:
+# 46.5 against 49 us), with results bit for bit those of -O2 (no FMA, no
+# reassociation: -O3 only vectorises and unrolls).
+target_compile_options(buckle_sim PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 
 # for the module tests (tests/CMakeLists.txt: module_graph, module_private_headers)
 set_property(GLOBAL PROPERTY BK_CORE_MODULES ${BK_CORE_MODULES})
