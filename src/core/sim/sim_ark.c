@@ -191,8 +191,10 @@ static void bending_weights(bkp_sim_stepper *st)
     bkp_sim_model *m = st->m;
     size_t d = m->d, M = m->M, nr = (M + 1) * d;
     double zp = m->zeta + (m->aniso ? 1.0 - m->zeta : 0.0), amax = 0.0, a[2];
-    for (size_t j = 1; j < M; j++)
-        amax = fmax(amax, fabs(slope_response(m, zp, j, a)));
+    for (size_t j = 1; j < M; j++) { /* as fmax (a NaN is skipped), without its libm call */
+        double r = fabs(slope_response(m, zp, j, a));
+        amax = r > amax ? r : amax;
+    }
     st->kap_on = amax >= KAP_MIN; /* a weak response: the plain split is better (see above) */
     if (!st->kap_on)
         return; /* kap is not read */
