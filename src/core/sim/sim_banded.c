@@ -254,25 +254,81 @@ enum bk_status bkp_penta_factor(gsl_matrix *AB)
     return bkp_penta_factor_n(&AB, 1);
 }
 
-/* The twisted factorisation of k matrices, their rows interleaved: the
- * recurrences are independent, so the divisions' latencies overlap
- * (perf, M = 512, ARK's five stage matrices: 3.1 us each one at a time) */
+/* penta_row on two matrices at once, one per lane of v2 (sim_private.h):
+ * each lane's operations are penta_row's, so each matrix's factors are
+ * bit for bit those of penta_row; the reciprocals of both in one
+ * division */
+__attribute__((always_inline)) static inline int penta_row2(v2 a0, v2 a1, v2 a2, v2 *v,
+                                                            double *oa, double *ob)
+{
+    v2 e1 = v[0], id1 = v[1], f1 = v[2];
+    v2 d = a0 - e1 * e1 * id1 - v[3];
+    int ok = d[0] > 0.0 && isfinite(d[0]) && d[1] > 0.0 && isfinite(d[1]);
+    v2 id = 1.0 / d;
+    v2 e = a1 - f1 * id1 * e1, l1 = e * id, l2 = a2 * id;
+    oa[0] = id[0], oa[1] = l1[0], oa[2] = l2[0];
+    ob[0] = id[1], ob[1] = l1[1], ob[2] = l2[1];
+    v[3] = f1 * f1 * id1;
+    v[0] = e;
+    v[1] = id;
+    v[2] = a2;
+    return ok;
+}
+
+/* Row i of matrices a and b downwards, and row i upwards (i >= 2), as
+ * penta_down and penta_up */
+__attribute__((always_inline)) static inline int penta_down2(double *a, double *b, size_t i,
+                                                             size_t n, v2 *v)
+{
+    double *ra = a + 3 * i, *rb = b + 3 * i;
+    v2 a1 = {ra[1], rb[1]}, a2 = {ra[2], rb[2]}, zero = {0.0, 0.0};
+    return penta_row2((v2){ra[0], rb[0]}, i + 1 < n ? a1 : zero, i + 2 < n ? a2 : zero, v, ra,
+                      rb);
+}
+
+__attribute__((always_inline)) static inline int penta_up2(double *a, double *b, size_t i, v2 *v)
+{
+    size_t i1 = 3 * (i - 1) + 1, i2 = 3 * (i - 2) + 2;
+    return penta_row2((v2){a[3 * i], b[3 * i]}, (v2){a[i1], b[i1]}, (v2){a[i2], b[i2]}, v,
+                      a + 3 * i, b + 3 * i);
+}
+
+/* The twisted factorisation of nm matrices: two at a time, one per lane
+ * (the divider takes both lanes' reciprocals at once), a last odd one by
+ * itself; the matrices' recurrences are independent, so they are
+ * interleaved as well (perf, M = 512, ARK's five stage matrices: 3.1 us
+ * each one at a time) */
 static int penta_factor_twisted(double *const *a, size_t nm, size_t n)
 {
-    double vt[BKP_PENTA_MAX][4] = {{0.0}}, vb[BKP_PENTA_MAX][4] = {{0.0}};
-    size_t k = (n - 2) / 2, nb = n - 2 - k; /* rows above, below the middle */
+    v2 vt[BKP_PENTA_MAX / 2][4] = {{{0.0}}}, vb[BKP_PENTA_MAX / 2][4] = {{{0.0}}};
+    double wt[4] = {0.0}, wb[4] = {0.0};
+    size_t k = (n - 2) / 2, nb = n - 2 - k, np = nm / 2; /* rows above, below the middle */
+    double *odd = nm % 2 ? a[nm - 1] : NULL;
     int ok = 1;
-    for (size_t i = 0; i < k; i++)
-        for (size_t j = 0; j < nm; j++) {
-            ok &= penta_down(a[j], i, n, vt[j]);
-            ok &= penta_up(a[j], n - 1 - i, vb[j]);
+    for (size_t i = 0; i < k; i++) {
+        for (size_t j = 0; j < np; j++) {
+            ok &= penta_down2(a[2 * j], a[2 * j + 1], i, n, vt[j]);
+            ok &= penta_up2(a[2 * j], a[2 * j + 1], n - 1 - i, vb[j]);
         }
-    for (size_t i = k; i < nb; i++) /* the lower half's one more row */
-        for (size_t j = 0; j < nm; j++)
-            ok &= penta_up(a[j], n - 1 - i, vb[j]);
-    for (size_t j = 0; j < nm; j++)
-        ok = ok && penta_middle(a[j], k, vt[j], vb[j]);
-    return ok;
+        if (odd) {
+            ok &= penta_down(odd, i, n, wt);
+            ok &= penta_up(odd, n - 1 - i, wb);
+        }
+    }
+    for (size_t i = k; i < nb; i++) { /* the lower half's one more row */
+        for (size_t j = 0; j < np; j++)
+            ok &= penta_up2(a[2 * j], a[2 * j + 1], n - 1 - i, vb[j]);
+        if (odd)
+            ok &= penta_up(odd, n - 1 - i, wb);
+    }
+    for (size_t j = 0; j < np && ok; j++)
+        for (int l = 0; l < 2; l++) {
+            double t[4], b[4];
+            for (int q = 0; q < 4; q++)
+                t[q] = vt[j][q][l], b[q] = vb[j][q][l];
+            ok = ok && penta_middle(a[2 * j + l], k, t, b);
+        }
+    return ok && (!odd || penta_middle(odd, k, wt, wb));
 }
 
 enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k)
