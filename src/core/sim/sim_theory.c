@@ -357,8 +357,8 @@ enum bk_status bk_sim_theory_get(const bk_sim *s, const bk_sim_params *p, const 
 static const char *const WHY_MODE[] = {
     "k_n w < 1: a mode longer than the boundary layer w does not project on the rod average of A",
     "the uniform field within 2 pi/L of a cutoff: eps_n(0) is not eps0(k_n) pi/L there",
-    "predicted below the projection's floor (BK_SIM_THEORY_MODE_FLOOR, or 1e3 tol^2, of the "
-    "largest mode)"};
+    ("predicted below the projection's floor (BK_SIM_THEORY_MODE_FLOOR, or 1e3 tol^2, of the "
+     "largest mode)")};
 #define WHY_MODE_N 3
 
 typedef struct {
