@@ -56,13 +56,14 @@ enum bk_status bkp_sim_model_init(bkp_sim_model *m, const bk_sim_params *p)
     m->amp = calloc(M, sizeof *m->amp);
     m->amp2 = calloc(M, sizeof *m->amp2);
     m->spec = calloc(M, sizeof *m->spec);
+    m->rigid = calloc(M + 1, sizeof *m->rigid);
     m->onem = calloc(M, sizeof *m->onem);
     m->kpar = calloc(M + 1, sizeof *m->kpar);
     m->Ppar = calloc(M + 1, sizeof *m->Ppar);
     m->cr = calloc(nn, sizeof *m->cr);
     if (!ok || !m->cr || !m->w || !m->iw || !m->t || !m->c || !m->Kr || !m->u0 || !m->force ||
-        !m->modes || !m->amp || !m->amp2 || !m->spec || !m->onem || !m->kpar || !m->Ppar ||
-        bkp_sim_modes_init(m->modes, M, m->L, !m->hinged) != BK_OK)
+        !m->modes || !m->amp || !m->amp2 || !m->spec || !m->rigid || !m->onem || !m->kpar ||
+        !m->Ppar || bkp_sim_modes_init(m->modes, M, m->L, !m->hinged) != BK_OK)
         return BK_ENOMEM;
     for (size_t j = 0; j <= M; j++) {
         m->w[j] = (j == 0 || j == M) ? 0.5 : 1.0;
@@ -82,9 +83,9 @@ void bkp_sim_model_free(bkp_sim_model *m)
     if (m == NULL)
         return;
     bkp_sim_modes_free(m->modes);
-    double *d[] = {m->w,   m->iw,   m->t,    m->Kr,   m->c,    m->u0,   m->force,
-                   m->dg,  m->up,   m->lo,   m->rhs,  m->by,   m->bz,   m->us,
-                   m->amp, m->amp2, m->spec, m->onem, m->kpar, m->Ppar, m->cr};
+    double *d[] = {m->w,    m->iw,    m->t,    m->Kr,   m->c,    m->u0, m->force, m->dg,
+                   m->up,   m->lo,    m->rhs,  m->by,   m->bz,   m->us, m->amp,   m->amp2,
+                   m->spec, m->rigid, m->onem, m->kpar, m->Ppar, m->cr};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->modes);

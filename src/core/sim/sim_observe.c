@@ -3,7 +3,6 @@
  * (enum bk_sim_scalar) from a state: r at the nodes, Phi and phi at the
  * edges, and the stored length at tau = 0. */
 #include <math.h>
-#include <stdlib.h>
 
 #include "sim_private.h"
 
@@ -99,10 +98,10 @@ static void spectrum(const bkp_sim_model *m, const double *r)
 {
     bkp_sim_modes *md = m->modes;
     double u = md->free ? 0.5 : 0.25;
-    double *x = md->free ? malloc((m->M + 1) * sizeof *x) : NULL;
+    double *x = md->free ? m->rigid : NULL;
     for (size_t i = 0; i < m->M; i++)
-        m->spec[i] = md->free && x == NULL ? NAN : 0.0; /* out of memory: visible */
-    for (size_t c = 0; c < m->d && (x != NULL || !md->free); c++) {
+        m->spec[i] = 0.0;
+    for (size_t c = 0; c < m->d; c++) {
         if (x)
             without_rigid(m, r + c, x);
         if (bkp_sim_modes_fit(md, x ? x : r + c, x ? 1 : m->d, m->w, m->amp) != BK_OK)
@@ -110,7 +109,6 @@ static void spectrum(const bkp_sim_model *m, const double *r)
         for (size_t i = 0; i < md->nspec; i++)
             m->spec[i] += u * md->qt[i] * md->qt[i] * m->amp[i] * m->amp[i];
     }
-    free(x);
 }
 
 void bkp_sim_observe(const bkp_sim_model *m, const double *r, const double *Phi,

@@ -106,6 +106,7 @@ typedef struct bkp_sim_model {
     bkp_sim_modes *modes;            /* the rod's own modes (sim_modes.c) */
     double *amp, *amp2;              /* work: one component's mode amplitudes, M */
     double *spec;                    /* the mode spectrum of the last observation, M */
+    double *rigid;                   /* work: one component without its rigid part, M + 1 */
     double *onem, *kpar, *Ppar;      /* longitudinal bending: 1 - eps_e (M), the curvatures of
                                    r_par and iw r_par'''' per node (M+1) */
     /* thermal noise (sim_noise.c), borrowed for one tension solve, NULL: none:
