@@ -98,7 +98,8 @@ static inline int tri_first(tri_chain *c, double dg, double b, double zb, double
 }
 
 /* Rows 1 .. k-1 downwards (multipliers us[i-1]) and n-2 .. k+1 upwards
- * (us[i]), two at a time while both halves have rows */
+ * (us[i]), two at a time while both halves have rows; with k = n/2 the
+ * upper half has as many rows as the lower one or one more */
 static int tri_sweep(size_t n, size_t k, const double *dg, const double *up, const double *lo,
                      double *us, const double *b, double *x, double *z, tri_chain *t,
                      tri_chain *u)
@@ -109,10 +110,8 @@ static int tri_sweep(size_t n, size_t k, const double *dg, const double *up, con
         ok &= tri_row(t, dg[i], lo[i - 1], up[i - 1], b[i], us + i - 1, x + i, z ? z + i : NULL);
         ok &= tri_row(u, dg[j], up[j], lo[j], b[j], us + j, x + j, NULL);
     }
-    for (; i < k; i++)
+    if (i < k) /* the upper half's one more row */
         ok &= tri_row(t, dg[i], lo[i - 1], up[i - 1], b[i], us + i - 1, x + i, z ? z + i : NULL);
-    for (; j > k; j--)
-        ok &= tri_row(u, dg[j], up[j], lo[j], b[j], us + j, x + j, NULL);
     return ok;
 }
 
@@ -150,15 +149,10 @@ static int tri_meet(size_t n, size_t k, const double *dg, const double *up, cons
             z[j] = zq = -us[j - 1] * zq;
         }
     }
-    for (; i > 0; i--) {
-        x[i - 1] = xp = x[i - 1] - us[i - 1] * xp;
+    if (i > 0) { /* the upper half's one more row (tri_sweep) */
+        x[i - 1] = x[i - 1] - us[i - 1] * xp;
         if (z)
-            z[i - 1] = zp = z[i - 1] - us[i - 1] * zp;
-    }
-    for (; j < n; j++) {
-        x[j] = xq = x[j] - us[j - 1] * xq;
-        if (z)
-            z[j] = zq = -us[j - 1] * zq;
+            z[i - 1] = z[i - 1] - us[i - 1] * zp;
     }
     return 1;
 }
