@@ -347,14 +347,13 @@ static enum bk_status explicit_stage(bkp_sim_stepper *st, int stage, const doubl
         return s;
     sub_scale(dphi, FE + nr, phiref, 1.0, M);
     bkp_sim_tension_force(m, dphi, m->force);
-    if (!st->kap_on && d == 1) { /* K_kap = K */
-        mul(FE, m->iw, m->force, M + 1);
-        return BK_OK;
-    }
-    if (!st->kap_on) {
-        for (size_t j = 0; j <= M; j++)
-            for (size_t c = 0; c < d; c++)
-                FE[j * d + c] = m->iw[j] * m->force[j * d + c];
+    if (!st->kap_on) { /* K_kap = K */
+        if (d == 1)
+            mul(FE, m->iw, m->force, M + 1);
+        else
+            for (size_t j = 0; j <= M; j++)
+                for (size_t c = 0; c < d; c++)
+                    FE[j * d + c] = m->iw[j] * m->force[j * d + c];
         return BK_OK;
     }
     bend_kappa(st, FE); /* K_kap r, then the rate */
