@@ -105,9 +105,6 @@ static inline double bend3(double cm, double c0, double cp, double k)
     return (cm - 2.0 * c0 + cp) * k;
 }
 
-/* sweep2 and rows2_plain take one component's nodes and plain rows two
- * at a time (v2, sim_private.h). */
-
 void bkp_sim_slopes(const bkp_sim_model *m, const double *r, double *t)
 {
     size_t n = m->M * m->d, d = m->d;
