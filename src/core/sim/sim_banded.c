@@ -36,99 +36,129 @@
 #define MINOR_BIG 0x1p400
 #define MINOR_SMALL 0x1p-400
 
-/* One chain of the tridiagonal elimination: the minors th (of the rows
- * eliminated so far) and tm (of one row fewer; th/tm is the last pivot),
- * ia = tm/th, and the running right-hand sides xp, zp. */
-typedef struct tri_chain {
-    double th, tm, ia, xp, zp;
-} tri_chain;
+/* Both chains of the tridiagonal elimination, one per lane of v2
+ * (sim_private.h): lane 0 the upper half's (downwards), lane 1 the lower
+ * half's (upwards).  Per lane the minors th (of the rows eliminated so
+ * far) and tm (of one row fewer; th/tm is the last pivot), ia = tm/th, and
+ * the running right-hand sides xp, zp (lane 1's zp is not read: z's
+ * right-hand side is 0 on the lower half). */
+typedef struct tri_chains {
+    v2 th, tm, ia, xp, zp;
+} tri_chains;
 
-/* The next row of a chain, diagonal dg, couplings cin (of this row to the
- * eliminated neighbour) and cout (of the neighbour to this row), right-hand
- * side b: the minor th' = dg th - cin cout tm without a division (the
- * reciprocal pivot hangs off the recurrence), rescaled by a power of 2 when
- * out of range; *mult = cout/pivot of the neighbour, the neighbour's
- * back-substitution coefficient.  x[i] (and z[i]) get the scaled
- * eliminated right-hand sides.  0 on a zero or non-finite minor. */
-__attribute__((always_inline)) static inline int tri_row(tri_chain *c, double dg, double cin,
-                                                         double cout, double b, double *mult,
-                                                         double *x, double *z)
+/* A lane's minor out of [2^-400, 2^400] brought back to [1/2, 1) with its
+ * partner tm (exactly, by a power of 2); 0 if it is zero or not finite */
+static int tri_rescale(tri_chains *c)
 {
-    double tn = dg * c->th - cin * cout * c->tm;
-    c->tm = c->th;
-    c->th = tn;
-    /* one branch, predicted, for the rare minor out of the range: zero,
-     * not finite (NaN fails both tests) or to be rescaled */
-    double at = fabs(tn);
     int ok = 1;
-    if (!(at <= MINOR_BIG) | !(at >= MINOR_SMALL)) {
+    for (int l = 0; l < 2; l++) {
+        double tn = c->th[l], at = fabs(tn);
         if (!(tn != 0.0) || !isfinite(tn))
             ok = 0;
-        else {
+        else if (!(at <= MINOR_BIG) || !(at >= MINOR_SMALL)) {
             int ex;
             (void)frexp(tn, &ex);
-            c->th = ldexp(tn, -ex);
-            c->tm = ldexp(c->tm, -ex);
+            c->th[l] = ldexp(tn, -ex);
+            c->tm[l] = ldexp(c->tm[l], -ex);
         }
-    }
-    double l = cin * c->ia;
-    *mult = cout * c->ia;
-    c->ia = c->tm / c->th;
-    c->xp = b - l * c->xp;
-    *x = c->xp * c->ia;
-    if (z) {
-        c->zp = -l * c->zp;
-        *z = c->zp * c->ia;
     }
     return ok;
 }
 
-/* The first row of a chain */
-static inline int tri_first(tri_chain *c, double dg, double b, double zb, double *x, double *z)
+/* The next row of both chains, per lane: diagonal dg, couplings cin (of
+ * this row to the eliminated neighbour) and cout (of the neighbour to this
+ * row), right-hand side b: the minor th' = dg th - cin cout tm without a
+ * division (the reciprocal pivot hangs off the recurrence; both lanes' in
+ * one division), rescaled when out of range; *mult = cout/pivot of the
+ * neighbour, the neighbour's back-substitution coefficient.  *x (and *z)
+ * get the scaled eliminated right-hand sides.  0 on a zero or non-finite
+ * minor. */
+__attribute__((always_inline)) static inline int tri_row(tri_chains *c, v2 dg, v2 cin, v2 cout,
+                                                         v2 b, v2 *mult, v2 *x, v2 *z)
 {
-    c->tm = 1.0;
-    c->th = dg;
-    c->ia = 1.0 / dg;
-    c->xp = b;
-    c->zp = zb;
-    *x = b * c->ia;
+    v2 tn = dg * c->th - cin * cout * c->tm;
+    c->tm = c->th;
+    c->th = tn;
+    /* one branch, predicted, for the rare minor out of the range: zero,
+     * not finite (NaN fails both tests) or to be rescaled */
+    v2 at = abs2(tn);
+    mask2 in = (at <= MINOR_BIG) & (at >= MINOR_SMALL);
+    int ok = 1;
+    if (!(in[0] & in[1]))
+        ok = tri_rescale(c);
+    v2 l = cin * c->ia;
+    *mult = cout * c->ia;
+    c->ia = c->tm / c->th;
+    c->xp = b - l * c->xp;
+    *x = c->xp * c->ia;
+    c->zp = -l * c->zp;
+    *z = c->zp * c->ia;
+    return ok;
+}
+
+/* The first row of lane l */
+static inline int tri_first(tri_chains *c, int l, double dg, double b, double zb, double *x,
+                            double *z)
+{
+    c->tm[l] = 1.0;
+    c->th[l] = dg;
+    c->ia[l] = 1.0 / dg;
+    c->xp[l] = b;
+    c->zp[l] = zb;
+    *x = b * c->ia[l];
     if (z)
-        *z = zb * c->ia;
+        *z = zb * c->ia[l];
     return dg != 0.0 && isfinite(dg);
 }
 
 /* Rows 1 .. k-1 downwards (multipliers us[i-1]) and n-2 .. k+1 upwards
- * (us[i]), two at a time while both halves have rows; with k = n/2 the
- * upper half has as many rows as the lower one or one more */
+ * (us[i]), one per lane while both halves have rows; with k = n/2 the
+ * upper half has as many rows as the lower one or one more, which goes
+ * with an idle lower lane (dg 1, no couplings: its minor stays, its ia
+ * is put back) */
 static int tri_sweep(size_t n, size_t k, const double *dg, const double *up, const double *lo,
-                     double *us, const double *b, double *x, double *z, tri_chain *t,
-                     tri_chain *u)
+                     double *us, const double *b, double *x, double *z, tri_chains *c)
 {
     int ok = 1;
     size_t i = 1, j = n >= 2 ? n - 2 : 0; /* the next rows of each half */
+    v2 m, xv, zv;
     for (; i < k && j > k; i++, j--) {
-        ok &= tri_row(t, dg[i], lo[i - 1], up[i - 1], b[i], us + i - 1, x + i, z ? z + i : NULL);
-        ok &= tri_row(u, dg[j], up[j], lo[j], b[j], us + j, x + j, NULL);
+        ok &= tri_row(c, (v2){dg[i], dg[j]}, (v2){lo[i - 1], up[j]}, (v2){up[i - 1], lo[j]},
+                      (v2){b[i], b[j]}, &m, &xv, &zv);
+        us[i - 1] = m[0];
+        us[j] = m[1];
+        x[i] = xv[0];
+        x[j] = xv[1];
+        if (z)
+            z[i] = zv[0];
     }
-    if (i < k) /* the upper half's one more row */
-        ok &= tri_row(t, dg[i], lo[i - 1], up[i - 1], b[i], us + i - 1, x + i, z ? z + i : NULL);
+    if (i < k) { /* the upper half's one more row */
+        double ia = c->ia[1];
+        ok &= tri_row(c, (v2){dg[i], 1.0}, (v2){lo[i - 1], 0.0}, (v2){up[i - 1], 0.0},
+                      (v2){b[i], 0.0}, &m, &xv, &zv);
+        c->ia[1] = ia;
+        us[i - 1] = m[0];
+        x[i] = xv[0];
+        if (z)
+            z[i] = zv[0];
+    }
     return ok;
 }
 
 /* The middle row k, then both halves substituted outwards */
 static int tri_meet(size_t n, size_t k, const double *dg, const double *up, const double *lo,
                     double *us, const double *b, double *x, double z0, double *z,
-                    const tri_chain *t, const tri_chain *u)
+                    const tri_chains *c)
 {
     double a = dg[k], rx = b[k], rz = k == 0 ? z0 : 0.0;
     if (k > 0) { /* the upper half's last row */
-        us[k - 1] = up[k - 1] * t->ia;
+        us[k - 1] = up[k - 1] * c->ia[0];
         a -= lo[k - 1] * us[k - 1];
         rx -= lo[k - 1] * x[k - 1];
         rz -= z ? lo[k - 1] * z[k - 1] : 0.0;
     }
     if (k + 1 < n) { /* the lower half's last row */
-        us[k] = lo[k] * u->ia;
+        us[k] = lo[k] * c->ia[1];
         a -= up[k] * us[k];
         rx -= up[k] * x[k + 1];
     }
@@ -165,14 +195,14 @@ enum bk_status bkp_tridiag_solve2(size_t n, const double *dg, const double *up, 
     if (n == 0)
         return BK_EDOM;
     size_t k = n / 2;
-    tri_chain t = {0}, u = {0};
+    tri_chains c = {{1.0, 1.0}, {1.0, 1.0}, {1.0, 1.0}, {0.0, 0.0}, {0.0, 0.0}};
     int ok = 1;
     if (k > 0)
-        ok &= tri_first(&t, dg[0], b[0], z0, x, z);
+        ok &= tri_first(&c, 0, dg[0], b[0], z0, x, z);
     if (k + 1 < n)
-        ok &= tri_first(&u, dg[n - 1], b[n - 1], 0.0, x + n - 1, NULL);
-    ok &= tri_sweep(n, k, dg, up, lo, us, b, x, z, &t, &u);
-    ok = ok && tri_meet(n, k, dg, up, lo, us, b, x, z0, z, &t, &u);
+        ok &= tri_first(&c, 1, dg[n - 1], b[n - 1], 0.0, x + n - 1, NULL);
+    ok &= tri_sweep(n, k, dg, up, lo, us, b, x, z, &c);
+    ok = ok && tri_meet(n, k, dg, up, lo, us, b, x, z0, z, &c);
     return ok ? BK_OK : BK_ETOL;
 }
 

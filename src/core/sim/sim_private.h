@@ -35,6 +35,16 @@ static inline void store2(double *p, v2 v)
     memcpy(p, &v, sizeof v);
 }
 
+/* A lane mask (the comparisons of v2 give all ones or 0 per lane), and
+ * |v| per lane (the sign bit cleared, as fabs) */
+typedef long long mask2 __attribute__((vector_size(2 * sizeof(long long))));
+
+static inline v2 abs2(v2 v)
+{
+    const mask2 m = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+    return (v2)((mask2)v & m);
+}
+
 /* Solve the tridiagonal system (diagonal dg[n], super-diagonal up[n-1],
  * sub-diagonal lo[n-1]) for x (right-hand side b[n]) and, if z is not
  * NULL, for z (right-hand side z0 e_0), by elimination without pivoting
