@@ -447,11 +447,11 @@ static void assemble(bkp_sim_model *m)
             q.rhs[e] -= q.zdd * q.eps_rate[e];
 }
 
-/* Term k of the sum row (solve_hinged) into *num and *den: S_k = -zeta ds
- * t_k.(iw_{k+1} c_{k+1} - iw_k c_k) on phi_k (on phi_0 itself for k = 0,
- * else through phi_k = y_k-1 - phi_0 z_k-1) and zeta ds^2 (c_k.u0_k -
- * eps_rate_k) of the rhs, in the order of the sums' one pass.  inner: 0 <
- * k < M - 1, iw = 1 exactly; d; eps: eps_rate set; constants. */
+/* Term k of the sum row (solve_hinged), its parts of num and den: S_k =
+ * -zeta ds t_k.(iw_{k+1} c_{k+1} - iw_k c_k) on phi_k (on phi_0 itself
+ * for k = 0, else through phi_k = y_k-1 - phi_0 z_k-1) and zeta ds^2
+ * (c_k.u0_k - eps_rate_k) of the rhs.  inner: 0 < k < M - 1, iw = 1
+ * exactly; d; eps: eps_rate set; constants. */
 __attribute__((always_inline)) static inline void sum_term(const bkp_sim_model *m,
                                                            const double *c, size_t k, int inner,
                                                            size_t d, int eps, double *num,
@@ -463,29 +463,47 @@ __attribute__((always_inline)) static inline void sum_term(const bkp_sim_model *
     double S = 0.0;
     for (size_t q = 0; q < d; q++)
         S -= zd * t[k * d + q] * (iwn * c[(k + 1) * d + q] - iwk * c[k * d + q]);
-    if (k == 0)
-        *den += S;
-    else {
-        *num -= S * m->by[k - 1];
-        *den -= S * m->bz[k - 1];
-    }
-    *num += zdd * dot(c + k * d, m->u0 + k * d, d);
-    if (eps)
-        *num -= zdd * m->eps_rate[k];
+    double r = zdd * dot(c + k * d, m->u0 + k * d, d) - (eps ? zdd * m->eps_rate[k] : 0.0);
+    *num = k == 0 ? r : r - S * m->by[k - 1];
+    *den = k == 0 ? S : -S * m->bz[k - 1];
 }
 
 /* The sum row's phi_0 = num/den, from the curvatures c; d, eps as for
- * sum_term. */
+ * sum_term.  The terms go into two sums each, of the even and the odd k:
+ * one sum's additions are a recurrence of the adder's latency per term. */
 __attribute__((always_inline)) static inline double sum_row_d(const bkp_sim_model *m,
                                                               const double *c, size_t d, int eps)
 {
-    size_t M = m->M;
-    double num = 0.0, den = 0.0;
-    sum_term(m, c, 0, 0, d, eps, &num, &den);
-    for (size_t k = 1; k + 1 < M; k++)
-        sum_term(m, c, k, 1, d, eps, &num, &den);
-    sum_term(m, c, M - 1, 0, d, eps, &num, &den);
-    return !(den != 0.0) ? NAN : num / den;
+    size_t M = m->M, k = 1;
+    double num[2] = {0.0, 0.0}, den[2] = {0.0, 0.0}, a, b;
+    sum_term(m, c, 0, 0, d, eps, &num[0], &den[0]);
+    if (d == 1) { /* k and k + 1 inner, one per lane: sum_term's operations */
+        double zd = m->zeta * m->ds, zdd = zd * m->ds;
+        v2 nv = {num[1], num[0]}, dv = {den[1], den[0]};
+        for (; k + 2 < M; k += 2) {
+            v2 S = -(zd * load2(m->t + k) * (load2(c + k + 1) - load2(c + k)));
+            v2 r = zdd * (load2(c + k) * load2(m->u0 + k));
+            if (eps)
+                r = r - zdd * load2(m->eps_rate + k);
+            nv += r - S * load2(m->by + k - 1);
+            dv += -S * load2(m->bz + k - 1);
+        }
+        num[1] = nv[0], num[0] = nv[1], den[1] = dv[0], den[0] = dv[1];
+    }
+    for (; k + 2 < M; k += 2) { /* k and k + 1 inner */
+        sum_term(m, c, k, 1, d, eps, &a, &b);
+        num[1] += a, den[1] += b;
+        sum_term(m, c, k + 1, 1, d, eps, &a, &b);
+        num[0] += a, den[0] += b;
+    }
+    if (k + 1 < M) { /* one more inner term */
+        sum_term(m, c, k, 1, d, eps, &a, &b);
+        num[1] += a, den[1] += b;
+    }
+    sum_term(m, c, M - 1, 0, d, eps, &a, &b);
+    num[0] += a, den[0] += b;
+    double nu = num[0] + num[1], de = den[0] + den[1];
+    return !(de != 0.0) ? NAN : nu / de;
 }
 
 /* 1 if x[0..n-1] are all finite, two at a time: 0 x is 0 for a finite x,
@@ -573,9 +591,17 @@ __attribute__((always_inline)) static inline void tension_force_d(const bkp_sim_
     size_t M = m->M;
     double ids = 1.0 / m->ds;
     const double *restrict t = m->t;
-    for (size_t j = 1; j < M; j++) /* the interior nodes move, hinged or free */
-        for (size_t c = 0; c < d; c++)
-            force[j * d + c] = (phi[j - 1] * t[(j - 1) * d + c] - phi[j] * t[j * d + c]) * ids;
+    size_t j = 1; /* the interior nodes move, hinged or free */
+    if (d == 2)   /* a node's two components in one v2 */
+        for (; j < M; j++)
+            store2(force + 2 * j,
+                   (phi[j - 1] * load2(t + 2 * (j - 1)) - phi[j] * load2(t + 2 * j)) * ids);
+    else /* two nodes in one v2 */
+        for (; j + 1 < M; j += 2)
+            store2(force + j,
+                   (load2(phi + j - 1) * load2(t + j - 1) - load2(phi + j) * load2(t + j)) * ids);
+    for (; j < M; j++) /* d = 1: the last interior node of an even M */
+        force[j] = (phi[j - 1] * t[j - 1] - phi[j] * t[j]) * ids;
     for (size_t c = 0; c < d; c++) { /* phi = 0 beyond the ends */
         force[c] = m->iw[0] == 0.0 ? 0.0 : -phi[0] * t[c] * ids;
         force[M * d + c] = m->iw[M] == 0.0 ? 0.0 : phi[M - 1] * t[(M - 1) * d + c] * ids;
