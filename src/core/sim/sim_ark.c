@@ -186,16 +186,37 @@ static inline double slope_response(const bkp_sim_model *m, double zp, size_t j,
     return tot;
 }
 
+/* The largest |sum_c zeta' t_c^2| over the curvature nodes, as fmax (a NaN
+ * is skipped), without its libm call; for d = 1 two nodes at a time,
+ * slope_response's operations on each lane */
+static double max_response(const bkp_sim_model *m, double zp)
+{
+    size_t M = m->M, j = 1;
+    double amax = 0.0, a[2];
+    if (m->d == 1) {
+        v2 mx = {0.0, 0.0};
+        for (; j + 1 < M; j += 2) {
+            v2 tl = load2(m->t + j - 1), tr = load2(m->t + j);
+            v2 r = abs2(zp * 0.5 * (tl * tl + tr * tr));
+            mask2 gt = r > mx; /* false for a NaN */
+            mx = (v2)((gt & (mask2)r) | (~gt & (mask2)mx));
+        }
+        amax = mx[0] > mx[1] ? mx[0] : mx[1];
+    }
+    for (; j < M; j++) {
+        double r = fabs(slope_response(m, zp, j, a));
+        amax = r > amax ? r : amax;
+    }
+    return amax;
+}
+
 static void bending_weights(bkp_sim_stepper *st)
 {
     bkp_sim_model *m = st->m;
     size_t d = m->d, M = m->M, nr = (M + 1) * d;
-    double zp = m->zeta + (m->aniso ? 1.0 - m->zeta : 0.0), amax = 0.0, a[2];
-    for (size_t j = 1; j < M; j++) { /* as fmax (a NaN is skipped), without its libm call */
-        double r = fabs(slope_response(m, zp, j, a));
-        amax = r > amax ? r : amax;
-    }
-    st->kap_on = amax >= KAP_MIN; /* a weak response: the plain split is better (see above) */
+    double zp = m->zeta + (m->aniso ? 1.0 - m->zeta : 0.0), a[2];
+    st->kap_on = max_response(m, zp) >= KAP_MIN; /* a weak response: the plain split is
+                                                   better (see above) */
     if (!st->kap_on)
         return; /* kap is not read */
     for (size_t i = 0; i < nr; i++)
@@ -223,6 +244,22 @@ static void bend_kappa(bkp_sim_stepper *st, double *out)
         }
 }
 
+/* out = iw (a - b) per node, over the r part: a node's d (1 or 2)
+ * entries in one v2 for d = 2, two nodes' for d = 1; out may be a or b */
+static void node_rate(const bkp_sim_model *m, const double *a, const double *b, double *out)
+{
+    size_t M = m->M, j = 0;
+    const double *iw = m->iw;
+    if (m->d == 2)
+        for (; j <= M; j++)
+            store2(out + 2 * j, iw[j] * (load2(a + 2 * j) - load2(b + 2 * j)));
+    else
+        for (; j + 1 <= M; j += 2)
+            store2(out + j, load2(iw + j) * (load2(a + j) - load2(b + j)));
+    for (; j <= M; j++) /* d = 1: the last node of an even M */
+        out[j] = iw[j] * (a[j] - b[j]);
+}
+
 /* The rates at y_n (stage 1): F_I = W^-1 [-K_kap + B(phi_n)] y_n and
  * F_E = (W^-1 (K_kap - K) y_n, phi_n). */
 static void first_rates(bkp_sim_stepper *st)
@@ -234,23 +271,14 @@ static void first_rates(bkp_sim_stepper *st)
     bkp_sim_bend(m, st->y, m->Kr);
     bkp_sim_tension_force(m, st->phi0, m->force);
     if (!st->kap_on) { /* K_kap = K: F_E has no r part */
-        for (size_t j = 0; j <= m->M; j++)
-            for (size_t c = 0; c < d; c++) {
-                size_t i = j * d + c;
-                fi[i] = m->iw[j] * (m->force[i] - m->Kr[i]);
-                fe[i] = 0.0;
-            }
+        node_rate(m, m->force, m->Kr, fi);
+        memset(fe, 0, nr * sizeof *fe);
     } else {
         bend_kappa(st, fe);
-        for (size_t j = 0; j <= m->M; j++)
-            for (size_t c = 0; c < d; c++) {
-                size_t i = j * d + c;
-                fi[i] = m->iw[j] * (m->force[i] - fe[i]);
-                fe[i] = m->iw[j] * (fe[i] - m->Kr[i]);
-            }
+        node_rate(m, m->force, fe, fi);
+        node_rate(m, fe, m->Kr, fe);
     }
-    memcpy(fe + nr, st->phi0, m->M * sizeof(double));
-    memset(fi + nr, 0, m->M * sizeof(double));
+    memcpy(fe + nr, st->phi0, m->M * sizeof(double)); /* F_I has no Phi part */
 }
 
 /* The reference tension of stage i, phi_ref = phi_n (1 + p(c_i h)/pbar_n),
@@ -309,27 +337,31 @@ static enum bk_status stage_matrices(bkp_sim_stepper *st, double h)
     return bkp_penta_factor_n(st->band, nb);
 }
 
-/* Stage i's implicit solve: r part of Y = (W + gamma h (K_kap - B))^-1 W Z,
- * Phi part Y = Z; F_I = (Y - Z)/(gamma h) for r, 0 for Phi. */
+/* Stage i's implicit solve: r part of Y = (W + gamma h (K_kap - B))^-1 W Z
+ * (0 at the fixed nodes, whose iw is 0), F_I = (Y - Z)/(gamma h); their Phi
+ * parts are not read (F_I has none, and no rate depends on Phi). */
 static enum bk_status implicit_stage(bkp_sim_stepper *st, double h, int stage, double *Y,
                                      double *FI)
 {
     bkp_sim_model *m = st->m;
-    size_t d = m->d, M = m->M, nr = (M + 1) * d;
+    size_t d = m->d, M = m->M, nr = (M + 1) * d, j0 = m->j0, n = m->nmov;
     double *bv = st->b->data, ig = 1.0 / (pair(st)->gam * h);
-    for (size_t c = 0; c < d; c++) {
-        if (d == 1)
-            mul(bv, m->w + m->j0, st->z + m->j0, m->nmov);
-        else
-            for (size_t i = 0; i < m->nmov; i++)
-                bv[i] = m->w[i + m->j0] * st->z[(i + m->j0) * d + c];
-        bkp_penta_solve(st->band[(size_t)(stage - 1) * d + c], bv);
-        for (size_t j = 0; j <= M; j++)
-            Y[j * d + c] = m->iw[j] == 0.0 ? 0.0 : bv[j - m->j0];
-    }
+    gsl_matrix *const *band = st->band + (size_t)(stage - 1) * d;
+    if (d == 1) { /* solved in place */
+        mul(Y + j0, m->w + j0, st->z + j0, n);
+        bkp_penta_solve(band[0], Y + j0);
+    } else
+        for (size_t c = 0; c < d; c++) {
+            for (size_t i = 0; i < n; i++)
+                bv[i] = m->w[i + j0] * st->z[(i + j0) * d + c];
+            bkp_penta_solve(band[c], bv);
+            for (size_t i = 0; i < n; i++)
+                Y[(i + j0) * d + c] = bv[i];
+        }
+    for (size_t j = 0; j <= M; j += M) /* the end nodes, fixed or not */
+        for (size_t c = 0; c < d && m->iw[j] == 0.0; c++)
+            Y[j * d + c] = 0.0;
     sub_scale(FI, Y, st->z, ig, nr);
-    memcpy(Y + nr, st->z + nr, M * sizeof *Y);
-    memset(FI + nr, 0, M * sizeof *FI);
     return BK_OK;
 }
 
@@ -365,10 +397,18 @@ static enum bk_status explicit_stage(bkp_sim_stepper *st, int stage, const doubl
     return BK_OK;
 }
 
+/* |err|/|y| (0 for err = 0), two entries at a time */
 static double rms_rel(const double *err, const double *y, size_t n)
 {
-    double s = 0.0, q = 0.0;
-    for (size_t i = 0; i < n; i++) {
+    v2 s2 = {0.0, 0.0}, q2 = s2;
+    size_t i = 0;
+    for (; i + 1 < n; i += 2) {
+        v2 e = load2(err + i), v = load2(y + i);
+        s2 += e * e;
+        q2 += v * v;
+    }
+    double s = s2[0] + s2[1], q = q2[0] + q2[1];
+    for (; i < n; i++) {
         s += err[i] * err[i];
         q += y[i] * y[i];
     }
@@ -396,14 +436,13 @@ static void add_term(stage_terms *t, double ce, double ci, const double *fe, con
     t->n++;
 }
 
-/* out[k] = y[k] + sum_j (ce_j fe_j[k] + ci_j fi_j[k]) over the r part (k <
- * nr), y[k] + sum_j ce_j fe_j[k] over the Phi part (F_I has none), each
- * term added in the stages' order; one pass, two entries at a time */
-static void sum_terms(const stage_terms *t, const double *restrict y, size_t nr, size_t ny,
+/* out[k] = y[k] + sum_j (ce_j fe_j[k] + ci_j fi_j[k]), k < n, each term
+ * added in the stages' order; one pass, four entries at a time */
+static void sum_terms(const stage_terms *t, const double *restrict y, size_t n,
                       double *restrict out)
 {
     size_t k = 0;
-    for (; k + 3 < nr; k += 4) { /* two independent sums in flight */
+    for (; k + 3 < n; k += 4) { /* two independent sums in flight */
         v2 z = load2(y + k), w = load2(y + k + 2);
         for (int j = 0; j < t->n; j++) {
             const double *fe = t->fe[j], *fi = t->fi[j];
@@ -413,35 +452,24 @@ static void sum_terms(const stage_terms *t, const double *restrict y, size_t nr,
         store2(out + k, z);
         store2(out + k + 2, w);
     }
-    for (; k < nr; k++) {
+    for (; k < n; k++) {
         double z = y[k];
         for (int j = 0; j < t->n; j++)
             z += t->ce[j] * t->fe[j][k] + t->ci[j] * t->fi[j][k];
         out[k] = z;
     }
-    for (; k + 1 < ny; k += 2) {
-        v2 z = load2(y + k);
-        for (int j = 0; j < t->n; j++)
-            z += t->ce[j] * load2(t->fe[j] + k);
-        store2(out + k, z);
-    }
-    for (; k < ny; k++) {
-        double z = y[k];
-        for (int j = 0; j < t->n; j++)
-            z += t->ce[j] * t->fe[j][k];
-        out[k] = z;
-    }
 }
 
-/* Stage i's starting state z = y_n + h sum_j<i (ae_ij F_E,j + ai_ij F_I,j)
- * (F_I has no Phi part). */
+/* Stage i's starting state z = y_n + h sum_j<i (ae_ij F_E,j + ai_ij F_I,j),
+ * its r part only: no rate depends on Phi. */
 static void stage_sum(bkp_sim_stepper *st, double h, int i)
 {
     const ark_pair *T = pair(st);
+    size_t nr = (st->m->M + 1) * st->m->d;
     stage_terms t = {0};
     for (int j = 0; j < i; j++)
         add_term(&t, h * T->ae[i * T->ns + j], h * T->ai[i * T->ns + j], st->FE[j], st->FI[j]);
-    sum_terms(&t, st->y, (st->m->M + 1) * st->m->d, st->ny, st->z);
+    sum_terms(&t, st->y, nr, st->z);
 }
 
 /* The step's end st->ynew = y_n + h sum_i b_i F_i and the difference to

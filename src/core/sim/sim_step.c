@@ -161,8 +161,12 @@ enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *ph
 static void tension_history(bkp_sim_stepper *st, double H)
 {
     size_t M = st->m->M;
-    double p0 = 0.0, p1 = 0.0;
-    for (size_t k = 0; k < M; k++)
+    v2 s0 = {0.0, 0.0}, s1 = s0; /* two entries at a time */
+    size_t k = 0;
+    for (; k + 1 < M; k += 2)
+        s0 += load2(st->phi0 + k), s1 += load2(st->phin + k);
+    double p0 = s0[0] + s0[1], p1 = s1[0] + s1[1];
+    for (; k < M; k++)
         p0 += st->phi0[k], p1 += st->phin[k];
     double d1 = (p1 - p0) / ((double)M * H);
     st->drift[1] = st->rate_ok ? (d1 - st->drift[0]) / (H + st->h_prev) : 0.0;
