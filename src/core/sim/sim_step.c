@@ -106,31 +106,49 @@ void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, s
 #undef KJ
 }
 
+/* Row i of bkp_sim_band_tension: node a = i + j0 gets -kb phi of its edges
+ * a-1 and a (in that order, as a loop over the edges would add them), the
+ * coupling to a+1 that of edge a when both move, then its friction w_a.
+ * inner: both edges exist and row i + 1 moves (a constant, for the
+ * compiler: the inner rows have no branch). */
+__attribute__((always_inline)) static inline void
+tension_row(const bkp_sim_model *m, double kb, const double *phi, const double *B, double *A,
+            size_t i, int inner)
+{
+    size_t a = i + m->j0; /* node */
+    double v = B[3 * i], o = B[3 * i + 1];
+    if (inner || a >= 1)
+        v -= kb * phi[a - 1];
+    if (inner || a < m->M)
+        v -= kb * phi[a];
+    if (inner || i + 1 < m->nmov)
+        o += kb * phi[a];
+    A[3 * i] = v + m->w[a];
+    A[3 * i + 1] = o;
+    A[3 * i + 2] = B[3 * i + 2];
+}
+
 void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi,
                           const gsl_matrix *bend, gsl_matrix *AB)
 {
-    /* node a gets -kb phi of its edges a-1 and a (in that order, as a loop
-     * over the edges would add them), the coupling to a+1 that of edge a
-     * when both move, then its friction w_a */
-    size_t M = m->M, j0 = m->j0, n = m->nmov;
+    size_t n = m->nmov, i = 0;
     double kb = g / (m->ds * m->ds);
     const double *B = bend->data;
     double *A = AB->data;
-    for (size_t i = 0; i < n; i++) {
-        size_t a = i + j0; /* node */
-        double v = B[3 * i], o = B[3 * i + 1];
-        if (phi != NULL) {
-            if (a >= 1)
-                v -= kb * phi[a - 1];
-            if (a < M)
-                v -= kb * phi[a];
-            if (i + 1 < n)
-                o += kb * phi[a];
+    if (phi == NULL) { /* no tension term: the bending and the friction */
+        for (; i < n; i++) {
+            A[3 * i] = B[3 * i] + m->w[i + m->j0];
+            A[3 * i + 1] = B[3 * i + 1];
+            A[3 * i + 2] = B[3 * i + 2];
         }
-        A[3 * i] = v + m->w[a];
-        A[3 * i + 1] = o;
-        A[3 * i + 2] = B[3 * i + 2];
+        return;
     }
+    if (m->j0 == 0 && n > 0) /* a free end's node 0: no edge before it */
+        tension_row(m, kb, phi, B, A, i++, 0);
+    for (; i + 1 < n; i++)
+        tension_row(m, kb, phi, B, A, i, 1);
+    if (i < n) /* the last row: no row i + 1, and at a free end no edge after it */
+        tension_row(m, kb, phi, B, A, i, 0);
 }
 
 /* W + g (K_kap - B(phi)) (phi NULL: no tension term; kap NULL: K) over the
