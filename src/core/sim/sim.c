@@ -317,6 +317,8 @@ static enum bk_status one_realisation(bk_sim *s, size_t i, gsl_rng *rng, size_t 
     st->rate_ok = 0;
     double tau = 0.0, tmax = s->tau[s->nt - 1];
     st->h = bkp_sim_first_step(m->ds, s->tau[0]);
+    if (st->ark && s->p.noise_lp <= 0.0 && s->p.h_fixed <= 0.0)
+        st->h = bkp_sim_ark_first_step(st, s->p.tol, st->h, s->tau[0]);
     size_t left = s->p.max_steps;
     double done = (double)i / (double)R, share = 1.0 / (double)R;
     for (size_t it = 0; it < s->nt; it++) {

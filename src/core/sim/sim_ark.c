@@ -566,3 +566,49 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
     *e = isfinite(x) ? x : INFINITY;
     return BK_OK;
 }
+
+/* A realisation's first step for ARK (sim.c): the starting step of Hairer,
+ * Norsett & Wanner (Solving Ordinary Differential Equations I, Sec. II.4)
+ * in the error estimate's terms.  The state's relative rate lam_r =
+ * |F(y_0)|/|y_0| (r part) sets an Euler probe y_0 + d F(y_0), d =
+ * 0.01/lam_r, whose tension gives phi's relative rate lam_phi = |phi(probe)
+ * - phi_0|/(d |phi_0|); a step h changes the state by about lam h, and the
+ * error estimate of a pair of order p grows as (lam h)^p, so h =
+ * START_SAFETY tol^(1/p)/lam, lam the larger rate, but not below the
+ * grid's rule h_rule (bkp_sim_first_step) nor beyond tau_0.  Without a
+ * finite rate (y_0 = 0, or the probe's tension not finite): h_rule.  Uses
+ * st->z and st->phi1; st->phi0 is y_0's tension.
+ *
+ * Measured (attempts, accepted + rejected): hinged flat N = 8, eps0 =
+ * 1e-6, tau to 1e-2, M = 512, tol 1e-8 179 + 2 with h_rule (1e-3 ds^4,
+ * then 13 steps of growth by GROW_MAX) against 169 + 2; tol 1e-6 78 + 14
+ * against 67 + 11; the free beta = 2 rod of the checks (L = 600, M = 1200,
+ * tol 1e-4, 16 realisations) 460 + 0 against 419 + 3.  START_SAFETY 0.5
+ * took 417 + 18 there, 0.35 417 + 7. */
+#define START_SAFETY 0.25
+double bkp_sim_ark_first_step(bkp_sim_stepper *st, double tol, double h_rule, double tau0)
+{
+    bkp_sim_model *m = st->m;
+    size_t nr = (m->M + 1) * m->d;
+    double *f = st->z;
+    bkp_sim_slopes(m, st->y, m->t);
+    bending_weights(st);
+    first_rates(st);
+    for (size_t i = 0; i < nr; i++)
+        f[i] = st->FE[0][i] + st->FI[0][i];
+    double lam = rms_rel(f, st->y, nr);
+    if (!(lam > 0.0) || !isfinite(lam))
+        return h_rule;
+    double d = 0.01 / lam;
+    for (size_t i = 0; i < nr; i++)
+        st->z[i] = st->y[i] + d * f[i]; /* the probe, in place of F */
+    st->evals++;
+    if (bkp_sim_tension(m, st->z, st->phi1) == BK_OK) {
+        sub_scale(st->phi1, st->phi1, st->phi0, 1.0, m->M);
+        double lp = rms_rel(st->phi1, st->phi0, m->M) / d;
+        if (isfinite(lp))
+            lam = fmax(lam, lp);
+    }
+    double h = START_SAFETY * pow(tol, 1.0 / pair(st)->order) / lam;
+    return fmin(tau0, fmax(h_rule, h));
+}

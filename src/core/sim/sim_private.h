@@ -181,6 +181,10 @@ typedef struct bkp_sim_stepper {
 enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m, int method);
 /* The order of an ARK pair's error estimate (method BK_SIM_ARK or _ARK5). */
 int bkp_sim_ark_order(int method);
+/* ARK's first step at the stepper's y_0 (tension st->phi0), from the
+ * state's and the tension's rates (sim_ark.c); at least h_rule, at most
+ * tau0 */
+double bkp_sim_ark_first_step(bkp_sim_stepper *st, double tol, double h_rule, double tau0);
 void bkp_sim_stepper_free(bkp_sim_stepper *st);
 /* W + g (K - B(phi)) (phi NULL: W + g K) in band storage, factorised. */
 enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi,

@@ -111,9 +111,9 @@ void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, s
  * coupling to a+1 that of edge a when both move, then its friction w_a.
  * inner: both edges exist and row i + 1 moves (a constant, for the
  * compiler: the inner rows have no branch). */
-__attribute__((always_inline)) static inline void
-tension_row(const bkp_sim_model *m, double kb, const double *phi, const double *B, double *A,
-            size_t i, int inner)
+__attribute__((always_inline)) static inline void tension_row(const bkp_sim_model *m, double kb,
+                                                              const double *phi, const double *B,
+                                                              double *A, size_t i, int inner)
 {
     size_t a = i + m->j0; /* node */
     double v = B[3 * i], o = B[3 * i + 1];
