@@ -298,7 +298,8 @@ static void first_rates(bkp_sim_stepper *st)
  * vanishes at its ends), scaled 69 + 20 / 460 + 0.  F_I depends on tau
  * through phi_ref only, at the stage times c_i shared by both tableaus,
  * which the ARK order conditions allow. */
-static void stage_reference(bkp_sim_stepper *st, double h, int i, double *phiref)
+static void stage_reference(bkp_sim_stepper *st, double h, int i, double *phiref, double *scale,
+                            double *shift)
 {
     bkp_sim_model *m = st->m;
     const ark_pair *T = pair(st);
@@ -309,32 +310,52 @@ static void stage_reference(bkp_sim_stepper *st, double h, int i, double *phiref
     if (st->rate_ok > 1)
         dp += ch * (ch + st->h_prev) * st->drift[1];
     double pbar = st->drift[2];
-    if (dp != 0.0 && fabs(dp) <= 0.5 * fabs(pbar)) /* the profile scaled with its mean */
-        sub_scale(phiref, st->phi0, NULL, 1.0 + dp / pbar, m->M);
-    else /* no drift yet, or a mean near 0: shifted */
+    *scale = 1.0;
+    *shift = 0.0;
+    if (dp != 0.0 && fabs(dp) <= 0.5 * fabs(pbar)) { /* the profile scaled with its mean */
+        *scale = 1.0 + dp / pbar;
+        sub_scale(phiref, st->phi0, NULL, *scale, m->M);
+    } else { /* no drift yet, or a mean near 0: shifted */
+        *shift = dp;
         for (size_t e = 0; e < m->M; e++)
             phiref[e] = st->phi0[e] + dp;
+    }
 }
 
 /* Every implicit stage's phi_ref and matrix at the step's start (they
- * depend on y_n and h only), factorised together (bkp_penta_factor_n):
- * stage i's phi_ref at st->phiref + (i - 1) M, its matrix of component c at
- * st->band[(i - 1) d + c].  The bending part is the same for all stages. */
+ * depend on y_n and h only), factorised together as one family
+ * (bkp_penta_factor_family): stage i's matrix of component c, W + g K_kap
+ * - g B(phi_ref) = P_c - alpha_i G - beta_i H with P_c = W + g K_kap, G and
+ * H the tension's matrix of phi_n and of a uniform unit tension
+ * (bkp_sim_band_tension_parts), alpha_i = g/ds^2 times phi_ref's scale and
+ * beta_i = g/ds^2 times its shift, into st->band[(i - 1) d + c]; its
+ * phi_ref at st->phiref + (i - 1) M.  The matrices are never formed. */
 static enum bk_status stage_matrices(bkp_sim_stepper *st, double h)
 {
     bkp_sim_model *m = st->m;
     const ark_pair *T = pair(st);
-    size_t d = m->d, nb = (size_t)(T->ns - 1) * d;
-    double g = T->gam * h;
-    for (size_t c = 0; c < d; c++)
-        bkp_sim_band_bending(m, g, st->kap_on ? st->kap : NULL, c, st->band[c]);
-    for (int i = T->ns - 1; i >= 1; i--) {
-        double *phiref = st->phiref + (size_t)(i - 1) * m->M;
-        stage_reference(st, h, i, phiref);
-        for (size_t c = 0; c < d; c++) /* stage 1's last: its matrix holds the bending */
-            bkp_sim_band_tension(m, g, phiref, st->band[c], st->band[(size_t)(i - 1) * d + c]);
+    size_t d = m->d, n = m->nmov, nb = (size_t)(T->ns - 1) * d;
+    double g = T->gam * h, kb = g / (m->ds * m->ds);
+    bkp_penta_family f = {.G = st->tG, .H = NULL};
+    for (size_t c = 0; c < d; c++) {
+        gsl_matrix_view P = gsl_matrix_view_array(st->bendP + 3 * n * c, n, 3);
+        bkp_sim_band_bending(m, g, st->kap_on ? st->kap : NULL, c, &P.matrix);
+        bkp_sim_band_friction(m, &P.matrix);
     }
-    return bkp_penta_factor_n(st->band, nb);
+    bkp_sim_band_tension_parts(m, st->phi0, st->tG, st->tH);
+    for (int i = 1; i < T->ns; i++) {
+        double scale, shift;
+        stage_reference(st, h, i, st->phiref + (size_t)(i - 1) * m->M, &scale, &shift);
+        for (size_t c = 0; c < d; c++) {
+            size_t j = (size_t)(i - 1) * d + c;
+            f.P[j] = st->bendP + 3 * n * c;
+            f.alpha[j] = kb * scale;
+            f.beta[j] = kb * shift;
+            if (shift != 0.0)
+                f.H = st->tH;
+        }
+    }
+    return bkp_penta_factor_family(&f, st->band, nb);
 }
 
 /* Stage i's implicit solve: r part of Y = (W + gamma h (K_kap - B))^-1 W Z

@@ -238,38 +238,73 @@ __attribute__((always_inline)) static inline int penta_row(double a0, double a1,
     return ok;
 }
 
-/* Row i of a matrix a, downwards (the last two rows without their
- * couplings past the matrix) */
-__attribute__((always_inline)) static inline int penta_down(double *a, size_t i, size_t n,
-                                                            double *v)
+/* What a family has (a constant at every call, for the compiler): P only
+ * (G NULL, plain matrices), P and G (H NULL), all three */
+enum { FAM_P, FAM_PG, FAM_PGH };
+
+/* One matrix of a family: its P, alpha and beta, the family's G and H, and
+ * where its factors go (out may be P: plain matrices, in place) */
+typedef struct fam1 {
+    const double *P, *G, *H;
+    double al, be, *out;
+} fam1;
+
+static fam1 fam_one(const bkp_penta_family *f, size_t j, double *const *out)
 {
-    double *row = a + 3 * i;
-    return penta_row(row[0], i + 1 < n ? row[1] : 0.0, i + 2 < n ? row[2] : 0.0, v, row);
+    return (fam1){f->P[j], f->G, f->H, f->alpha[j], f->beta[j], out[j]};
 }
 
-/* Row i, upwards (i >= 2: its couplings A_i,i-1, A_i,i-2 sit in the rows
- * above, not yet overwritten) */
-__attribute__((always_inline)) static inline int penta_up(double *a, size_t i, double *v)
+/* Entry (i, i + c) of the matrix (c = 0, 1, 2), formed as P - alpha G -
+ * beta H in that order (G, H: c < 2 only) */
+__attribute__((always_inline)) static inline double fam_entry(const fam1 *s, int kind, size_t i,
+                                                              int c)
 {
-    return penta_row(a[3 * i], a[3 * (i - 1) + 1], a[3 * (i - 2) + 2], v, a + 3 * i);
+    double v = (kind == FAM_P ? s->out : s->P)[3 * i + c]; /* in place: one array */
+    if (c < 2 && kind != FAM_P)
+        v -= s->al * s->G[2 * i + c];
+    if (c < 2 && kind == FAM_PGH)
+        v -= s->be * s->H[2 * i + c];
+    return v;
+}
+
+/* Row i downwards (the last two rows without their couplings past the
+ * matrix) */
+__attribute__((always_inline)) static inline int penta_down(const fam1 *s, int kind, size_t i,
+                                                            size_t n, double *v)
+{
+    return penta_row(fam_entry(s, kind, i, 0), i + 1 < n ? fam_entry(s, kind, i, 1) : 0.0,
+                     i + 2 < n ? fam_entry(s, kind, i, 2) : 0.0, v, s->out + 3 * i);
+}
+
+/* Row i upwards (i >= 2: its couplings A_i,i-1, A_i,i-2 are entries of the
+ * rows above, not yet factored) */
+__attribute__((always_inline)) static inline int penta_up(const fam1 *s, int kind, size_t i,
+                                                          double *v)
+{
+    return penta_row(fam_entry(s, kind, i, 0), fam_entry(s, kind, i - 1, 1),
+                     fam_entry(s, kind, i - 2, 2), v, s->out + 3 * i);
 }
 
 /* The middle block of rows k, k+1: A's entries less both halves'
  * eliminations (the downward state vt after row k-1, the upward vb after
  * row k+2), factored into row k */
-static int penta_middle(double *a, size_t k, const double *vt, const double *vb)
+__attribute__((always_inline)) static inline int penta_middle(const fam1 *s, int kind, size_t k,
+                                                              const double *vt, const double *vb)
 {
-    double m00 = a[3 * k] - vt[0] * vt[0] * vt[1] - vt[3] - vb[2] * vb[2] * vb[1];
-    double m01 = a[3 * k + 1] - vt[2] * vt[1] * vt[0] - vb[2] * vb[1] * vb[0];
-    double m11 = a[3 * (k + 1)] - vt[2] * vt[2] * vt[1] - vb[0] * vb[0] * vb[1] - vb[3];
+    double m00 = fam_entry(s, kind, k, 0) - vt[0] * vt[0] * vt[1] - vt[3] - vb[2] * vb[2] * vb[1];
+    double m01 = fam_entry(s, kind, k, 1) - vt[2] * vt[1] * vt[0] - vb[2] * vb[1] * vb[0];
+    double m11 =
+        fam_entry(s, kind, k + 1, 0) - vt[2] * vt[2] * vt[1] - vb[0] * vb[0] * vb[1] - vb[3];
     if (!(m00 > 0.0) || !isfinite(m00))
         return 0;
     double l = m01 / m00, d1 = m11 - l * m01;
     if (!(d1 > 0.0) || !isfinite(d1))
         return 0;
-    a[3 * k] = 1.0 / m00;
-    a[3 * k + 1] = l;
-    a[3 * k + 2] = 1.0 / d1;
+    s->out[3 * k] = 1.0 / m00;
+    s->out[3 * k + 1] = l;
+    s->out[3 * k + 2] = 1.0 / d1;
+    for (int c = 0; c < 3 && kind != FAM_P; c++) /* row k+1 as in place (not read) */
+        s->out[3 * (k + 1) + c] = fam_entry(s, kind, k + 1, c);
     return 1;
 }
 
@@ -299,22 +334,49 @@ __attribute__((always_inline)) static inline int penta_row2(v2 a0, v2 a1, v2 a2,
     return ok;
 }
 
-/* Row i of matrices a and b downwards, and row i upwards (i >= 2), as
- * penta_down and penta_up */
-__attribute__((always_inline)) static inline int penta_down2(double *a, double *b, size_t i,
-                                                             size_t n, v2 *v)
+/* Two matrices of a family, one per lane (fam1's fields, paired) */
+typedef struct fam2 {
+    const double *Pa, *Pb, *G, *H;
+    v2 al, be;
+    double *oa, *ob;
+} fam2;
+
+static fam2 fam_two(const bkp_penta_family *f, size_t ja, size_t jb, double *const *out)
 {
-    double *ra = a + 3 * i, *rb = b + 3 * i;
-    v2 a1 = {ra[1], rb[1]}, a2 = {ra[2], rb[2]}, zero = {0.0, 0.0};
-    return penta_row2((v2){ra[0], rb[0]}, i + 1 < n ? a1 : zero, i + 2 < n ? a2 : zero, v, ra,
-                      rb);
+    return (fam2){
+        f->P[ja], f->P[jb], f->G, f->H, {f->alpha[ja], f->alpha[jb]}, {f->beta[ja], f->beta[jb]},
+        out[ja],  out[jb]};
 }
 
-__attribute__((always_inline)) static inline int penta_up2(double *a, double *b, size_t i, v2 *v)
+/* fam_entry of both, one per lane */
+__attribute__((always_inline)) static inline v2 fam_entry2(const fam2 *s, int kind, size_t i,
+                                                           int c)
 {
-    size_t i1 = 3 * (i - 1) + 1, i2 = 3 * (i - 2) + 2;
-    return penta_row2((v2){a[3 * i], b[3 * i]}, (v2){a[i1], b[i1]}, (v2){a[i2], b[i2]}, v,
-                      a + 3 * i, b + 3 * i);
+    v2 v = kind == FAM_P ? (v2){s->oa[3 * i + c], s->ob[3 * i + c]}
+                         : (v2){s->Pa[3 * i + c], s->Pb[3 * i + c]};
+    if (c < 2 && kind != FAM_P)
+        v -= s->al * s->G[2 * i + c];
+    if (c < 2 && kind == FAM_PGH)
+        v -= s->be * s->H[2 * i + c];
+    return v;
+}
+
+/* Row i of both downwards, and row i upwards (i >= 2), as penta_down and
+ * penta_up */
+__attribute__((always_inline)) static inline int penta_down2(const fam2 *s, int kind, size_t i,
+                                                             size_t n, v2 *v)
+{
+    const v2 zero = {0.0, 0.0};
+    return penta_row2(fam_entry2(s, kind, i, 0), i + 1 < n ? fam_entry2(s, kind, i, 1) : zero,
+                      i + 2 < n ? fam_entry2(s, kind, i, 2) : zero, v, s->oa + 3 * i,
+                      s->ob + 3 * i);
+}
+
+__attribute__((always_inline)) static inline int penta_up2(const fam2 *s, int kind, size_t i,
+                                                           v2 *v)
+{
+    return penta_row2(fam_entry2(s, kind, i, 0), fam_entry2(s, kind, i - 1, 1),
+                      fam_entry2(s, kind, i - 2, 2), v, s->oa + 3 * i, s->ob + 3 * i);
 }
 
 /* The twisted factorisation of nm matrices: two at a time, one per lane
@@ -322,55 +384,118 @@ __attribute__((always_inline)) static inline int penta_up2(double *a, double *b,
  * itself; the matrices' recurrences are independent, so they are
  * interleaved as well (perf, M = 512, ARK's five stage matrices: 3.1 us
  * each one at a time) */
-static int penta_factor_twisted(double *const *a, size_t nm, size_t n)
+__attribute__((always_inline)) static inline int
+penta_factor_twisted(const bkp_penta_family *f, int kind, double *const *out, size_t nm, size_t n)
 {
     v2 vt[BKP_PENTA_MAX / 2][4] = {{{0.0}}}, vb[BKP_PENTA_MAX / 2][4] = {{{0.0}}};
     double wt[4] = {0.0}, wb[4] = {0.0};
     size_t k = (n - 2) / 2, nb = n - 2 - k, np = nm / 2; /* rows above, below the middle */
-    double *odd = nm % 2 ? a[nm - 1] : NULL;
-    int ok = 1;
+    fam2 pr[BKP_PENTA_MAX / 2];
+    for (size_t j = 0; j < np; j++)
+        pr[j] = fam_two(f, 2 * j, 2 * j + 1, out);
+    int odd = nm % 2 != 0, ok = 1;
+    fam1 so = fam_one(f, nm - 1, out);
+    if (np == 0) { /* one matrix */
+        for (size_t i = 0; i < k; i++) {
+            ok &= penta_down(&so, kind, i, n, wt);
+            ok &= penta_up(&so, kind, n - 1 - i, wb);
+        }
+        for (size_t i = k; i < nb; i++)
+            ok &= penta_up(&so, kind, n - 1 - i, wb);
+        return ok && penta_middle(&so, kind, k, wt, wb);
+    }
     for (size_t i = 0; i < k; i++) {
         for (size_t j = 0; j < np; j++) {
-            ok &= penta_down2(a[2 * j], a[2 * j + 1], i, n, vt[j]);
-            ok &= penta_up2(a[2 * j], a[2 * j + 1], n - 1 - i, vb[j]);
+            ok &= penta_down2(&pr[j], kind, i, n, vt[j]);
+            ok &= penta_up2(&pr[j], kind, n - 1 - i, vb[j]);
         }
         if (odd) {
-            ok &= penta_down(odd, i, n, wt);
-            ok &= penta_up(odd, n - 1 - i, wb);
+            ok &= penta_down(&so, kind, i, n, wt);
+            ok &= penta_up(&so, kind, n - 1 - i, wb);
         }
     }
     for (size_t i = k; i < nb; i++) { /* the lower half's one more row */
         for (size_t j = 0; j < np; j++)
-            ok &= penta_up2(a[2 * j], a[2 * j + 1], n - 1 - i, vb[j]);
+            ok &= penta_up2(&pr[j], kind, n - 1 - i, vb[j]);
         if (odd)
-            ok &= penta_up(odd, n - 1 - i, wb);
+            ok &= penta_up(&so, kind, n - 1 - i, wb);
     }
     for (size_t j = 0; j < np && ok; j++)
         for (int l = 0; l < 2; l++) {
             double t[4], b[4];
             for (int q = 0; q < 4; q++)
                 t[q] = vt[j][q][l], b[q] = vb[j][q][l];
-            ok = ok && penta_middle(a[2 * j + l], k, t, b);
+            fam1 s = fam_one(f, 2 * j + (size_t)l, out);
+            ok = ok && penta_middle(&s, kind, k, t, b);
         }
-    return ok && (!odd || penta_middle(odd, k, wt, wb));
+    return ok && (!odd || penta_middle(&so, kind, k, wt, wb));
+}
+
+/* The family's factorisation, or (FAM_P, out[j] = P_j) in place */
+__attribute__((always_inline)) static inline int
+penta_factor_kind(const bkp_penta_family *f, int kind, double *const *out, size_t k, size_t n)
+{
+    if (n >= BKP_PENTA_TWIST)
+        return penta_factor_twisted(f, kind, out, k, n);
+    double v[BKP_PENTA_MAX][4] = {{0.0}};
+    int ok = 1;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < k; j++) {
+            fam1 s = fam_one(f, j, out);
+            ok &= penta_down(&s, kind, i, n, v[j]);
+        }
+    return ok;
+}
+
+/* penta_factor_kind of each kind in a function of its own (one function
+ * with all three took 30 % longer for one plain matrix) */
+__attribute__((noinline)) static int factor_p(const bkp_penta_family *f, double *const *out,
+                                              size_t k, size_t n)
+{
+    return penta_factor_kind(f, FAM_P, out, k, n);
+}
+
+__attribute__((noinline)) static int factor_pg(const bkp_penta_family *f, double *const *out,
+                                               size_t k, size_t n)
+{
+    return penta_factor_kind(f, FAM_PG, out, k, n);
+}
+
+__attribute__((noinline)) static int factor_pgh(const bkp_penta_family *f, double *const *out,
+                                                size_t k, size_t n)
+{
+    return penta_factor_kind(f, FAM_PGH, out, k, n);
+}
+
+static enum bk_status penta_factor_family(const bkp_penta_family *f, double *const *out, size_t k,
+                                          size_t n)
+{
+    int ok = !f->G   ? factor_p(f, out, k, n)
+             : !f->H ? factor_pg(f, out, k, n)
+                     : factor_pgh(f, out, k, n);
+    return ok ? BK_OK : BK_ETOL;
 }
 
 enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k)
 {
     if (k == 0 || k > BKP_PENTA_MAX)
         return BK_EDOM;
-    size_t n = AB[0]->size1;
-    double *a[BKP_PENTA_MAX];
+    bkp_penta_family f = {.G = NULL, .H = NULL};
+    double *out[BKP_PENTA_MAX];
     for (size_t j = 0; j < k; j++)
-        a[j] = AB[j]->data;
-    if (n >= BKP_PENTA_TWIST)
-        return penta_factor_twisted(a, k, n) ? BK_OK : BK_ETOL;
-    double v[BKP_PENTA_MAX][4] = {{0.0}};
-    int ok = 1;
-    for (size_t i = 0; i < n; i++)
-        for (size_t j = 0; j < k; j++)
-            ok &= penta_down(a[j], i, n, v[j]);
-    return ok ? BK_OK : BK_ETOL;
+        f.P[j] = out[j] = AB[j]->data;
+    return penta_factor_family(&f, out, k, AB[0]->size1);
+}
+
+enum bk_status bkp_penta_factor_family(const bkp_penta_family *f, gsl_matrix *const *out,
+                                       size_t k)
+{
+    if (k == 0 || k > BKP_PENTA_MAX)
+        return BK_EDOM;
+    double *o[BKP_PENTA_MAX];
+    for (size_t j = 0; j < k; j++)
+        o[j] = out[j]->data;
+    return penta_factor_family(f, o, k, out[0]->size1);
 }
 
 /* L z = b, then D L^T x = z, downwards for all n rows (below

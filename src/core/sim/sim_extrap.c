@@ -60,7 +60,7 @@ static enum bk_status sequence(bkp_sim_stepper *st, int n, double H, double *out
 {
     bkp_sim_model *m = st->m;
     double h = H / n;
-    enum bk_status s = bkp_sim_factor(m, h, NULL, st->band[n - 1]);
+    enum bk_status s = bkp_sim_factor(m, h, st->band[n - 1]);
     if (s != BK_OK)
         return s;
     s = substep(st, st->y, st->phi0, h, st->band[n - 1], out);

@@ -206,7 +206,7 @@ static enum bk_status implicit_step(bkp_sim_noise *nz, bkp_sim_model *m, gsl_rng
                                     const double *r, double h)
 {
     size_t M = m->M, d = m->d;
-    if (bkp_sim_factor(m, h, NULL, nz->AB) != BK_OK)
+    if (bkp_sim_factor(m, h, nz->AB) != BK_OK)
         return BK_ETOL; /* W + h K is positive definite: cannot happen */
     for (size_t c = 0; c < d; c++) {
         random_force(nz, m, rng, h, c);

@@ -62,6 +62,19 @@ enum bk_status bkp_penta_factor(gsl_matrix *AB);
  * not positive definite (the others may then be left half done). */
 #define BKP_PENTA_MAX 16
 enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k);
+/* A family of k <= BKP_PENTA_MAX such matrices over n rows, A_j = P_j -
+ * alpha_j G - beta_j H (sim_ark.c's stage matrices): P_j in the band
+ * storage (n x 3; several j may share one), G and H n x 2 (the diagonal
+ * and the first off-diagonal, 2 i + c; H NULL: beta_j = 0), each entry
+ * formed in that order.  Factored into out[j] (n x 3), bit for bit what
+ * bkp_penta_factor makes of the formed A_j; P, G, H are not written. */
+typedef struct bkp_penta_family {
+    const double *P[BKP_PENTA_MAX];
+    double alpha[BKP_PENTA_MAX], beta[BKP_PENTA_MAX];
+    const double *G, *H;
+} bkp_penta_family;
+enum bk_status bkp_penta_factor_family(const bkp_penta_family *f, gsl_matrix *const *out,
+                                       size_t k);
 void bkp_penta_solve(const gsl_matrix *LD, double *x);
 /* The rod's own modes on the grid (sim_modes.c): the free rod's bending
  * modes W_n (free ends, n = 1 .. M-2) or the sines (hinged, n = 1 .. M-1). */
@@ -167,6 +180,8 @@ typedef struct bkp_sim_stepper {
                                           component c at (i - 1) d + c */
     double *kap, *kc;    /* ARK: bending weight per curvature (sim_ark.c), kap c; (M+1) d */
     double *phiref;      /* ARK: stage i's phi_ref at (i - 1) M, (STAGES - 1) M    */
+    double *bendP;       /* ARK: W + g K_kap of component c at 3 nmov c (sim_ark.c) */
+    double *tG, *tH;     /* ARK: the stage matrices' tension parts, 2 nmov each  */
     double drift[3];     /* ARK: the mean tension's divided differences (sim_step.c) */
     double h_prev;       /* ARK: the last accepted step                            */
     int rate_ok;         /* ARK: 0 at a realisation's start, 1: drift[0] set, 2: both */
@@ -186,21 +201,18 @@ int bkp_sim_ark_order(int method);
  * tau0 */
 double bkp_sim_ark_first_step(bkp_sim_stepper *st, double tol, double h_rule, double tau0);
 void bkp_sim_stepper_free(bkp_sim_stepper *st);
-/* W + g (K - B(phi)) (phi NULL: W + g K) in band storage, factorised. */
-enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi,
-                              gsl_matrix *AB);
-/* The same with the bending weighted per curvature, K_kap = D^T diag(kap) D
- * / ds^4 (kap[j d + comp], j the interior node; NULL: K), component comp. */
-enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
-                                    const double *kap, size_t comp, gsl_matrix *AB);
-/* bkp_sim_factor_kappa in two parts, for matrices factorised together
- * (bkp_penta_factor_n): g K_kap into AB; then AB = bend + W - g B(phi)
- * (phi NULL: bend + W; bend may be AB), in the order that function adds
- * them. */
+/* W + g K in band storage, factorised (sim_step.c). */
+enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, gsl_matrix *AB);
+/* The implicit matrices' parts, in the band storage: g K_kap into AB, K_kap
+ * = D^T diag(kap) D / ds^4 (kap[j d + comp] per curvature, j the interior
+ * node; NULL: K), component comp; W added to AB's diagonal; and the
+ * tension's part of ARK's stage matrices (bkp_penta_family), 2 nmov each:
+ * G = ds^2 B(phi) (diagonal phi_{a-1} + phi_a, off-diagonal -phi_a; the
+ * ends' missing edges 0) and H the same of a uniform unit tension. */
 void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
                           gsl_matrix *AB);
-void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi,
-                          const gsl_matrix *bend, gsl_matrix *AB);
+void bkp_sim_band_friction(const bkp_sim_model *m, gsl_matrix *AB);
+void bkp_sim_band_tension_parts(const bkp_sim_model *m, const double *phi, double *G, double *H);
 /* One attempt of step h from st->y (tension st->phi0): the end into
  * st->ynew, its tension into st->phin, the error estimate over tol into *e. */
 enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e);

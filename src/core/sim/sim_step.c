@@ -50,7 +50,10 @@ enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m, int m
     for (size_t k = 0; k < (ark ? (BKP_SIM_STAGES - 1) * m->d : BKP_SIM_ORDER); k++)
         if ((st->band[k] = gsl_matrix_alloc(m->nmov, 3)) == NULL)
             return BK_ENOMEM;
-    if (ark && (!(st->kap = calloc((m->M + 1) * m->d, sizeof(double))) ||
+    if (ark && (!(st->bendP = calloc(3 * m->nmov * m->d, sizeof(double))) ||
+                !(st->tG = calloc(2 * m->nmov, sizeof(double))) ||
+                !(st->tH = calloc(2 * m->nmov, sizeof(double))) ||
+                !(st->kap = calloc((m->M + 1) * m->d, sizeof(double))) ||
                 !(st->kc = calloc((m->M + 1) * m->d, sizeof(double))) ||
                 !(st->phiref = calloc((BKP_SIM_STAGES - 1) * m->M, sizeof(double)))))
         return BK_ENOMEM;
@@ -67,8 +70,8 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st)
 {
     if (st == NULL)
         return;
-    double *v[] = {st->work, st->y,    st->z,   st->ynew, st->phi0,  st->phin,
-                   st->phi1, st->phi2, st->kap, st->kc,   st->phiref};
+    double *v[] = {st->work, st->y,   st->z,  st->ynew,   st->phi0,  st->phin, st->phi1,
+                   st->phi2, st->kap, st->kc, st->phiref, st->bendP, st->tG,   st->tH};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         free(v[i]);
     if (st->b)
@@ -79,7 +82,7 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st)
     memset(st, 0, sizeof *st);
 }
 
-/* bkp_sim_factor_kappa's two parts (below) */
+/* The implicit matrices' parts (sim_private.h) */
 void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
                           gsl_matrix *AB)
 {
@@ -106,69 +109,34 @@ void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, s
 #undef KJ
 }
 
-/* Row i of bkp_sim_band_tension: node a = i + j0 gets -kb phi of its edges
- * a-1 and a (in that order, as a loop over the edges would add them), the
- * coupling to a+1 that of edge a when both move, then its friction w_a.
- * inner: both edges exist and row i + 1 moves (a constant, for the
- * compiler: the inner rows have no branch). */
-__attribute__((always_inline)) static inline void tension_row(const bkp_sim_model *m, double kb,
-                                                              const double *phi, const double *B,
-                                                              double *A, size_t i, int inner)
+void bkp_sim_band_friction(const bkp_sim_model *m, gsl_matrix *AB)
 {
-    size_t a = i + m->j0; /* node */
-    double v = B[3 * i], o = B[3 * i + 1];
-    if (inner || a >= 1)
-        v -= kb * phi[a - 1];
-    if (inner || a < m->M)
-        v -= kb * phi[a];
-    if (inner || i + 1 < m->nmov)
-        o += kb * phi[a];
-    A[3 * i] = v + m->w[a];
-    A[3 * i + 1] = o;
-    A[3 * i + 2] = B[3 * i + 2];
+    for (size_t i = 0; i < m->nmov; i++)
+        AB->data[3 * i] += m->w[i + m->j0];
 }
 
-void bkp_sim_band_tension(const bkp_sim_model *m, double g, const double *phi,
-                          const gsl_matrix *bend, gsl_matrix *AB)
+void bkp_sim_band_tension_parts(const bkp_sim_model *m, const double *phi, double *G, double *H)
 {
-    size_t n = m->nmov, i = 0;
-    double kb = g / (m->ds * m->ds);
-    const double *B = bend->data;
-    double *A = AB->data;
-    if (phi == NULL) { /* no tension term: the bending and the friction */
-        for (; i < n; i++) {
-            A[3 * i] = B[3 * i] + m->w[i + m->j0];
-            A[3 * i + 1] = B[3 * i + 1];
-            A[3 * i + 2] = B[3 * i + 2];
-        }
-        return;
+    size_t n = m->nmov, M = m->M;
+    for (size_t i = 0; i < n; i++) {
+        size_t a = i + m->j0; /* node: its edges a-1 and a, the coupling to a+1 by edge a */
+        double ga = a >= 1 ? phi[a - 1] : 0.0, gb = a < M ? phi[a] : 0.0;
+        G[2 * i] = ga + gb;
+        G[2 * i + 1] = i + 1 < n ? -phi[a] : 0.0;
+        H[2 * i] = (a >= 1 ? 1.0 : 0.0) + (a < M ? 1.0 : 0.0);
+        H[2 * i + 1] = i + 1 < n ? -1.0 : 0.0;
     }
-    if (m->j0 == 0 && n > 0) /* a free end's node 0: no edge before it */
-        tension_row(m, kb, phi, B, A, i++, 0);
-    for (; i + 1 < n; i++)
-        tension_row(m, kb, phi, B, A, i, 1);
-    if (i < n) /* the last row: no row i + 1, and at a free end no edge after it */
-        tension_row(m, kb, phi, B, A, i, 0);
 }
 
-/* W + g (K_kap - B(phi)) (phi NULL: no tension term; kap NULL: K) over the
- * movable nodes, K_kap = D^T diag(kap) D / ds^4 (D: second differences at
- * the interior nodes, kap[j d + comp] a weight per curvature, 1 for K),
- * B(phi) the tension force's matrix ((phi_{j-1} + phi_j)/ds^2 on the
- * diagonal, -phi_j/ds^2 beside it), in GSL's symmetric band storage
- * AB(i, k) = A(i, i + k), and its LDL^T factors (bkp_penta_factor).  BK_ETOL if it is not
- * positive definite. */
-enum bk_status bkp_sim_factor_kappa(const bkp_sim_model *m, double g, const double *phi,
-                                    const double *kap, size_t comp, gsl_matrix *AB)
+/* W + g K over the movable nodes (D: second differences at the interior
+ * nodes, K = D^T D / ds^4), in GSL's symmetric band storage AB(i, k) =
+ * A(i, i + k), and its LDL^T factors (bkp_penta_factor).  BK_ETOL if it is
+ * not positive definite. */
+enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, gsl_matrix *AB)
 {
-    bkp_sim_band_bending(m, g, kap, comp, AB);
-    bkp_sim_band_tension(m, g, phi, AB, AB);
+    bkp_sim_band_bending(m, g, NULL, 0, AB);
+    bkp_sim_band_friction(m, AB);
     return bkp_penta_factor(AB);
-}
-
-enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, const double *phi, gsl_matrix *AB)
-{
-    return bkp_sim_factor_kappa(m, g, phi, NULL, 0, AB);
 }
 
 /* ARK's drift of the mean tension pbar after an accepted step H (phi0 ->
