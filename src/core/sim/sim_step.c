@@ -83,30 +83,51 @@ void bkp_sim_stepper_free(bkp_sim_stepper *st)
 }
 
 /* The implicit matrices' parts (sim_private.h) */
+/* Row i of bkp_sim_band_bending (node a = i + j0): K_kap = D^T diag(kap) D,
+ * the curvature at node j (1 .. M-1) adds kap_j (1, -2, 1)^T (1, -2, 1) on
+ * nodes j-1, j, j+1; entries summed in the order of j.  kj(n): the weight
+ * of node n's curvature (0 at the ends).  inner: the curvatures of nodes
+ * a-1, a, a+1 all exist and rows i+1, i+2 move; plain: kap NULL (each
+ * weight k); constants, for the compiler. */
+__attribute__((always_inline)) static inline void bending_row(const bkp_sim_model *m, double k,
+                                                              const double *kap, size_t comp,
+                                                              size_t i, int inner, int plain,
+                                                              double *A)
+{
+    size_t M = m->M, a = i + m->j0, n = m->nmov;
+#define KJ(q) ((inner || ((q) >= 1 && (q) < M)) ? (plain ? k : k * kap[(q)*m->d + comp]) : 0.0)
+    double km = inner || a >= 1 ? KJ(a - 1) : 0.0, k0 = KJ(a), kp = KJ(a + 1), v = 0.0;
+#undef KJ
+    v += km;
+    v += 4.0 * k0;
+    v += kp;
+    A[3 * i] = v;
+    v = 0.0;
+    v += -2.0 * k0;
+    v += -2.0 * kp;
+    A[3 * i + 1] = inner || i + 1 < n ? v : 0.0;
+    A[3 * i + 2] = inner || i + 2 < n ? kp : 0.0;
+}
+
 void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
                           gsl_matrix *AB)
 {
-    size_t M = m->M, j0 = m->j0, n = m->nmov;
+    size_t M = m->M, j0 = m->j0, n = m->nmov, i = 0;
     double k = g / (m->ds * m->ds * m->ds * m->ds);
     double *A = AB->data;
-    /* K_kap = D^T diag(kap) D: the curvature at node j (1 .. M-1) adds
-     * kap_j (1, -2, 1)^T (1, -2, 1) on nodes j-1, j, j+1; entries summed in
-     * the order of j.  kj(n): the weight of node n's curvature (0 at the ends). */
-#define KJ(n) ((n) >= 1 && (n) < M ? (kap ? k * kap[(n)*m->d + comp] : k) : 0.0)
-    for (size_t i = 0; i < n; i++) {
-        size_t a = i + j0; /* node */
-        double km = a >= 1 ? KJ(a - 1) : 0.0, k0 = KJ(a), kp = KJ(a + 1), v = 0.0;
-        v += km;
-        v += 4.0 * k0;
-        v += kp;
-        A[3 * i] = v;
-        v = 0.0;
-        v += -2.0 * k0;
-        v += -2.0 * kp;
-        A[3 * i + 1] = i + 1 < n ? v : 0.0;
-        A[3 * i + 2] = i + 2 < n ? kp : 0.0;
-    }
-#undef KJ
+    /* the inner rows: nodes 2 .. M-2, and rows i+1, i+2 move */
+    size_t lo = j0 >= 2 ? 0 : 2 - j0, hi = M >= 2 + j0 ? M - 2 - j0 : 0;
+    hi = n >= 2 && hi > n - 3 ? n - 3 : hi;
+    for (; i < n && i < lo; i++)
+        bending_row(m, k, kap, comp, i, 0, kap == NULL, A);
+    if (kap == NULL)
+        for (; i <= hi && n >= 3; i++)
+            bending_row(m, k, NULL, comp, i, 1, 1, A);
+    else
+        for (; i <= hi && n >= 3; i++)
+            bending_row(m, k, kap, comp, i, 1, 0, A);
+    for (; i < n; i++)
+        bending_row(m, k, kap, comp, i, 0, kap == NULL, A);
 }
 
 void bkp_sim_band_friction(const bkp_sim_model *m, gsl_matrix *AB)
