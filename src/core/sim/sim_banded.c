@@ -47,22 +47,29 @@ typedef struct tri_chains {
 } tri_chains;
 
 /* A lane's minor out of [2^-400, 2^400] brought back to [1/2, 1) with its
- * partner tm (exactly, by a power of 2); 0 if it is zero or not finite */
-static int tri_rescale(tri_chains *c)
+ * partner tm (exactly, by a power of 2); ok 0 if it is zero or not
+ * finite.  By value, out of line: the chains stay in registers on the
+ * common path (through a pointer, every row stored them). */
+typedef struct tri_scaled {
+    v2 th, tm;
+    int ok;
+} tri_scaled;
+
+__attribute__((noinline, cold)) static tri_scaled tri_rescale(v2 th, v2 tm)
 {
-    int ok = 1;
+    tri_scaled r = {th, tm, 1};
     for (int l = 0; l < 2; l++) {
-        double tn = c->th[l], at = fabs(tn);
+        double tn = th[l], at = fabs(tn);
         if (!(tn != 0.0) || !isfinite(tn))
-            ok = 0;
+            r.ok = 0;
         else if (!(at <= MINOR_BIG) || !(at >= MINOR_SMALL)) {
             int ex;
             (void)frexp(tn, &ex);
-            c->th[l] = ldexp(tn, -ex);
-            c->tm[l] = ldexp(c->tm[l], -ex);
+            r.th[l] = ldexp(tn, -ex);
+            r.tm[l] = ldexp(tm[l], -ex);
         }
     }
-    return ok;
+    return r;
 }
 
 /* The next row of both chains, per lane: diagonal dg, couplings cin (of
@@ -84,8 +91,12 @@ __attribute__((always_inline)) static inline int tri_row(tri_chains *c, v2 dg, v
     v2 at = abs2(tn);
     mask2 in = (at <= MINOR_BIG) & (at >= MINOR_SMALL);
     int ok = 1;
-    if (!(in[0] & in[1]))
-        ok = tri_rescale(c);
+    if (!(in[0] & in[1])) {
+        tri_scaled r = tri_rescale(c->th, c->tm);
+        c->th = r.th;
+        c->tm = r.tm;
+        ok = r.ok;
+    }
     v2 l = cin * c->ia;
     *mult = cout * c->ia;
     c->ia = c->tm / c->th;
