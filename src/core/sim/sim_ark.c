@@ -399,16 +399,15 @@ static enum bk_status explicit_stage(bkp_sim_stepper *st, int stage, const doubl
     if (s != BK_OK)
         return s;
     sub_scale(dphi, FE + nr, phiref, 1.0, M);
-    bkp_sim_tension_force(m, dphi, m->force);
-    if (!st->kap_on) { /* K_kap = K */
-        if (d == 1)
-            mul(FE, m->iw, m->force, M + 1);
-        else
-            for (size_t j = 0; j <= M; j++)
-                for (size_t c = 0; c < d; c++)
-                    FE[j * d + c] = m->iw[j] * m->force[j * d + c];
+    if (!st->kap_on) { /* K_kap = K: the force times iw, which is 1 exactly inside */
+        bkp_sim_tension_force(m, dphi, FE);
+        for (size_t c = 0; c < d; c++) {
+            FE[c] *= m->iw[0];
+            FE[M * d + c] *= m->iw[M];
+        }
         return BK_OK;
     }
+    bkp_sim_tension_force(m, dphi, m->force);
     bend_kappa(st, FE); /* K_kap r, then the rate */
     for (size_t j = 0; j <= M; j++)
         for (size_t c = 0; c < d; c++) {

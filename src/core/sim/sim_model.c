@@ -525,13 +525,22 @@ static int all_finite(const double *x, size_t n)
 static int phi_rest(const double *restrict y, const double *restrict z, double p0, size_t M,
                     double *restrict phi)
 {
-    v2 s2 = {0.0, 0.0};
+    v2 s2 = {0.0, 0.0}, s4 = s2; /* two sums in flight */
     size_t k = 1;
+    for (; k + 3 < M; k += 4) {
+        v2 p = load2(y + k - 1) - p0 * load2(z + k - 1);
+        v2 q = load2(y + k + 1) - p0 * load2(z + k + 1);
+        store2(phi + k, p);
+        store2(phi + k + 2, q);
+        s2 += 0.0 * p;
+        s4 += 0.0 * q;
+    }
     for (; k + 1 < M; k += 2) {
         v2 p = load2(y + k - 1) - p0 * load2(z + k - 1);
         store2(phi + k, p);
         s2 += 0.0 * p;
     }
+    s2 += s4;
     double s = s2[0] + s2[1];
     for (; k < M; k++) {
         phi[k] = y[k - 1] - p0 * z[k - 1];
