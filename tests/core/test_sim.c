@@ -609,6 +609,39 @@ static void test_retries(void)
            ss.rejected, ss.steps);
 }
 
+/* ARK's first step from the state's and the tension's rates (sim_ark.c,
+ * bkp_sim_ark_first_step): hinged flat N = 8, eps0 = 1e-6, tol 1e-8, tau
+ * to 1e-2.  The grid's rule, 1e-3 ds^4, started at 6e-11 (M = 64) and
+ * 3.7e-12 (M = 128) and took 5 and 9 attempts of growth (177 attempts at
+ * M = 128); from the rates the first step is about 4.6e-8 on both grids,
+ * the run's smallest, and both take 169 + 2 attempts: the count is the
+ * accuracy's, not the grid's. */
+static void test_first_step(void)
+{
+    const double tau[5] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
+    size_t att[2];
+    for (int k = 0; k < 2; k++) {
+        bk_sim_params p = bkt_sim_hinged(8, k ? 128 : 64, 1e-6, 1e-8);
+        p.method = BK_SIM_ARK;
+        bk_error e;
+        bk_sim *s = bk_sim_alloc(&p, &e);
+        bkt_ok(s && bk_sim_run(s, tau, 5, 1, &e) == BK_OK, "first step, M = %zu (%s)", p.M,
+               e.msg);
+        bk_sim_stats ss;
+        bk_sim_stats_get(s, &ss);
+        bk_sim_free(s);
+        double rule = 1e-3 * pow(ss.ds, 4.0);
+        att[k] = ss.steps + ss.rejected;
+        bkt_ok(ss.h_min > 1e-8 && ss.h_min > 100.0 * rule,
+               "M = %zu: the smallest step %.3g, from the rates (the grid's rule: %.3g)", p.M,
+               ss.h_min, rule);
+        bkt_ok(att[k] <= 174, "M = %zu: %zu attempts, at most 174 (the rule took 177 at 128)",
+               p.M, att[k]);
+    }
+    bkt_ok(att[0] + 2 >= att[1] && att[1] + 2 >= att[0],
+           "the attempts are the accuracy's: %zu at M = 64, %zu at 128", att[0], att[1]);
+}
+
 int main(void)
 {
     bk_library_init();
@@ -637,5 +670,6 @@ int main(void)
     test_time_order(BK_SIM_ARK5);
     test_methods_agree();
     test_retries();
+    test_first_step();
     return bkt_done("test_sim");
 }
