@@ -1237,13 +1237,13 @@ components:
                 realisations: 1
                 seed: 1
                 tol: 1.0e-07
-                integrator: extrapolation
+                integrator: "extrapolation"
                 noise: null
                 effects: {"simulated": [], "left_out": [{"effect": "thermal_noise", "why": "not asked: the rod relaxes without the solvent's noise (a quench to zero temperature), as the theory does; ask effects thermal_noise with noise.lp"}, {"effect": "longitudinal_bending", "why": "the longitudinal bending terms of Eq. parallel-eq-motion are O(eps Q^2) against the bulk tension (Eq. tension-integral-eq): left out unless asked for"}]}
-                cost: {"estimated_seconds": 0.17242670223681106, "estimated_steps": 334.16027565273464}
-                stats: {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007935553170059142}
+                cost: {"estimated_seconds": 0.043106675559202765, "estimated_steps": 334.16027565273464}
+                stats: {"steps": 405, "rejected": 0, "evals": 3241, "h_min": 3.725290298461914e-12, "h_max": 0.0007933179806859308}
                 accuracy: {"tol": 1.0e-07, "error_estimate": 1.0e-06}
-                times: [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1.0e-08}, "tension_mean": {"value": 97.09405266298387, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174661135530053e-06}, "Phi_mid": {"value": 0.015510508432759511, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.000249126195746935}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1.0e-08}, "tension_mean": {"value": 9.869113287285472, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.01921624657004e-05}, "Phi_mid": {"value": 0.20404217097025876, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.909530088235179e-06}}]
+                times: [{"tau": 0.0001, "theory": {"solver": "confined", "dropped": 1.0e-08}, "tension_mean": {"value": 97.0940526633428, "error": 0.0, "theory": {"value": 97.09465218955921, "error": 8.805876722852177e-12}, "z": null, "rel": -6.174657438894354e-06}, "Phi_mid": {"value": 0.015510508432746367, "error": 0.0, "theory": {"value": 0.01551437346960139, "error": 4.816716802096731e-17}, "z": null, "rel": -0.0002491261965941494}}, {"tau": 0.01, "theory": {"solver": "confined", "dropped": 1.0e-08}, "tension_mean": {"value": 9.869113287289464, "error": 0.0, "theory": {"value": 9.869608664287023, "error": 1.753200852870943e-14}, "z": null, "rel": -5.019216206127972e-05}, "Phi_mid": {"value": 0.20404217097162192, "error": 0.0, "theory": {"value": 0.20404178134633802, "error": 2.4134904974451205e-16}, "z": null, "rel": 1.9095367690217132e-06}}]
             modes:
               summary: The mode spectrum beside the confined-rod solver's
               description: 'A hinged rod, two flat deterministic modes, M = 16: the simulated ε_n and the confined solver''s own ε_n(τ) (`theory.value`), differing by the grid''s O(ds²) (q̃_n instead of q_n); the modes beyond N are predicted 0 and not compared (below the simulation''s floor), and with one realisation every `z` is null.'
