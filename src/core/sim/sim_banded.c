@@ -26,7 +26,11 @@
  * matrix's 0.85 us instead of 1.66 us).  The arithmetic per row is the
  * one-ended elimination's; the pivots of the lower half are those of the
  * reversed matrix, and the results differ from the one-ended ones by
- * rounding only (the simulator's tension at tol 1e-8 by ~1e-11). */
+ * rounding only (the simulator's tension at tol 1e-8 by ~1e-11).  The
+ * tridiagonal's two halves run in the two lanes of one v2 (one division
+ * for both pivots: 1.30 -> 1.19 us at n = 511), as do pairs of
+ * pentadiagonal matrices; ARK's stage matrices are factored from their
+ * parts, never formed (bkp_penta_factor_family). */
 #include <math.h>
 
 #include "sim_private.h"
