@@ -285,7 +285,8 @@ static void first_rates(bkp_sim_stepper *st)
  * p the quadratic drift of the mean tension pbar through the last three
  * accepted steps (sim_step.c; linear after one step, 0 on a realisation's
  * first): the profile scaled with its mean (shifted instead while the drift
- * exceeds half the mean), into phiref.  The tension's change within a
+ * exceeds half the mean), into phiref, phi_n times *scale plus *shift
+ * (one of them 1 or 0).  The tension's change within a
  * step, B(phi - phi_n) on the grid modes, is a rate ~ h (dphi/dtau) q^2
  * that limits the explicit part on fine grids (steps ~ M); with the drift
  * in the implicit part only what it misses is left explicit.  Measured,
