@@ -323,11 +323,6 @@ __attribute__((always_inline)) static inline int penta_middle(const fam1 *s, int
     return 1;
 }
 
-enum bk_status bkp_penta_factor(gsl_matrix *AB)
-{
-    return bkp_penta_factor_n(&AB, 1);
-}
-
 /* penta_row on two matrices at once, one per lane of v2 (sim_private.h):
  * each lane's operations are penta_row's, so each matrix's factors are
  * bit for bit those of penta_row; the reciprocals of both in one
@@ -491,15 +486,10 @@ static enum bk_status penta_factor_family(const bkp_penta_family *f, double *con
     return ok ? BK_OK : BK_ETOL;
 }
 
-enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k)
+enum bk_status bkp_penta_factor(gsl_matrix *AB)
 {
-    if (k == 0 || k > BKP_PENTA_MAX)
-        return BK_EDOM;
-    bkp_penta_family f = {.G = NULL, .H = NULL};
-    double *out[BKP_PENTA_MAX];
-    for (size_t j = 0; j < k; j++)
-        f.P[j] = out[j] = AB[j]->data;
-    return penta_factor_family(&f, out, k, AB[0]->size1);
+    bkp_penta_family f = {.P = {AB->data}, .G = NULL, .H = NULL}; /* plain, in place */
+    return penta_factor_family(&f, &AB->data, 1, AB->size1);
 }
 
 enum bk_status bkp_penta_factor_family(const bkp_penta_family *f, gsl_matrix *const *out,

@@ -56,18 +56,16 @@ enum bk_status bkp_tridiag_solve2(size_t n, const double *dg, const double *up, 
  * band storage (n x 3, AB(i, k) = A(i, i + k)) factored in place, LDL^T;
  * BK_ETOL if a pivot is not positive.  Then x <- A^-1 x. */
 enum bk_status bkp_penta_factor(gsl_matrix *AB);
-/* The same for k <= BKP_PENTA_MAX matrices of one size at once, each as
- * bkp_penta_factor would, bit for bit: the rows' recurrences are
- * latency-bound, and k independent ones share a pass.  BK_ETOL if any is
- * not positive definite (the others may then be left half done). */
-#define BKP_PENTA_MAX 16
-enum bk_status bkp_penta_factor_n(gsl_matrix *const *AB, size_t k);
 /* A family of k <= BKP_PENTA_MAX such matrices over n rows, A_j = P_j -
  * alpha_j G - beta_j H (sim_ark.c's stage matrices): P_j in the band
  * storage (n x 3; several j may share one), G and H n x 2 (the diagonal
  * and the first off-diagonal, 2 i + c; H NULL: beta_j = 0), each entry
  * formed in that order.  Factored into out[j] (n x 3), bit for bit what
- * bkp_penta_factor makes of the formed A_j; P, G, H are not written. */
+ * bkp_penta_factor makes of the formed A_j; P, G, H are not written.  The
+ * rows' recurrences are latency-bound, and the k independent ones share a
+ * pass.  BK_ETOL if any is not positive definite (the others may then be
+ * left half done). */
+#define BKP_PENTA_MAX 16
 typedef struct bkp_penta_family {
     const double *P[BKP_PENTA_MAX];
     double alpha[BKP_PENTA_MAX], beta[BKP_PENTA_MAX];
