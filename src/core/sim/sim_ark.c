@@ -343,7 +343,7 @@ static enum bk_status stage_matrices(bkp_sim_stepper *st, double h)
         bkp_sim_band_bending(m, g, st->kap_on ? st->kap : NULL, c, &P.matrix);
         bkp_sim_band_friction(m, &P.matrix);
     }
-    bkp_sim_band_tension_parts(m, st->phi0, st->tG, st->tH);
+    bkp_sim_band_tension_parts(m, st->phi0, st->tG); /* st->tH: at init */
     for (int i = 1; i < T->ns; i++) {
         double scale, shift;
         stage_reference(st, h, i, st->phiref + (size_t)(i - 1) * m->M, &scale, &shift);

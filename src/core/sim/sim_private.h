@@ -179,7 +179,8 @@ typedef struct bkp_sim_stepper {
     double *kap, *kc;    /* ARK: bending weight per curvature (sim_ark.c), kap c; (M+1) d */
     double *phiref;      /* ARK: stage i's phi_ref at (i - 1) M, (STAGES - 1) M    */
     double *bendP;       /* ARK: W + g K_kap of component c at 3 nmov c (sim_ark.c) */
-    double *tG, *tH;     /* ARK: the stage matrices' tension parts, 2 nmov each  */
+    double *tG, *tH;     /* ARK: the stage matrices' tension parts, 2 nmov each (tH,
+                            the geometry's, set at init; sim_ark.c) */
     double drift[3];     /* ARK: the mean tension's divided differences (sim_step.c) */
     double h_prev;       /* ARK: the last accepted step                            */
     int rate_ok;         /* ARK: 0 at a realisation's start, 1: drift[0] set, 2: both */
@@ -204,13 +205,13 @@ enum bk_status bkp_sim_factor(const bkp_sim_model *m, double g, gsl_matrix *AB);
 /* The implicit matrices' parts, in the band storage: g K_kap into AB, K_kap
  * = D^T diag(kap) D / ds^4 (kap[j d + comp] per curvature, j the interior
  * node; NULL: K), component comp; W added to AB's diagonal; and the
- * tension's part of ARK's stage matrices (bkp_penta_family), 2 nmov each:
+ * tension's part of ARK's stage matrices (bkp_penta_family), 2 nmov:
  * G = ds^2 B(phi) (diagonal phi_{a-1} + phi_a, off-diagonal -phi_a; the
- * ends' missing edges 0) and H the same of a uniform unit tension. */
+ * ends' missing edges 0), phi NULL: of a uniform unit tension (H). */
 void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, size_t comp,
                           gsl_matrix *AB);
 void bkp_sim_band_friction(const bkp_sim_model *m, gsl_matrix *AB);
-void bkp_sim_band_tension_parts(const bkp_sim_model *m, const double *phi, double *G, double *H);
+void bkp_sim_band_tension_parts(const bkp_sim_model *m, const double *phi, double *G);
 /* One attempt of step h from st->y (tension st->phi0): the end into
  * st->ynew, its tension into st->phin, the error estimate over tol into *e. */
 enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, double *e);

@@ -57,6 +57,8 @@ enum bk_status bkp_sim_stepper_init(bkp_sim_stepper *st, bkp_sim_model *m, int m
                 !(st->kc = calloc((m->M + 1) * m->d, sizeof(double))) ||
                 !(st->phiref = calloc((BKP_SIM_STAGES - 1) * m->M, sizeof(double)))))
         return BK_ENOMEM;
+    if (ark)
+        bkp_sim_band_tension_parts(m, NULL, st->tH); /* geometry only */
     st->T = st->work;
     for (int i = 0; ark && i < BKP_SIM_STAGES; i++) {
         st->FE[i] = st->work + (size_t)i * ny;
@@ -136,16 +138,15 @@ void bkp_sim_band_friction(const bkp_sim_model *m, gsl_matrix *AB)
         AB->data[3 * i] += m->w[i + m->j0];
 }
 
-void bkp_sim_band_tension_parts(const bkp_sim_model *m, const double *phi, double *G, double *H)
+void bkp_sim_band_tension_parts(const bkp_sim_model *m, const double *phi, double *G)
 {
     size_t n = m->nmov, M = m->M;
     for (size_t i = 0; i < n; i++) {
         size_t a = i + m->j0; /* node: its edges a-1 and a, the coupling to a+1 by edge a */
-        double ga = a >= 1 ? phi[a - 1] : 0.0, gb = a < M ? phi[a] : 0.0;
-        G[2 * i] = ga + gb;
-        G[2 * i + 1] = i + 1 < n ? -phi[a] : 0.0;
-        H[2 * i] = (a >= 1 ? 1.0 : 0.0) + (a < M ? 1.0 : 0.0);
-        H[2 * i + 1] = i + 1 < n ? -1.0 : 0.0;
+        double pa = a >= 1 ? (phi ? phi[a - 1] : 1.0) : 0.0; /* edge a-1 */
+        double pb = a < M ? (phi ? phi[a] : 1.0) : 0.0;      /* edge a */
+        G[2 * i] = pa + pb;
+        G[2 * i + 1] = i + 1 < n ? -pb : 0.0;
     }
 }
 
