@@ -117,16 +117,17 @@ void bkp_sim_band_bending(const bkp_sim_model *m, double g, const double *kap, s
     size_t M = m->M, j0 = m->j0, n = m->nmov, i = 0;
     double k = g / (m->ds * m->ds * m->ds * m->ds);
     double *A = AB->data;
-    /* the inner rows: nodes 2 .. M-2, and rows i+1, i+2 move */
-    size_t lo = j0 >= 2 ? 0 : 2 - j0, hi = M >= 2 + j0 ? M - 2 - j0 : 0;
-    hi = n >= 2 && hi > n - 3 ? n - 3 : hi;
+    /* the inner rows [lo, end): nodes 2 .. M-2 (i + j0), rows i+1, i+2 move */
+    size_t lo = 2 - j0, end = n >= 2 ? n - 2 : 0; /* j0 is 0 or 1 */
+    if (M < end + j0 + 1)
+        end = M >= j0 + 1 ? M - j0 - 1 : 0;
     for (; i < n && i < lo; i++)
         bending_row(m, k, kap, comp, i, 0, kap == NULL, A);
     if (kap == NULL)
-        for (; i <= hi && n >= 3; i++)
+        for (; i < end; i++)
             bending_row(m, k, NULL, comp, i, 1, 1, A);
     else
-        for (; i <= hi && n >= 3; i++)
+        for (; i < end; i++)
             bending_row(m, k, kap, comp, i, 1, 0, A);
     for (; i < n; i++)
         bending_row(m, k, kap, comp, i, 0, kap == NULL, A);
