@@ -281,6 +281,14 @@ static void first_rates(bkp_sim_stepper *st)
     memcpy(fe + nr, st->phi0, m->M * sizeof(double)); /* F_I has no Phi part */
 }
 
+/* y_n's slopes (m->t), the bending weights and the rates at y_n */
+static void start_rates(bkp_sim_stepper *st)
+{
+    bkp_sim_slopes(st->m, st->y, st->m->t);
+    bending_weights(st);
+    first_rates(st);
+}
+
 /* The reference tension of stage i, phi_ref = phi_n (1 + p(c_i h)/pbar_n),
  * p the quadratic drift of the mean tension pbar through the last three
  * accepted steps (sim_step.c; linear after one step, 0 on a realisation's
@@ -557,9 +565,7 @@ enum bk_status bkp_sim_attempt_ark(bkp_sim_stepper *st, double h, double tol, do
 {
     bkp_sim_model *m = st->m;
     size_t nr = (m->M + 1) * m->d;
-    bkp_sim_slopes(m, st->y, m->t);
-    bending_weights(st);
-    first_rates(st);
+    start_rates(st);
     int ns = pair(st)->ns;
     enum bk_status s = stage_matrices(st, h);
     for (int i = 1; i < ns && s == BK_OK; i++) {
@@ -612,9 +618,7 @@ double bkp_sim_ark_first_step(bkp_sim_stepper *st, double tol, double h_rule, do
     bkp_sim_model *m = st->m;
     size_t nr = (m->M + 1) * m->d;
     double *f = st->z;
-    bkp_sim_slopes(m, st->y, m->t);
-    bending_weights(st);
-    first_rates(st);
+    start_rates(st);
     for (size_t i = 0; i < nr; i++)
         f[i] = st->FE[0][i] + st->FI[0][i];
     double lam = rms_rel(f, st->y, nr);
